@@ -1,0 +1,5 @@
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(wrenchgrasp ${app_sources})
+target_compile_options(wrenchgrasp PRIVATE ${WG_WARNINGS})
+set_target_properties(wrenchgrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+include(${CMAKE_CURRENT_SOURCE_DIR}/libs.cmake)

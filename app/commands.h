@@ -1,0 +1,20 @@
+// The wrenchgrasp subcommands. Each Register* function adds one subcommand to the root app,
+// binds its options to state it owns, and returns the action run when that subcommand is chosen.
+// An action returns the exit code: 0 success, 1 a valid run whose outcome is failure; it throws
+// core::InputError for bad input (exit 2); anything else escaping is an internal error (exit 3).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace wg::app {
+
+using Action = std::function<int()>;
+using Registry = std::vector<std::pair<CLI::App*, Action>>;
+
+void RegisterSim(CLI::App& root, Registry& registry);
+void RegisterRender(CLI::App& root, Registry& registry);
+
+}  // namespace wg::app

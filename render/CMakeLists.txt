@@ -1,0 +1,3 @@
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl_context.cc)
+  include(sources.cmake)
+endif()
