@@ -1,3 +1,3 @@
 wg_module(core
-  SOURCES pose.cc error.cc image.cc
-  DEPS Eigen3::Eigen spdlog::spdlog)
+  SOURCES pose.cc error.cc image.cc scenario.cc
+  DEPS Eigen3::Eigen spdlog::spdlog yaml-cpp)

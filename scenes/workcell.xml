@@ -1,0 +1,50 @@
+<!-- The static workcell: floor, walls, a pedestal carrying the arm, a table, the fixed camera and lights.
+     The scenario composer (src/sim/scene_composer.cc) attaches models/lwr4plus.xml at body "arm_mount",
+     models/barrett_hand.xml at the arm's "flange", and the scenario's objects to the worldbody.
+     Contact and solver settings follow shared/reference/mujoco_grasping.md: with MuJoCo's defaults every
+     grasp creeps; elliptic cones, impratio 10, noslip and stiff contacts make the slip boundary Coulomb's.
+     Friction: MuJoCo takes the larger of two geoms' coefficients, so the table and the hand carry a low
+     coefficient (0.1) and the object's own friction decides every contact it is in. -->
+<mujoco model="wrenchgrasp_workcell">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" impratio="10" noslip_iterations="5"
+          solver="Newton" iterations="50" tolerance="1e-8"/>
+  <size njmax="3000" nconmax="500"/>
+  <visual>
+    <global offwidth="1280" offheight="960" fovy="45"/>
+    <quality shadowsize="2048" offsamples="0"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+    <map znear="0.02" zfar="30"/>
+  </visual>
+  <asset>
+    <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.55 0.55 0.58" rgb2="0.45 0.45 0.48"
+             width="256" height="256"/>
+    <material name="floor_mat" texture="floor_tex" texrepeat="8 8" reflectance="0"/>
+    <material name="table_mat" rgba="0.62 0.50 0.36 1" reflectance="0"/>
+    <material name="wall_mat" rgba="0.85 0.86 0.88 1" reflectance="0"/>
+  </asset>
+  <default>
+    <default class="static">
+      <geom contype="1" conaffinity="1" condim="3" friction="0.1 0.005 0.0001" group="0"/>
+    </default>
+  </default>
+  <worldbody>
+    <light name="key" directional="true" pos="1 -1 3" dir="-0.3 0.4 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
+    <light name="fill" directional="true" pos="-1 1 3" dir="0.3 -0.2 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <geom name="floor" class="static" type="plane" size="3 3 0.05" material="floor_mat"/>
+    <geom name="wall_back" class="static" type="box" pos="-1.0 0 1.25" size="0.02 2.0 1.25" material="wall_mat"/>
+    <geom name="wall_side" class="static" type="box" pos="0.3 1.3 1.25" size="1.5 0.02 1.25" material="wall_mat"/>
+    <geom name="pedestal" class="static" type="box" pos="0 0 0.39" size="0.15 0.15 0.39" rgba="0.35 0.35 0.4 1"/>
+    <geom name="table_top" class="static" type="box" pos="0.62 0 0.725" size="0.35 0.5 0.025" material="table_mat"
+          solref="0.005 1" solimp="0.95 0.99 0.001" condim="4"/>
+    <geom name="table_leg_1" class="static" type="cylinder" pos="0.32 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
+    <geom name="table_leg_2" class="static" type="cylinder" pos="0.92 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
+    <geom name="table_leg_3" class="static" type="cylinder" pos="0.32 0.45 0.35" size="0.025 0.35" material="table_mat"/>
+    <geom name="table_leg_4" class="static" type="cylinder" pos="0.92 0.45 0.35" size="0.025 0.35" material="table_mat"/>
+    <!-- the stand-alone camera (SAC), looking at the table's workspace from the front-right, 1.09 m away -->
+    <camera name="scene_cam" pos="1.25 -0.35 1.65" xyaxes="0.47399 0.88054 0.00000 -0.64734 0.34846 0.67784" fovy="42"/>
+    <!-- a wide view for videos -->
+    <camera name="overview_cam" pos="1.9 -1.5 1.75" xyaxes="0.62 0.78 0 -0.30 0.24 0.92" fovy="50"/>
+    <body name="arm_mount" pos="0 0 0.78"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,307 @@
+#include "core/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace wg::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Reads typed fields of a YAML map and names the file and the dotted field path in every error.
+class Fields {
+ public:
+  Fields(const YAML::Node& node, std::string source, std::string path)
+      : node_(node), source_(std::move(source)), path_(std::move(path)) {
+    if (!node_.IsMap()) Fail("", "must be a map");
+  }
+
+  bool Has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
+    throw InputError(source_, key.empty() ? path_ : Path(key), message);
+  }
+  YAML::Node Node(const std::string& key) const { return node_[key]; }
+
+  template <typename T>
+  T Get(const std::string& key) const {
+    if (!Has(key)) Fail(key, "missing required field");
+    return As<T>(key);
+  }
+  template <typename T>
+  T Get(const std::string& key, const T& fallback) const {
+    return Has(key) ? As<T>(key) : fallback;
+  }
+  double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) const {
+    const double v = fallback ? Get<double>(key, *fallback) : Get<double>(key);
+    if (!(v > 0) || !std::isfinite(v)) Fail(key, "must be a positive number, got " + std::to_string(v));
+    return v;
+  }
+  Eigen::VectorXd Vector(const std::string& key, int n) const {
+    if (!Has(key)) Fail(key, "missing required field");
+    const YAML::Node v = node_[key];
+    if (!v.IsSequence() || int(v.size()) != n)
+      Fail(key, "must be a list of " + std::to_string(n) + " numbers");
+    Eigen::VectorXd out(n);
+    for (int i = 0; i < n; ++i) {
+      try {
+        out(i) = v[i].as<double>();
+      } catch (const YAML::Exception&) {
+        Fail(key, "element " + std::to_string(i) + " is not a number");
+      }
+      if (!std::isfinite(out(i))) Fail(key, "element " + std::to_string(i) + " is not finite");
+    }
+    return out;
+  }
+  Fields Sub(const std::string& key) const {
+    if (!Has(key)) Fail(key, "missing required field");
+    return Fields(node_[key], source_, Path(key));
+  }
+  const std::string& source() const { return source_; }
+
+ private:
+  template <typename T>
+  T As(const std::string& key) const {
+    try {
+      return node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(key, std::string("has the wrong type (expected ") + TypeName<T>() + ")");
+    }
+  }
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, double>) return "a number";
+    if constexpr (std::is_same_v<T, int>) return "an integer";
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    return "a string";
+  }
+
+  YAML::Node node_;
+  std::string source_;
+  std::string path_;
+};
+
+std::string Indexed(const std::string& key, size_t i) { return key + "[" + std::to_string(i) + "]"; }
+
+Pose ParsePoseField(const Fields& f) {
+  const Eigen::Vector3d xyz = f.Vector("xyz", 3);
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
+  if (f.Has("rpy_deg")) rpy_deg = f.Vector("rpy_deg", 3);
+  Pose X = Pose::Identity();
+  if (f.Has("quat")) {
+    const Eigen::VectorXd q = f.Vector("quat", 4);  // w x y z
+    if (q.norm() < 1e-9) f.Fail("quat", "quaternion has zero norm");
+    X.linear() = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized().toRotationMatrix();
+  } else {
+    const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
+    X.linear() = RotationFromRpy(r.x(), r.y(), r.z());
+  }
+  X.translation() = xyz;
+  return X;
+}
+
+MarkerSpec ParseMarker(const Fields& f, const Eigen::Vector3d& object_size) {
+  MarkerSpec m;
+  m.id = f.Get<int>("id");
+  if (m.id < 0 || m.id > 586) f.Fail("id", "tag36h11 ids run from 0 to 586");
+  m.size = f.Positive("size");
+  if (f.Has("face")) {
+    m.face = f.Get<std::string>("face");
+    m.X_OM = MarkerPoseOnFace(m.face, object_size, f.source(), f.Path("face"));
+  } else if (f.Has("pose")) {
+    m.X_OM = ParsePoseField(f.Sub("pose"));
+  } else {
+    f.Fail("", "needs a face (+x, -x, +y, -y, +z, -z) or a pose");
+  }
+  return m;
+}
+
+ObjectSpec ParseObject(const Fields& f) {
+  ObjectSpec o;
+  o.name = f.Get<std::string>("name");
+  if (o.name.empty()) f.Fail("name", "must not be empty");
+  o.size = f.Vector("size", 3);
+  for (int i = 0; i < 3; ++i)
+    if (!(o.size(i) > 0)) f.Fail("size", "edge lengths must be positive");
+  o.mass = f.Positive("mass");
+  o.friction = f.Positive("friction", 0.8);
+  o.X_WO = ParsePoseField(f.Sub("pose"));
+  if (f.Has("rgba")) o.rgba = f.Vector("rgba", 4);
+  if (f.Has("markers")) {
+    const YAML::Node ms = f.Node("markers");
+    if (!ms.IsSequence()) f.Fail("markers", "must be a list");
+    for (size_t i = 0; i < ms.size(); ++i)
+      o.markers.push_back(ParseMarker(Fields(ms[i], f.source(), f.Path(Indexed("markers", i))), o.size));
+  }
+  return o;
+}
+
+TaskSpec ParseTask(const Fields& f) {
+  TaskSpec t;
+  t.object = f.Get<std::string>("object");
+  const YAML::Node poses = f.Node("poses");
+  if (!poses.IsSequence() || poses.size() == 0) f.Fail("poses", "must be a non-empty list");
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Fields p(poses[i], f.source(), f.Path(Indexed("poses", i)));
+    TaskPoseSpec tp;
+    if (p.Has("translate")) tp.translate = p.Vector("translate", 3);
+    if (p.Has("rotate_deg")) {
+      const Fields r = p.Sub("rotate_deg");
+      tp.axis = r.Vector("axis", 3);
+      if (tp.axis.norm() < 1e-9) r.Fail("axis", "must not be zero");
+      tp.axis.normalize();
+      tp.angle_deg = r.Get<double>("angle");
+    }
+    if (p.Has("duration")) tp.duration = p.Positive("duration");
+    t.poses.push_back(tp);
+  }
+  if (f.Has("wrenches")) {
+    const YAML::Node ws = f.Node("wrenches");
+    if (!ws.IsSequence()) f.Fail("wrenches", "must be a list");
+    for (size_t i = 0; i < ws.size(); ++i) {
+      TaskWrenchSpec w;
+      const std::string field = f.Path(Indexed("wrenches", i));
+      if (ws[i].IsScalar()) {
+        if (ws[i].as<std::string>() != "gravity")
+          throw InputError(f.source(), field, "unknown wrench '" + ws[i].as<std::string>() +
+                                                  "' (use gravity or {force, torque, frame})");
+        w.gravity = true;
+      } else {
+        const Fields wf(ws[i], f.source(), field);
+        if (wf.Has("force")) w.wrench.head<3>() = wf.Vector("force", 3);
+        if (wf.Has("torque")) w.wrench.tail<3>() = wf.Vector("torque", 3);
+        w.frame = wf.Get<std::string>("frame", "world");
+        if (w.frame != "world" && w.frame != "object") wf.Fail("frame", "must be world or object");
+      }
+      t.wrenches.push_back(w);
+    }
+  } else {
+    t.wrenches.push_back({true, Wrench::Zero(), "world"});
+  }
+  return t;
+}
+
+Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std::string& dir) {
+  const Fields f(root, source, "");
+  Scenario s;
+  s.file = source;
+  s.name = f.Get<std::string>("name");
+  s.seed = f.Get<int>("seed", 1);
+  s.workcell = ResolvePath(f.Get<std::string>("workcell", "scenes/workcell.xml"), dir);
+  if (!fs::exists(s.workcell)) f.Fail("workcell", "file not found: " + s.workcell);
+  if (f.Has("robot")) {
+    const Fields r = f.Sub("robot");
+    if (r.Has("q0")) s.robot.q0 = r.Vector("q0", 7);
+    if (r.Has("hand_q0")) s.robot.hand_q0 = r.Vector("hand_q0", 4);
+  }
+  if (f.Has("camera")) {
+    const Fields c = f.Sub("camera");
+    s.camera.name = c.Get<std::string>("name", s.camera.name);
+    s.camera.width = c.Get<int>("width", s.camera.width);
+    s.camera.height = c.Get<int>("height", s.camera.height);
+    if (s.camera.width < 16 || s.camera.height < 16 || s.camera.width > 1280 || s.camera.height > 960)
+      c.Fail("width", "image size must be within 16x16 .. 1280x960");
+  }
+  if (f.Has("objects")) {
+    const YAML::Node objs = f.Node("objects");
+    if (!objs.IsSequence()) f.Fail("objects", "must be a list");
+    for (size_t i = 0; i < objs.size(); ++i) {
+      s.objects.push_back(ParseObject(Fields(objs[i], source, Indexed("objects", i))));
+      for (size_t j = 0; j < i; ++j)
+        if (s.objects[j].name == s.objects[i].name)
+          throw InputError(source, Indexed("objects", i) + ".name", "duplicate name " + s.objects[i].name);
+    }
+  }
+  if (f.Has("task")) {
+    s.task = ParseTask(f.Sub("task"));
+    if (!s.FindObject(s.task->object))
+      throw InputError(source, "task.object", "no object named '" + s.task->object + "'");
+  }
+  if (f.Has("planner")) {
+    const Fields p = f.Sub("planner");
+    s.planner.gamma = p.Get<double>("gamma", s.planner.gamma);
+    if (s.planner.gamma < 0 || s.planner.gamma > 1) p.Fail("gamma", "must be within [0, 1]");
+    s.planner.free_joint = p.Get<int>("free_joint", s.planner.free_joint);
+    if (s.planner.free_joint < 0 || s.planner.free_joint > 6) p.Fail("free_joint", "must be 0..6");
+    s.planner.free_joint_increment = p.Positive("free_joint_increment", s.planner.free_joint_increment);
+    s.planner.inflate = p.Get<double>("inflate", s.planner.inflate);
+    if (s.planner.inflate < 0) p.Fail("inflate", "must not be negative");
+  }
+  if (f.Has("verify")) s.verify_d_max = f.Sub("verify").Positive("d_max", s.verify_d_max);
+  if (f.Has("expect")) s.expect_outcome = f.Sub("expect").Get<std::string>("outcome", "");
+  return s;
+}
+
+}  // namespace
+
+const ObjectSpec* Scenario::FindObject(const std::string& object_name) const {
+  for (const auto& o : objects)
+    if (o.name == object_name) return &o;
+  return nullptr;
+}
+
+std::string ResolvePath(const std::string& path, const std::string& relative_to_dir) {
+  const fs::path p(path);
+  if (p.is_absolute()) return path;
+  for (const fs::path& base : {fs::path(relative_to_dir), fs::current_path(), fs::path(WG_SOURCE_DIR)}) {
+    const fs::path candidate = base / p;
+    if (fs::exists(candidate)) return candidate.lexically_normal().string();
+  }
+  return path;
+}
+
+Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size, const std::string& source,
+                      const std::string& field) {
+  if (face.size() != 2 || (face[0] != '+' && face[0] != '-') || face[1] < 'x' || face[1] > 'z')
+    throw InputError(source, field, "unknown face '" + face + "' (use +x, -x, +y, -y, +z or -z)");
+  const int axis = face[1] - 'x';
+  const double sign = face[0] == '+' ? 1.0 : -1.0;
+  Eigen::Vector3d z = Eigen::Vector3d::Zero();
+  z(axis) = sign;
+  // the tag's up: the object's +z on side faces, the object's +x on the top and bottom faces
+  const Eigen::Vector3d y = axis == 2 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+  Pose X = Pose::Identity();
+  X.linear().col(0) = y.cross(z);
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = z * 0.5 * size(axis);
+  return X;
+}
+
+std::vector<Pose> TaskObjectPoses(const Pose& X_WO0, const TaskSpec& task) {
+  std::vector<Pose> poses;
+  for (const auto& tp : task.poses) {
+    Pose X = X_WO0;
+    X.linear() = Eigen::AngleAxisd(tp.angle_deg * M_PI / 180.0, tp.axis).toRotationMatrix() * X_WO0.linear();
+    X.translation() = X_WO0.translation() + tp.translate;
+    poses.push_back(X);
+  }
+  return poses;
+}
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(source, "", "the scenario must be a YAML map");
+  return ParseRoot(root, source, fs::path(source).parent_path().string());
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseScenario(ss.str(), path);
+}
+
+}  // namespace wg::core

@@ -1,0 +1,265 @@
+#include "grasp/wrench_space.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <libqhullcpp/Qhull.h>
+#include <libqhullcpp/QhullFacetList.h>
+#include <libqhullcpp/QhullVertexSet.h>
+#include <libqhullcpp/QhullVertex.h>
+#include <map>
+#include <sstream>
+
+namespace wg::grasp {
+namespace {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// singular values below this fraction of the largest count as zero (flat wrench set)
+constexpr double kRankTol = 1e-9;
+// offsets below this fraction of the largest point norm count as planes through the origin
+constexpr double kZeroOffsetTol = 1e-12;
+// force closure needs every offset above this fraction of the largest point norm
+constexpr double kForceClosureTol = 1e-9;
+
+struct Hull {
+  std::vector<Vector6> normals;
+  std::vector<double> offsets;
+  std::vector<int> vertex_ids;  // columns of the input that are hull vertices
+  int rank = 0;
+  double volume = 0;
+  core::Status status;
+};
+
+// Adds n.s <= 0 and -n.s <= 0 for each direction outside the span: a flat set has zero extent there.
+void AddComplementPlanes(const Eigen::Matrix<double, 6, 6>& U, int rank, Hull& hull) {
+  for (int i = rank; i < 6; ++i) {
+    hull.normals.push_back(U.col(i));
+    hull.offsets.push_back(0);
+    hull.normals.push_back(-U.col(i));
+    hull.offsets.push_back(0);
+  }
+}
+
+std::string QhullCommand(double merge_tolerance) {
+  std::ostringstream cmd;
+  cmd << "Qx ";
+  if (merge_tolerance > 0) {
+    cmd << "C-" << merge_tolerance;
+  } else {
+    cmd << "C-0";
+  }
+  return cmd.str();
+}
+
+// Convex hull of the columns of pts (which should include the origin), in the linear span of
+// the points: qhull in rank dimensions, lifted back to 6-D with the complement planes added.
+Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vertices) {
+  Hull hull;
+  const int n = static_cast<int>(pts.cols());
+  const double scale = n > 0 ? pts.colwise().norm().maxCoeff() : 0.0;
+  if (n == 0 || scale == 0) {
+    AddComplementPlanes(Eigen::Matrix<double, 6, 6>::Identity(), 0, hull);
+    for (int i = 0; i < n; ++i) hull.vertex_ids.push_back(i);
+    return hull;
+  }
+  const Eigen::MatrixXd dense = pts;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(dense, Eigen::ComputeFullU);
+  const Eigen::VectorXd sv = svd.singularValues();
+  int rank = 0;
+  while (rank < sv.size() && sv(rank) > kRankTol * sv(0)) ++rank;
+  const Eigen::Matrix<double, 6, 6> U = svd.matrixU();
+  hull.rank = rank;
+
+  if (rank == 1) {
+    // a segment along u: qhull needs at least 2-D
+    const Eigen::RowVectorXd y = U.col(0).transpose() * pts;
+    Eigen::Index imax = 0, imin = 0;
+    const double ymax = y.maxCoeff(&imax);
+    const double ymin = y.minCoeff(&imin);
+    hull.normals.push_back(U.col(0));
+    hull.offsets.push_back(ymax);
+    hull.normals.push_back(-U.col(0));
+    hull.offsets.push_back(-ymin);
+    hull.vertex_ids = {static_cast<int>(imax), static_cast<int>(imin)};
+    AddComplementPlanes(U, rank, hull);
+    return hull;
+  }
+
+  // full rank: hull the points as given, so no rotation round-off enters the planes
+  Eigen::MatrixXd coords = rank == 6 ? dense : Eigen::MatrixXd(U.leftCols(rank).transpose() * pts);
+  std::ostringstream qhull_out, qhull_err;
+  try {
+    orgQhull::Qhull qhull;
+    qhull.setOutputStream(&qhull_out);
+    qhull.setErrorStream(&qhull_err);
+    const std::string cmd = QhullCommand(merge_tolerance);
+    qhull.runQhull("gws", rank, n, coords.data(), cmd.c_str());
+    for (const orgQhull::QhullFacet& f : qhull.facetList()) {
+      const orgQhull::QhullHyperplane hp = f.hyperplane();
+      if (!hp.isValid()) continue;
+      Eigen::VectorXd normal_r(rank);
+      for (int k = 0; k < rank; ++k) normal_r(k) = hp.coordinates()[k];
+      // qhull: n.x + offset <= 0 inside, so d = -offset
+      const Vector6 normal = rank == 6 ? Vector6(normal_r) : Vector6(U.leftCols(rank) * normal_r);
+      hull.normals.push_back(normal.normalized());
+      hull.offsets.push_back(-hp.offset() / normal.norm());
+    }
+    if (rank == 6) hull.volume = qhull.volume();
+    if (want_vertices) {
+      for (const orgQhull::QhullVertex& v : qhull.vertexList()) {
+        hull.vertex_ids.push_back(v.point().id());
+      }
+    }
+  } catch (const std::exception& e) {
+    hull = Hull{};
+    hull.status = core::Status::Fail(std::string("qhull failed: ") + e.what());
+    return hull;
+  }
+  AddComplementPlanes(U, rank, hull);
+  return hull;
+}
+
+// Merges points that fall in the same grid cell of size `distance`, keeping the first.
+WrenchMatrix Prune(const WrenchMatrix& pts, double distance) {
+  if (!(distance > 0)) return pts;
+  std::map<std::array<long long, 6>, int> cells;
+  std::vector<int> keep;
+  for (int j = 0; j < pts.cols(); ++j) {
+    std::array<long long, 6> key;
+    for (int i = 0; i < 6; ++i) key[i] = std::llround(pts(i, j) / distance);
+    if (cells.emplace(key, j).second) keep.push_back(j);
+  }
+  WrenchMatrix out(6, keep.size());
+  for (size_t k = 0; k < keep.size(); ++k) out.col(k) = pts.col(keep[k]);
+  return out;
+}
+
+// The GWS that only holds {0}: returned when the hull cannot be built.
+WrenchSpace Failed(double torque_scale, GwsNorm norm, const std::string& why) {
+  WrenchSpace gws;
+  gws.torque_scale = torque_scale;
+  gws.norm = norm;
+  gws.normals.resize(12, 6);
+  gws.offsets = Eigen::VectorXd::Zero(12);
+  for (int i = 0; i < 6; ++i) {
+    gws.normals.row(2 * i) = Vector6::Unit(i).transpose();
+    gws.normals.row(2 * i + 1) = -Vector6::Unit(i).transpose();
+  }
+  gws.status = core::Status::Fail(why);
+  gws.reason = why;
+  return gws;
+}
+
+WrenchMatrix WithOrigin(const WrenchMatrix& pts) {
+  WrenchMatrix out(6, pts.cols() + 1);
+  out.col(0).setZero();
+  out.rightCols(pts.cols()) = pts;
+  return out;
+}
+
+}  // namespace
+
+WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_contact,
+                                           double torque_scale, const GwsOptions& options) {
+  if (!std::isfinite(torque_scale) || torque_scale <= 0) {
+    return Failed(1.0, options.norm, "torque scale must be finite and > 0");
+  }
+  std::vector<WrenchMatrix> scaled;
+  for (size_t i = 0; i < per_contact.size(); ++i) {
+    if (!per_contact[i].allFinite()) {
+      return Failed(torque_scale, options.norm,
+                    "contact " + std::to_string(i) + ": non-finite primitive wrench");
+    }
+    if (per_contact[i].cols() == 0) continue;
+    WrenchMatrix s = per_contact[i];
+    s.bottomRows<3>() *= torque_scale;
+    scaled.push_back(std::move(s));
+  }
+
+  WrenchMatrix points;
+  Hull hull;
+  if (options.norm == GwsNorm::kL1) {
+    int total = 0;
+    for (const auto& s : scaled) total += static_cast<int>(s.cols());
+    WrenchMatrix all(6, total);
+    int col = 0;
+    for (const auto& s : scaled) {
+      all.middleCols(col, s.cols()) = s;
+      col += static_cast<int>(s.cols());
+    }
+    points = Prune(WithOrigin(all), options.prune_distance);
+    hull = ComputeHull(points, options.merge_tolerance, false);
+  } else {
+    // Minkowski sum contact by contact, keeping only hull vertices between steps
+    points = WrenchMatrix::Zero(6, 1);
+    hull = ComputeHull(points, options.merge_tolerance, true);
+    for (const auto& s : scaled) {
+      const WrenchMatrix term = WithOrigin(s);
+      const long long count = static_cast<long long>(points.cols()) * term.cols();
+      if (count > options.max_linf_points) {
+        return Failed(torque_scale, options.norm,
+                      "L-infinity GWS needs " + std::to_string(count) + " points (limit " +
+                          std::to_string(options.max_linf_points) + ")");
+      }
+      WrenchMatrix sum(6, count);
+      for (int a = 0; a < points.cols(); ++a) {
+        for (int b = 0; b < term.cols(); ++b) sum.col(a * term.cols() + b) = points.col(a) + term.col(b);
+      }
+      sum = Prune(sum, options.prune_distance);
+      hull = ComputeHull(sum, options.merge_tolerance, true);
+      if (!hull.status) break;
+      WrenchMatrix vertices(6, hull.vertex_ids.size());
+      for (size_t k = 0; k < hull.vertex_ids.size(); ++k) vertices.col(k) = sum.col(hull.vertex_ids[k]);
+      points = vertices;
+    }
+  }
+  if (!hull.status) return Failed(torque_scale, options.norm, hull.status.reason);
+
+  WrenchSpace gws;
+  gws.torque_scale = torque_scale;
+  gws.norm = options.norm;
+  gws.rank = hull.rank;
+  gws.volume = hull.rank == 6 ? hull.volume : 0.0;
+  gws.n_primitives = std::max(0, static_cast<int>(points.cols()) - (options.norm == GwsNorm::kL1 ? 1 : 0));
+  const int P = static_cast<int>(hull.offsets.size());
+  gws.normals.resize(P, 6);
+  gws.offsets.resize(P);
+  const double scale = points.cols() > 0 ? points.colwise().norm().maxCoeff() : 0.0;
+  double min_offset = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < P; ++i) {
+    gws.normals.row(i) = hull.normals[i].transpose();
+    // the origin is in the set, so negative offsets are round-off; snap near-zero ones to 0
+    const double d = hull.offsets[i];
+    gws.offsets(i) = d <= kZeroOffsetTol * scale ? 0.0 : d;
+    min_offset = std::min(min_offset, gws.offsets(i));
+  }
+  if (scaled.empty()) {
+    gws.reason = "no contacts";
+  } else if (gws.rank < 6) {
+    gws.reason = "wrench space is flat: the primitives span " + std::to_string(gws.rank) +
+                 " of 6 dimensions";
+  } else if (!(min_offset > kForceClosureTol * scale)) {
+    gws.reason = "the origin is not strictly inside the primitive wrench hull";
+  } else {
+    gws.force_closure = true;
+    gws.epsilon = min_offset;
+  }
+  return gws;
+}
+
+WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options) {
+  const double lambda = TorqueScale(set);
+  if (!set.com.allFinite()) return Failed(lambda, options.norm, "non-finite centre of mass");
+  std::vector<WrenchMatrix> per_contact;
+  for (size_t i = 0; i < set.contacts.size(); ++i) {
+    const std::string why = ValidateContact(set.contacts[i], set.params);
+    if (!why.empty()) return Failed(lambda, options.norm, "contact " + std::to_string(i) + ": " + why);
+    per_contact.push_back(PrimitiveWrenches(set.contacts[i], set.params, set.com));
+  }
+  return BuildWrenchSpaceFromPrimitives(per_contact, lambda, options);
+}
+
+}  // namespace wg::grasp

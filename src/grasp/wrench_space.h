@@ -1,0 +1,75 @@
+// Grasp Wrench Space (GWS): the set of wrenches the contacts can apply to the object.
+//
+// Sign convention (DESIGN.md): the GWS holds the wrenches the grasp APPLIES. To hold the object
+// against an external wrench w_ext the grasp must apply -w_ext (see quality.h).
+//
+// The hull is computed in scaled coordinates s(w) = [f; lambda tau] with lambda the torque scale
+// (contact_model.h, TorqueScale), so the planes, epsilon and volume below are all in scaled
+// coordinates. Quality queries in quality.h take physical wrenches and scale them internally, so
+// WQ and M do not depend on lambda.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "grasp/contact_model.h"
+
+namespace wg::grasp {
+
+enum class GwsNorm {
+  kL1,    // conv({0} and all primitives): sum of normal forces <= 1
+  kLInf,  // Minkowski sum over contacts of conv({0} and the contact's primitives):
+          // every normal force <= 1. Cost grows as prod(m_i + 1); see GwsOptions::max_linf_points
+};
+
+struct GwsOptions {
+  GwsNorm norm = GwsNorm::kL1;
+  // Scaled wrenches closer than this (per coordinate, grid of this size) are merged before
+  // hulling. 1e-6 removes duplicates only; larger values trade exactness for fewer facets.
+  double prune_distance = 1e-6;
+  // Centrum radius for merging near-coplanar facets (qhull "C-x", scaled units). 0 merges only
+  // facets coplanar up to round-off (qhull "C-0").
+  double merge_tolerance = 0;
+  // kLInf only: an intermediate Minkowski sum with more points than this is refused (status
+  // fails). Sums are reduced to hull vertices after each contact, so 3 contacts x 8 edges
+  // (<= 729 points) and 4 contacts x 4 edges are practical; 4 x 8 usually is not.
+  int max_linf_points = 4000;
+};
+
+// Planes describe the hull: n_i . s <= d_i for every scaled wrench s inside, |n_i| = 1.
+struct WrenchSpace {
+  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> normals;  // P x 6, outward, unit
+  Eigen::VectorXd offsets;                                            // P, d_i >= 0
+  double torque_scale = 1;  // lambda used for the scaled coordinates [1/m]
+  GwsNorm norm = GwsNorm::kL1;
+  // Origin strictly inside the hull of the primitive wrenches (all offsets > tolerance).
+  bool force_closure = false;
+  // Ferrari-Canny epsilon: the radius of the largest origin-centred ball inside the hull
+  // (= min offset) when in force closure, 0 otherwise (the origin is then on the boundary).
+  double epsilon = 0;
+  double volume = 0;     // 6-D volume of the hull in scaled coordinates, 0 when flat
+  int rank = 0;          // dimension of the linear span of the primitives (6 unless flat)
+  int n_primitives = 0;  // primitive wrenches hulled, after pruning
+  // ok when the hull was built. When it could not be (invalid contact, qhull failure, too many
+  // L-inf points), status fails with the reason and the planes describe {0}, so every WQ is 0.
+  core::Status status;
+  // Why the grasp is not force closure (empty when it is).
+  std::string reason;
+
+  int n_planes() const { return static_cast<int>(offsets.size()); }
+};
+
+// Builds the GWS of a contact set. Never throws for geometric reasons: flat or degenerate input
+// (one contact, collinear contacts, no contacts) gives a valid lower-dimensional hull that is not
+// force closure; invalid contacts (NaN, non-unit normal) give a failed status. qhull errors are
+// caught and reported in status.
+WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options = {});
+
+// Lower level: the GWS of primitive wrenches given per contact (physical units, columns
+// [f; tau]) with an explicit torque scale > 0.
+WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_contact,
+                                           double torque_scale, const GwsOptions& options = {});
+
+}  // namespace wg::grasp
