@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   wg::app::Registry registry;
   // wg::app::RegisterSim(root, registry);  (enabled when sim lands)
   // wg::app::RegisterRender(root, registry);
+  wg::app::RegisterGws(root, registry);
 
   try {
     root.parse(argc, argv);

@@ -1,0 +1,8 @@
+wg_test(grasp_test
+  SOURCES wrench_space_test.cc quality_test.cc lp_property_test.cc task_selection_test.cc
+          contacts_json_test.cc
+  LIBS wg_grasp glpk)
+
+wg_test(gws_cli_test SOURCES gws_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(gws_cli_test PRIVATE WG_BINARY="$<TARGET_FILE:wrenchgrasp>")
+add_dependencies(gws_cli_test wrenchgrasp)
