@@ -16,6 +16,7 @@ using Registry = std::vector<std::pair<CLI::App*, Action>>;
 
 void RegisterSim(CLI::App& root, Registry& registry);
 void RegisterRender(CLI::App& root, Registry& registry);
+void RegisterIk(CLI::App& root, Registry& registry);
 void RegisterGws(CLI::App& root, Registry& registry);
 
 }  // namespace wg::app

@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
   root.add_flag("-v,--verbose", verbose, "Debug logging on stderr");
 
   wg::app::Registry registry;
-  // wg::app::RegisterSim(root, registry);  (enabled when sim lands)
-  // wg::app::RegisterRender(root, registry);
+  wg::app::RegisterSim(root, registry);
+  wg::app::RegisterRender(root, registry);
+  wg::app::RegisterIk(root, registry);
   wg::app::RegisterGws(root, registry);
 
   try {

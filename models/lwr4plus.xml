@@ -53,6 +53,12 @@
       </body>
     </body>
   </worldbody>
+  <!-- the static base is welded to the world, which disables MuJoCo's parent-child filter; links 5 and 7
+       share the wrist housing -->
+  <contact>
+    <exclude body1="arm_base_link" body2="arm_1_link"/>
+    <exclude body1="arm_5_link" body2="arm_7_link"/>
+  </contact>
   <actuator>
     <motor name="arm_0_motor" joint="arm_0_joint" gear="1" ctrlrange="-176 176"/>
     <motor name="arm_1_motor" joint="arm_1_joint" gear="1" ctrlrange="-176 176"/>

@@ -2,7 +2,7 @@
 name: lift_up
 seed: 1
 workcell: workcell.xml
-robot: {q0: [0, -0.4, 0, 1.6, 0, -1.1, 0], hand_q0: [0, 0, 0, 0]}
+robot: {q0: [0, 0.5, 0, -1.4, 0, 1.24, 0], hand_q0: [0, 0, 0, 0]}
 objects:
   - name: box
     size: [0.06, 0.06, 0.20]

@@ -1,0 +1,25 @@
+// An offscreen OpenGL context (OSMesa, software rendering: no GPU or display needed).
+// One object per thread that renders; it is made current on construction.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+namespace wg::render {
+
+class GlContext {
+ public:
+  // Creates an RGBA context with a depth buffer and a backing buffer of width x height.
+  // Throws std::runtime_error when OSMesa cannot create or bind it.
+  GlContext(int width, int height);
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+  void MakeCurrent();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wg::render

@@ -1,0 +1,209 @@
+#include "sim/scene_composer.h"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "sim/tag_image.h"
+
+namespace wg::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+std::string Fmt(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+template <typename V>
+std::string FmtVec(const V& v) {
+  std::string out;
+  for (int i = 0; i < int(v.size()); ++i) out += (i ? " " : "") + Fmt(v(i));
+  return out;
+}
+std::string FmtQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);  // MuJoCo order: w x y z
+  return Fmt(q.w()) + " " + Fmt(q.x()) + " " + Fmt(q.y()) + " " + Fmt(q.z());
+}
+
+void LoadXmlFile(XMLDocument& doc, const std::string& path) {
+  if (!fs::exists(path)) throw core::InputError(path, "", "model file not found");
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw core::InputError(path, "", std::string("malformed XML: ") + doc.ErrorStr());
+  if (!doc.RootElement() || std::string(doc.RootElement()->Name()) != "mujoco")
+    throw core::InputError(path, "", "root element must be <mujoco>");
+}
+
+XMLElement* FindBody(XMLElement* parent, const std::string& name) {
+  for (XMLElement* e = parent->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    if (std::string(e->Name()) == "body") {
+      const char* n = e->Attribute("name");
+      if (n && name == n) return e;
+      if (XMLElement* found = FindBody(e, name)) return found;
+    }
+  }
+  return nullptr;
+}
+
+XMLElement* Section(XMLDocument& doc, const char* name) {
+  XMLElement* root = doc.RootElement();
+  if (XMLElement* e = root->FirstChildElement(name)) return e;
+  return root->InsertNewChildElement(name);
+}
+
+// Merges model `src` into `dst`: its worldbody bodies go under dst's body `attach_to`; its defaults,
+// assets, contacts, equalities, actuators and sensors are appended to dst's sections. Compiler,
+// option, size and visual stay those of dst.
+void Attach(XMLDocument& dst, const std::string& dst_source, const std::string& attach_to, XMLDocument& src) {
+  XMLElement* target = FindBody(Section(dst, "worldbody"), attach_to);
+  if (!target) throw core::InputError(dst_source, attach_to, "no body of that name to attach to");
+  for (XMLElement* e = src.RootElement()->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string name = e->Name();
+    if (name == "compiler" || name == "option" || name == "size" || name == "visual") continue;
+    XMLElement* into = name == "worldbody" ? target : Section(dst, name.c_str());
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+      into->InsertEndChild(c->DeepClone(&dst));
+  }
+}
+
+XMLElement* Add(XMLElement* parent, const char* name) { return parent->InsertNewChildElement(name); }
+
+void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene, bool free_joint) {
+  XMLElement* world = Section(doc, "worldbody");
+  XMLElement* asset = Section(doc, "asset");
+  XMLElement* body = Add(world, "body");
+  body->SetAttribute("name", o.name.c_str());
+  body->SetAttribute("pos", FmtVec(o.X_WO.translation()).c_str());
+  body->SetAttribute("quat", FmtQuat(o.X_WO.linear()).c_str());
+  if (free_joint) Add(body, "freejoint")->SetAttribute("name", (o.name + "_joint").c_str());
+  // uniform-density cuboid: I_xx = m (b^2 + c^2) / 12, ...
+  const Eigen::Vector3d s2 = o.size.cwiseProduct(o.size);
+  const Eigen::Vector3d I(o.mass * (s2.y() + s2.z()) / 12, o.mass * (s2.x() + s2.z()) / 12,
+                          o.mass * (s2.x() + s2.y()) / 12);
+  XMLElement* inertial = Add(body, "inertial");
+  inertial->SetAttribute("pos", "0 0 0");
+  inertial->SetAttribute("mass", Fmt(o.mass).c_str());
+  inertial->SetAttribute("diaginertia", FmtVec(I).c_str());
+  XMLElement* geom = Add(body, "geom");
+  geom->SetAttribute("name", (o.name + "_geom").c_str());
+  geom->SetAttribute("type", "box");
+  geom->SetAttribute("size", FmtVec(0.5 * o.size).c_str());
+  geom->SetAttribute("rgba", FmtVec(o.rgba).c_str());
+  geom->SetAttribute("friction", (Fmt(o.friction) + " 0.005 0.0001").c_str());
+  geom->SetAttribute("condim", "4");
+  geom->SetAttribute("solref", "0.005 1");
+  geom->SetAttribute("solimp", "0.95 0.99 0.001");
+  geom->SetAttribute("contype", "1");
+  geom->SetAttribute("conaffinity", "1");
+  for (const auto& m : o.markers) {
+    const std::string tex = "tag36h11_" + std::to_string(m.id);
+    if (!scene.files.count(tex + ".png")) {
+      scene.files[tex + ".png"] = EncodePng(Tag36h11Image(m.id));
+      XMLElement* t = Add(asset, "texture");
+      t->SetAttribute("name", tex.c_str());
+      t->SetAttribute("type", "2d");
+      t->SetAttribute("file", (tex + ".png").c_str());
+      XMLElement* mat = Add(asset, "material");
+      mat->SetAttribute("name", (tex + "_mat").c_str());
+      mat->SetAttribute("texture", tex.c_str());
+      mat->SetAttribute("specular", "0");
+      mat->SetAttribute("shininess", "0");
+      mat->SetAttribute("reflectance", "0");
+    }
+    // a thin visual plate on the face, its frame aligned with the marker frame M; MuJoCo maps a 2d
+    // texture onto the box's +z face with the image's top row towards +y (pinned by a test)
+    const double half = 0.5 * PrintedTagWidth(m.size);
+    const double thickness = 0.0002;
+    const Eigen::Vector3d p = m.X_OM.translation() + m.X_OM.linear().col(2) * thickness;
+    XMLElement* g = Add(body, "geom");
+    g->SetAttribute("name", MarkerGeomName(o.name, m.id).c_str());
+    g->SetAttribute("type", "box");
+    g->SetAttribute("size", (Fmt(half) + " " + Fmt(half) + " " + Fmt(thickness)).c_str());
+    g->SetAttribute("pos", FmtVec(p).c_str());
+    g->SetAttribute("quat", FmtQuat(m.X_OM.linear()).c_str());
+    g->SetAttribute("material", (tex + "_mat").c_str());
+    g->SetAttribute("contype", "0");
+    g->SetAttribute("conaffinity", "0");
+    g->SetAttribute("mass", "0");
+    g->SetAttribute("group", "2");
+  }
+}
+
+std::string ModelPath(const std::string& file) {
+  return core::ResolvePath("models/" + file, WG_SOURCE_DIR);
+}
+
+std::string Print(XMLDocument& doc) {
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+}  // namespace
+
+std::string MarkerGeomName(const std::string& object, int id) {
+  return object + "_marker_" + std::to_string(id);
+}
+
+ComposedScene ComposeWorkcellScene(const core::Scenario& scenario) {
+  ComposedScene scene;
+  XMLDocument doc, arm, hand;
+  LoadXmlFile(doc, scenario.workcell);
+  LoadXmlFile(arm, ModelPath("lwr4plus.xml"));
+  LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
+  Attach(doc, scenario.workcell, "arm_mount", arm);
+  Attach(doc, ModelPath("lwr4plus.xml"), "flange", hand);
+  // the hand's mount sits against the wrist housing it is bolted to
+  for (const char* wrist : {"arm_6_link", "arm_7_link"}) {
+    XMLElement* ex = Add(Section(doc, "contact"), "exclude");
+    ex->SetAttribute("body1", wrist);
+    ex->SetAttribute("body2", "hand_mount_link");
+  }
+  for (const auto& o : scenario.objects) AddObject(doc, o, scene, true);
+  scene.xml = Print(doc);
+  return scene;
+}
+
+ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object) {
+  ComposedScene scene;
+  XMLDocument doc, hand;
+  doc.Parse(R"(<mujoco model="hand_only">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" gravity="0 0 0" cone="elliptic" impratio="10" noslip_iterations="5"
+          solver="Newton" iterations="50" tolerance="1e-8"/>
+  <size njmax="2000" nconmax="300"/>
+  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>
+  <worldbody>
+    <light directional="true" pos="0 0 3" dir="0 0 -1"/>
+    <body name="hand_mocap" mocap="true"/>
+    <body name="hand_base"><freejoint name="hand_free"/></body>
+  </worldbody>
+  <equality><weld name="hand_mocap_weld" body1="hand_mocap" body2="hand_base" solref="0.002 1"/></equality>
+</mujoco>)");
+  LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
+  Attach(doc, "hand_only", "hand_base", hand);
+  AddObject(doc, object, scene, false);
+  scene.xml = Print(doc);
+  return scene;
+}
+
+void SaveComposedScene(const ComposedScene& scene, const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty()) fs::create_directories(dir);
+  auto write = [](const fs::path& p, const void* data, size_t n) {
+    std::ofstream out(p, std::ios::binary);
+    out.write(static_cast<const char*>(data), std::streamsize(n));
+    if (!out) throw core::InputError(p.string(), "", "cannot write file");
+  };
+  write(path, scene.xml.data(), scene.xml.size());
+  for (const auto& [name, bytes] : scene.files) write(dir / name, bytes.data(), bytes.size());
+}
+
+}  // namespace wg::sim

@@ -1,0 +1,91 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace wg::sim {
+
+Simulation::Simulation(const core::Scenario& scenario)
+    : scenario_(scenario), composed_(ComposeWorkcellScene(scenario)) {
+  model_ = CompileModel(composed_.xml, composed_.files, scenario.file);
+  data_ = DataPtr(mj_makeData(model_.get()));
+  arm_ = std::make_unique<ArmController>(model_.get());
+  hand_ = std::make_unique<BarrettHandController>(model_.get());
+  tactile_ = std::make_unique<TactileSensor>(model_.get());
+  for (int i = 0; i < 7; ++i) data_->qpos[arm_->qpos()[i]] = scenario.robot.q0(i);
+  hand_->Reset(data_.get(), scenario.robot.hand_q0);
+  ArmCommand hold;
+  hold.q_d = scenario.robot.q0;
+  arm_->SetCommand(hold);
+  mj_forward(model_.get(), data_.get());
+
+  ft_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_ft_site");
+  palm_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_palm_site");
+  ft_force_adr_ = model_->sensor_adr[RequireId(model_.get(), mjOBJ_SENSOR, "hand_ft_force")];
+  ft_torque_adr_ = model_->sensor_adr[RequireId(model_.get(), mjOBJ_SENSOR, "hand_ft_torque")];
+  // the hand's mass and centre of mass (the subtree below the F/T sensor), for removing its weight
+  const int mount = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
+  hand_mass_ = model_->body_subtreemass[mount];
+  const core::Pose X_WS = SitePose(data_.get(), ft_site_);
+  const Eigen::Vector3d com_W(data_->subtree_com[3 * mount], data_->subtree_com[3 * mount + 1],
+                              data_->subtree_com[3 * mount + 2]);
+  hand_com_in_site_ = X_WS.inverse() * com_W;
+}
+
+void Simulation::Step() {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_step1(m, d);
+  arm_->Update(m, d);
+  hand_->Update(d, m->opt.timestep);
+  mj_step2(m, d);
+  const std::string warning = TakeWarning(d);
+  if (!warning.empty()) {
+    std::ostringstream msg;
+    msg << "simulation stopped at t = " << d->time << " s: " << warning;
+    throw SimulationError(msg.str());
+  }
+}
+
+void Simulation::StepFor(double seconds) {
+  const long n = std::lround(seconds / model_->opt.timestep);
+  for (long i = 0; i < n; ++i) Step();
+}
+
+core::Pose Simulation::BodyPose(const std::string& body) const {
+  const int b = RequireId(model_.get(), mjOBJ_BODY, body);
+  core::Pose X = core::Pose::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * b);
+  X.translation() = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * b);
+  return X;
+}
+
+core::Pose Simulation::ObjectPose(const std::string& name) const {
+  if (!scenario_.FindObject(name)) throw core::InputError(scenario_.file, "objects", "no object named " + name);
+  return BodyPose(name);
+}
+
+core::Wrench Simulation::WristWrenchE() const {
+  // MuJoCo's force/torque sensors give the force and torque the parent (arm) exerts on the child
+  // subtree (the hand), in the sensor site's frame. The environment's wrench on the hand is that
+  // force minus what holds the hand's own weight.
+  const core::Pose X_WS = SitePose(data_.get(), ft_site_);
+  const Eigen::Vector3d f_S(data_->sensordata[ft_force_adr_], data_->sensordata[ft_force_adr_ + 1],
+                            data_->sensordata[ft_force_adr_ + 2]);
+  const Eigen::Vector3d t_S(data_->sensordata[ft_torque_adr_], data_->sensordata[ft_torque_adr_ + 1],
+                            data_->sensordata[ft_torque_adr_ + 2]);
+  const Eigen::Vector3d g_S = X_WS.linear().transpose() * Eigen::Vector3d(0, 0, model_->opt.gravity[2]);
+  // the arm holds the hand's weight: f_hold = -m g, applied through the hand's centre of mass
+  const Eigen::Vector3d f_weight_S = -hand_mass_ * g_S;
+  const Eigen::Vector3d t_weight_S = hand_com_in_site_.cross(f_weight_S);
+  // wrench the environment exerts on the hand = -(sensor - weight part), i.e. what the arm must add
+  core::Wrench w_S;
+  w_S << -(f_S - f_weight_S), -(t_S - t_weight_S);
+  // re-express in E (about E's origin)
+  const core::Pose X_SE = X_WS.inverse() * SitePose(data_.get(), palm_site_);
+  return core::ReexpressWrench(X_SE, w_S);
+}
+
+}  // namespace wg::sim

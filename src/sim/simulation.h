@@ -1,0 +1,74 @@
+// The simulated hardware of a scenario: the composed workcell model stepped at 1 kHz with the
+// arm and hand controllers, tactile pads, the wrist force/torque sensor and the objects' true poses.
+// It knows nothing about plans: the agent's virtual effectors command it.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/pose.h"
+#include "core/scenario.h"
+#include "core/wrench.h"
+#include "sim/arm_controller.h"
+#include "sim/barrett_hand.h"
+#include "sim/mujoco_handle.h"
+#include "sim/scene_composer.h"
+#include "sim/tactile.h"
+
+namespace wg::sim {
+
+// The physics diverged or overflowed its buffers: the run cannot continue meaningfully.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  // Composes and compiles the scenario's model; the arm starts at robot.q0 held in joint impedance,
+  // the hand at robot.hand_q0, the objects at their poses. Throws core::InputError for bad input.
+  explicit Simulation(const core::Scenario& scenario);
+
+  // One 1 ms step: controllers, then physics. Throws SimulationError on divergence (NaN, instability)
+  // or contact/constraint overflow, naming the simulated time.
+  void Step();
+  void StepFor(double seconds);
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+
+  ArmController& arm() { return *arm_; }
+  BarrettHandController& hand() { return *hand_; }
+  ArmState arm_state() const { return arm_->State(model_.get(), data_.get()); }
+  HandState hand_state() const { return hand_->State(data_.get()); }
+  TactileReading tactile() const { return tactile_->Read(model_.get(), data_.get()); }
+
+  // True pose of a scenario object (its centre of mass frame O) in the world.
+  core::Pose ObjectPose(const std::string& name) const;
+  core::Pose BodyPose(const std::string& body) const;
+  // Wrench the hand exerts on the arm's flange, from the wrist F/T sensor, expressed in frame E
+  // about E's origin, with the hand's own weight removed (ground truth for the tool wrench estimate).
+  core::Wrench WristWrenchE() const;
+
+  const mjModel* model() const { return model_.get(); }
+  mjModel* mutable_model() { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const ComposedScene& composed() const { return composed_; }
+  const core::Scenario& scenario() const { return scenario_; }
+
+ private:
+  core::Scenario scenario_;
+  ComposedScene composed_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::unique_ptr<ArmController> arm_;
+  std::unique_ptr<BarrettHandController> hand_;
+  std::unique_ptr<TactileSensor> tactile_;
+  int ft_force_adr_ = -1, ft_torque_adr_ = -1, ft_site_ = -1, palm_site_ = -1;
+  double hand_mass_ = 0;
+  Eigen::Vector3d hand_com_in_site_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace wg::sim

@@ -1,0 +1,120 @@
+#include "sim/tactile.h"
+
+#include <cmath>
+#include <string>
+
+#include "sim/mujoco_handle.h"
+
+namespace wg::sim {
+namespace {
+
+std::array<TactileCell, kCellsPerPad> MakeFingertipCells() {
+  // robot_facts.md 2.7 (RCPRG tactile_geometry.h), mm in the distal (KnuckleThree) frame
+  const double row_x[8] = {22.25, 28.25, 34.25, 40.23, 46.19, 51.08, 53.81, 55.42};
+  const double row_y[8] = {-9.5, -9.5, -9.41, -9.06, -8.36, -7.19, -5.14, -2.13};
+  const double col_z[3] = {5.2, 0.0, -5.2};
+  std::array<TactileCell, kCellsPerPad> cells{};
+  for (int r = 0; r < 8; ++r) {
+    // the pad wraps round the tip: normals of the curved rows point from the tip's centre of curvature
+    Eigen::Vector3d normal(0, -1, 0);
+    if (r >= 5) normal = Eigen::Vector3d(row_x[r] - 46.0, row_y[r], 0).normalized();
+    for (int c = 0; c < 3; ++c) {
+      TactileCell& cell = cells[3 * r + c];
+      cell.center = Eigen::Vector3d(row_x[r], row_y[r], col_z[c]) * 1e-3;
+      cell.normal = normal;
+      cell.area_cm2 = r < 5 ? 0.55 * 0.47 : 0.30 * 0.47;
+    }
+  }
+  return cells;
+}
+
+std::array<TactileCell, kCellsPerPad> MakePalmCells() {
+  const double row_y[4] = {15.9, 5.3, -5.3, -15.9};
+  const int row_n[4] = {5, 7, 7, 5};
+  std::array<TactileCell, kCellsPerPad> cells{};
+  int i = 0;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < row_n[r]; ++k) {
+      const double x = (k - (row_n[r] - 1) / 2.0) * 11.0;
+      cells[i++] = {Eigen::Vector3d(x, row_y[r], 77.5) * 1e-3, Eigen::Vector3d::UnitZ(), 1.0 * 0.97};
+    }
+  return cells;
+}
+
+// A contact counts for a pad when it lies within this distance of the pad's nearest cell centre.
+constexpr double kPadReach = 0.0065;
+
+}  // namespace
+
+const std::array<TactileCell, kCellsPerPad>& FingertipCells() {
+  static const auto cells = MakeFingertipCells();
+  return cells;
+}
+const std::array<TactileCell, kCellsPerPad>& PalmCells() {
+  static const auto cells = MakePalmCells();
+  return cells;
+}
+
+TactileSensor::TactileSensor(const mjModel* m) {
+  const char* pads[4] = {"palm", "f1", "f2", "f3"};
+  for (int p = 0; p < 4; ++p) {
+    const std::string body = p == 0 ? "hand_palm_link" : std::string("hand_") + pads[p] + "_distal_link";
+    body_[p] = RequireId(m, mjOBJ_BODY, body);
+    touch_adr_[p] = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, std::string("hand_") + pads[p] + "_touch")];
+  }
+}
+
+TactileReading TactileSensor::Read(const mjModel* m, const mjData* d) const {
+  Eigen::Matrix<double, kTactileCells, 1> force = Eigen::Matrix<double, kTactileCells, 1>::Zero();
+  TactileReading out;
+  out.contact_force.setZero();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    for (int side = 0; side < 2; ++side) {
+      const int body = m->geom_bodyid[side == 0 ? c.geom1 : c.geom2];
+      int pad = -1;
+      for (int p = 0; p < 4; ++p)
+        if (body_[p] == body) pad = p;
+      if (pad < 0) continue;
+      mjtNum f6[6];
+      mj_contactForce(m, d, i, f6);
+      const double fn = f6[0];
+      if (fn <= 0) continue;
+      // contact position in the pad body's frame
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * body);
+      const Eigen::Vector3d p_WB(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+      const Eigen::Vector3d p(c.pos[0], c.pos[1], c.pos[2]);
+      const Eigen::Vector3d p_B = R.transpose() * (p - p_WB);
+      const auto& cells = pad == 0 ? PalmCells() : FingertipCells();
+      double nearest = 1e9;
+      Eigen::Matrix<double, kCellsPerPad, 1> w;
+      for (int k = 0; k < kCellsPerPad; ++k) {
+        const double dist = (p_B - cells[k].center).norm();
+        nearest = std::min(nearest, dist);
+        w(k) = std::exp(-0.5 * dist * dist / (kSpreadSigma * kSpreadSigma));
+      }
+      if (nearest > kPadReach || w.sum() <= 0) continue;
+      out.contact_force(pad) += fn;
+      force.segment<kCellsPerPad>(pad * kCellsPerPad) += fn * w / w.sum();
+    }
+  }
+  out.saturated_cells = 0;
+  for (int i = 0; i < kTactileCells; ++i) {
+    const int pad = i / kCellsPerPad;
+    const auto& cell = (pad == 0 ? PalmCells() : FingertipCells())[i % kCellsPerPad];
+    const double p = force(i) / cell.area_cm2;
+    long count = std::lround(p / kPressureLsb);
+    if (count > kPressureMaxCount) {
+      count = kPressureMaxCount;
+      ++out.saturated_cells;
+    }
+    out.pressure(i) = count * kPressureLsb;
+  }
+  for (int p = 0; p < 4; ++p) {
+    out.pad_force(p) = force.segment<kCellsPerPad>(p * kCellsPerPad).sum();
+    out.touch_sensor(p) = d->sensordata[touch_adr_[p]];
+  }
+  return out;
+}
+
+}  // namespace wg::sim
