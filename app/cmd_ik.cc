@@ -50,9 +50,8 @@ core::Pose ParsePose(const std::string& text, const std::string& option) {
     v.push_back(x);
   }
   if (v.size() != 7) {
-    throw core::InputError(option, "",
-                           "expected 7 numbers \"x y z qw qx qy qz\", got " +
-                               std::to_string(v.size()));
+    throw core::InputError(
+        option, "", "expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
   }
   const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
   if (!(q.norm() > 1e-9)) throw core::InputError(option, "", "quaternion has zero norm");
@@ -100,8 +99,10 @@ int Run(const IkArgs& args) {
     out["joint_names"] = arm.chain().joint_names();
     nlohmann::json sols = nlohmann::json::array();
     for (const planning::IkSolution& s : result.solutions) {
-      sols.push_back(
-          {{"q", ToJson(s.q)}, {"free_value", s.free_value}, {"cost", s.cost}, {"branch", s.branch}});
+      sols.push_back({{"q", ToJson(s.q)},
+                      {"free_value", s.free_value},
+                      {"cost", s.cost},
+                      {"branch", s.branch}});
     }
     out["count"] = result.solutions.size();
     out["solutions"] = sols;
@@ -124,7 +125,8 @@ int Run(const IkArgs& args) {
       for (const planning::IkSolution& s : result.solutions) {
         std::cout << std::setprecision(4) << std::setw(8) << s.free_value << " " << std::setw(8)
                   << s.cost << "  " << std::setw(6) << s.branch << " ";
-        for (int i = 0; i < 7; ++i) std::cout << " " << std::setprecision(6) << std::setw(10) << s.q(i);
+        for (int i = 0; i < 7; ++i)
+          std::cout << " " << std::setprecision(6) << std::setw(10) << s.q(i);
         std::cout << "\n";
       }
     }
@@ -139,7 +141,8 @@ void RegisterIk(CLI::App& root, Registry& registry) {
   CLI::App* sub = root.add_subcommand(
       "ik",
       "All closed-form IK solutions of the LWR 4+ for one pose, with the free joint arm_2_joint\n"
-      "swept over its range (or fixed with --free-value). Prints each solution's free-joint value,\n"
+      "swept over its range (or fixed with --free-value). Prints each solution's free-joint "
+      "value,\n"
       "IK cost (0 well inside the limits and away from the wrist singularity) and branch bits\n"
       "(1 elbow, 2 shoulder, 4 wrist). Exit 1 when there is no solution.");
   sub->add_option("--pose", args->pose, "target pose \"x y z qw qx qy qz\" [m, unit quaternion]")

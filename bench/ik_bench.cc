@@ -6,14 +6,14 @@
 // 546 us, 63.0 % success; side by side on 10,000 poses: analytic 100 % (sweep 0.86 ms, exact q3
 // 2.0 us), KDL with 5 ms random restarts 94.92 %, 1.38 ms (1.6x the sweep, 686x one sample).
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/frames.hpp>
-
-#include <algorithm>
-#include <chrono>
 #include <random>
 #include <vector>
 

@@ -11,8 +11,8 @@ namespace wg::planning {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
-constexpr double kLimitTol = 1e-9;     // [rad] round-off allowed beyond a limit, then clamped
-constexpr double kRootTol = 1e-12;     // acos argument slack, and where two roots coincide
+constexpr double kLimitTol = 1e-9;        // [rad] round-off allowed beyond a limit, then clamped
+constexpr double kRootTol = 1e-12;        // acos argument slack, and where two roots coincide
 constexpr double kWristSingular = 1e-10;  // |sin theta_6| below which the wrist is singular
 constexpr double kStructureTol = 1e-9;
 
@@ -69,12 +69,13 @@ LwrIk::LwrIk(const robot::ArmModel& arm, LwrIkOptions options) : options_(option
                              "not an offset-free S-R-S arm (origin must be a z translation)");
     }
     z[i] = X.translation().z();
-    const Eigen::Vector3d nominal = i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d nominal =
+        i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
     const double dot = chain.JointAxis(i).dot(nominal);
     if (std::abs(std::abs(dot) - 1) > kStructureTol) {
-      throw core::InputError(src, "joint " + j.name,
-                             "not an S-R-S arm (axis must be +-" +
-                                 std::string(i % 2 == 0 ? "z" : "y") + ")");
+      throw core::InputError(
+          src, "joint " + j.name,
+          "not an S-R-S arm (axis must be +-" + std::string(i % 2 == 0 ? "z" : "y") + ")");
     }
     sign_[i] = dot > 0 ? 1 : -1;
   }
@@ -99,8 +100,7 @@ LwrIk::Target LwrIk::Prepare(const core::Pose& X_BF) const {
   Target t;
   t.R = X_BF.linear() * R_tip_.transpose();
   t.w = X_BF.translation() - d_wf_ * t.R.col(2) - Eigen::Vector3d(0, 0, d_bs_);
-  const double c4 =
-      (t.w.squaredNorm() - d_se_ * d_se_ - d_ew_ * d_ew_) / (2.0 * d_se_ * d_ew_);
+  const double c4 = (t.w.squaredNorm() - d_se_ * d_se_ - d_ew_ * d_ew_) / (2.0 * d_se_ * d_ew_);
   if (!(std::abs(c4) <= 1.0 + kRootTol)) return t;  // out of reach (or NaN input)
   const double a = std::acos(std::clamp(c4, -1.0, 1.0));
   t.theta4[0] = a;

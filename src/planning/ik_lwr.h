@@ -41,9 +41,9 @@
 namespace wg::planning {
 
 struct IkCostParams {
-  double limit_margin = 0.26;        // m_l [rad]
-  double singularity_margin = 0.2;   // m_s [rad]
-  int singular_joint = 5;            // the wrist joint whose 0 is singular (arm_5_joint)
+  double limit_margin = 0.26;       // m_l [rad]
+  double singularity_margin = 0.2;  // m_s [rad]
+  int singular_joint = 5;           // the wrist joint whose 0 is singular (arm_5_joint)
 };
 
 // Precondition: margins > 0, 0 <= singular_joint < 7.
@@ -109,10 +109,10 @@ class LwrIk {
  private:
   // Pose-dependent quantities shared by all free values of a sweep.
   struct Target {
-    Eigen::Vector3d w;     // wrist relative to the shoulder, in B
-    Eigen::Matrix3d R;     // flange rotation with the tip rotation removed
-    double theta4[2];      // elbow roots
-    int num_elbow = 0;     // 0 when the wrist is out of reach
+    Eigen::Vector3d w;  // wrist relative to the shoulder, in B
+    Eigen::Matrix3d R;  // flange rotation with the tip rotation removed
+    double theta4[2];   // elbow roots
+    int num_elbow = 0;  // 0 when the wrist is out of reach
   };
   Target Prepare(const core::Pose& X_BF) const;
   int SolveSample(const Target& t, double free_value, std::vector<IkSolution>* out) const;

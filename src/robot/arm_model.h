@@ -60,7 +60,7 @@ class ArmModel {
     return chain_.WithinLimits(q, tol);
   }
 
-  core::Pose FlangePose(const core::Vector7& q) const { return chain_.Fk(q); }  // X_BF
+  core::Pose FlangePose(const core::Vector7& q) const { return chain_.Fk(q); }        // X_BF
   core::Pose HandPose(const core::Vector7& q) const { return chain_.Fk(q) * X_FE_; }  // X_BE
   // Geometric Jacobian of the flange origin in B (linear rows first).
   ArmJacobian FlangeJacobian(const core::Vector7& q) const { return chain_.GeometricJacobian(q); }

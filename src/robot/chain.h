@@ -31,8 +31,8 @@ class Chain {
   const Eigen::VectorXd& upper() const { return upper_; }
   const Eigen::VectorXd& velocity_limits() const { return velocity_; }
   const Eigen::VectorXd& effort_limits() const { return effort_; }
-  // Joint frame i at q = 0 in the previous joint frame (joint i-1 after its motion, or B for i = 0),
-  // fixed joints folded in; and the tip T in the last joint frame. For structural checks (IK).
+  // Joint frame i at q = 0 in the previous joint frame (joint i-1 after its motion, or B for i =
+  // 0), fixed joints folded in; and the tip T in the last joint frame. For structural checks (IK).
   const core::Pose& JointOrigin(int i) const { return segments_.at(i).X_prev_J; }
   const Eigen::Vector3d& JointAxis(int i) const { return segments_.at(i).axis; }
   const core::Pose& TipOffset() const { return X_last_T_; }

@@ -19,9 +19,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 core::Pose ToPose(const urdf::Pose& p) {
   core::Pose X = core::Pose::Identity();
   X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  X.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized()
-          .toRotationMatrix();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
   return X;
 }
 
@@ -125,10 +125,18 @@ KinematicTree KinematicTree::FromUrdfString(const std::string& xml, const std::s
       j.parent_link = li;
       j.X_PJ = ToPose(uj->parent_to_joint_origin_transform);
       switch (uj->type) {
-        case urdf::Joint::REVOLUTE: j.type = JointType::kRevolute; break;
-        case urdf::Joint::CONTINUOUS: j.type = JointType::kContinuous; break;
-        case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
-        case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
+        case urdf::Joint::REVOLUTE:
+          j.type = JointType::kRevolute;
+          break;
+        case urdf::Joint::CONTINUOUS:
+          j.type = JointType::kContinuous;
+          break;
+        case urdf::Joint::PRISMATIC:
+          j.type = JointType::kPrismatic;
+          break;
+        case urdf::Joint::FIXED:
+          j.type = JointType::kFixed;
+          break;
         default:
           throw core::InputError(source, "joint " + j.name,
                                  "unsupported joint type (only revolute, continuous, prismatic, "
@@ -150,8 +158,8 @@ KinematicTree KinematicTree::FromUrdfString(const std::string& xml, const std::s
         if (j.type != JointType::kContinuous && !(j.limits.lower <= j.limits.upper)) {
           throw core::InputError(source, "joint " + j.name, "lower limit above upper limit");
         }
-        if (uj->mimic) j.mimic = Mimic{uj->mimic->joint_name, uj->mimic->multiplier,
-                                       uj->mimic->offset};
+        if (uj->mimic)
+          j.mimic = Mimic{uj->mimic->joint_name, uj->mimic->multiplier, uj->mimic->offset};
         j.dof = static_cast<int>(tree.dof_joints_.size());
         tree.dof_joints_.push_back(ji);
       }
@@ -220,7 +228,8 @@ Eigen::VectorXd KinematicTree::UpperLimits() const {
   return v;
 }
 
-Eigen::VectorXd KinematicTree::PositionsFromMap(const std::map<std::string, double>& by_name) const {
+Eigen::VectorXd KinematicTree::PositionsFromMap(
+    const std::map<std::string, double>& by_name) const {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(num_dofs());
   for (const auto& [name, value] : by_name) {
     const Joint& j = joint(name);

@@ -1,3 +1,5 @@
+#include "planning/ik_lwr.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,7 +10,6 @@
 #include <string>
 
 #include "core/error.h"
-#include "planning/ik_lwr.h"
 #include "robot/arm_model.h"
 
 namespace wg::planning {
@@ -260,7 +261,8 @@ TEST_F(LwrIkTest, SelectClosestHonoursTheJumpBound) {
     EXPECT_LT(MaxJointError(exact->q, q), 1e-6);
     // from a perturbed previous configuration: the nearest (Euclidean) among those within the bound
     core::Vector7 q_prev = q;
-    for (int i = 0; i < 7; ++i) q_prev(i) += std::uniform_real_distribution<double>(-0.02, 0.02)(rng);
+    for (int i = 0; i < 7; ++i)
+      q_prev(i) += std::uniform_real_distribution<double>(-0.02, 0.02)(rng);
     const std::optional<IkSolution> best = SelectClosest(r.solutions, q_prev, 0.05);
     ASSERT_TRUE(best.has_value());
     double min_jump = 1e9;
@@ -333,8 +335,10 @@ TEST(LwrIkStructure, FollowsAxisSignsAndLengthsOfTheUrdf) {
 
 TEST(LwrIkStructure, RejectsNonSrsArmsAndUnsupportedOptions) {
   std::string offset_arm = kMirroredArm;
-  const std::string from = R"(name="j3" type="revolute"><parent link="l3"/><child link="l4"/><origin xyz="0 0 0.2"/>)";
-  const std::string to = R"(name="j3" type="revolute"><parent link="l3"/><child link="l4"/><origin xyz="0.02 0 0.2"/>)";
+  const std::string from =
+      R"(name="j3" type="revolute"><parent link="l3"/><child link="l4"/><origin xyz="0 0 0.2"/>)";
+  const std::string to =
+      R"(name="j3" type="revolute"><parent link="l3"/><child link="l4"/><origin xyz="0.02 0 0.2"/>)";
   offset_arm.replace(offset_arm.find(from), from.size(), to);
   robot::ArmModelConfig config;
   config.arm_urdf = WriteTemp("wg_offset_arm.urdf", offset_arm);

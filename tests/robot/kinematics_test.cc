@@ -128,8 +128,8 @@ TEST(Chain, JacobianMatchesFiniteDifferencesAndHandValuesAtZero) {
   const ArmJacobian J0 = arm.FlangeJacobian(core::Vector7::Zero());
   const double below[] = {kFlangeZ, kFlangeZ - 0.3105, 0, kFlangeZ - 0.7105, 0, 0.078, 0};
   for (int i = 0; i < 7; ++i) {
-    const Eigen::Vector3d w = i % 2 == 0 ? Eigen::Vector3d(0, 0, 1)
-                                          : Eigen::Vector3d(0, i == 3 ? -1 : 1, 0);
+    const Eigen::Vector3d w =
+        i % 2 == 0 ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(0, i == 3 ? -1 : 1, 0);
     // v = w x (p_tip - p_joint), p_tip - p_joint = below_i z
     const Eigen::Vector3d v = w.cross(Eigen::Vector3d(0, 0, below[i]));
     EXPECT_LT((J0.col(i).head<3>() - v).norm(), 1e-12) << i;
@@ -207,9 +207,9 @@ TEST(ArmModel, HandTransformFromATemporaryHandUrdf) {
   ExpectPose(arm.X_FE(), {0.01, 0, 0.05}, Rz(M_PI / 2));
   ExpectPose(arm.X_EG(), {0, 0, 0.12}, Eigen::Matrix3d::Identity());
   const core::Pose X_BF = arm.FlangePose(core::Vector7::Zero());
-  EXPECT_LT(core::ComparePoses(arm.FlangeFromHand(arm.HandPose(core::Vector7::Zero())), X_BF)
-                .position,
-            1e-12);
+  EXPECT_LT(
+      core::ComparePoses(arm.FlangeFromHand(arm.HandPose(core::Vector7::Zero())), X_BF).position,
+      1e-12);
 }
 
 TEST(KinematicTree, PrismaticContinuousMimicAndCollisionBox) {
@@ -233,9 +233,9 @@ TEST(KinematicTree, PrismaticContinuousMimicAndCollisionBox) {
   EXPECT_LT(core::ComparePoses(c.Fk(q), t.LinkPose(q, "b")).position, 1e-12);
   // prismatic column: linear = axis in the base, angular = 0
   const Jacobian J = c.GeometricJacobian(q);
-  EXPECT_LT((J.col(0) - (Eigen::Matrix<double, 6, 1>() << Rz(M_PI / 2) * Eigen::Vector3d::UnitY(),
-                          0, 0, 0)
-                            .finished())
+  EXPECT_LT((J.col(0) -
+             (Eigen::Matrix<double, 6, 1>() << Rz(M_PI / 2) * Eigen::Vector3d::UnitY(), 0, 0, 0)
+                 .finished())
                 .norm(),
             1e-12);
 }
@@ -249,7 +249,8 @@ TEST(KinematicTree, BadInputThrowsInputErrorNamingFileAndElement) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  expect_error([] { KinematicTree::FromUrdfFile("/nonexistent/arm.urdf"); }, "/nonexistent/arm.urdf");
+  expect_error([] { KinematicTree::FromUrdfFile("/nonexistent/arm.urdf"); },
+               "/nonexistent/arm.urdf");
   expect_error([] { KinematicTree::FromUrdfString("<robot name='x'><link", "broken.urdf"); },
                "broken.urdf");
   const KinematicTree t = KinematicTree::FromUrdfString(kHandUrdf, "inline.urdf");
