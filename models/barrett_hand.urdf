@@ -22,7 +22,7 @@
   </joint>
   <link name="hand_f1_knuckle_link">
     <inertial><origin xyz="0.03201666 -0.00086502 0.00890075"/><mass value="0.1625268"/><inertia ixx="2.567e-05" ixy="0" ixz="0" iyy="8.818e-05" iyz="0" izz="7.827e-05"/></inertial>
-    <collision><origin xyz="0.0271 0 0.00196"/><geometry><box size="0.0752 0.0279 0.0363"/></geometry></collision>
+    <collision><origin xyz="0.0271 0 0.00196"/><geometry><box size="0.0752 0.0279 0.031"/></geometry></collision>
   </link>
   <joint name="hand_f1_proximal_joint" type="revolute"><parent link="hand_f1_knuckle_link"/><child link="hand_f1_proximal_link"/>
     <origin xyz="0.05 0 0.0166034" rpy="-1.570796 0 0"/><axis xyz="0 0 -1"/><limit lower="0" upper="2.443389" velocity="2" effort="1.5"/>
@@ -46,7 +46,7 @@
   </joint>
   <link name="hand_f2_knuckle_link">
     <inertial><origin xyz="0.03201666 -0.00086502 0.00890075"/><mass value="0.1625268"/><inertia ixx="2.567e-05" ixy="0" ixz="0" iyy="8.818e-05" iyz="0" izz="7.827e-05"/></inertial>
-    <collision><origin xyz="0.0271 0 0.00196"/><geometry><box size="0.0752 0.0279 0.0363"/></geometry></collision>
+    <collision><origin xyz="0.0271 0 0.00196"/><geometry><box size="0.0752 0.0279 0.031"/></geometry></collision>
   </link>
   <joint name="hand_f2_proximal_joint" type="revolute"><parent link="hand_f2_knuckle_link"/><child link="hand_f2_proximal_link"/>
     <origin xyz="0.05 0 0.0166034" rpy="-1.570796 0 0"/><axis xyz="0 0 -1"/><limit lower="0" upper="2.443389" velocity="2" effort="1.5"/>

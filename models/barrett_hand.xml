@@ -30,7 +30,7 @@
         <body name="hand_f1_knuckle_link" pos="0.02497 0 0.0587966" quat="0.7071068 0 0 0.7071068">
           <inertial pos="0.03201666 -0.00086502 0.00890075" mass="0.1625268" diaginertia="2.567e-05 8.818e-05 7.827e-05"/>
           <joint name="hand_spread_1_joint" axis="0 0 -1" range="0 3.141593" armature="0.001"/>
-          <geom name="hand_f1_knuckle_geom0" type="box" size="0.0376 0.01395 0.01815" pos="0.0271 0 0.00196"/>
+          <geom name="hand_f1_knuckle_geom0" type="box" size="0.0376 0.01395 0.0155" pos="0.0271 0 0.00196"/>
           <body name="hand_f1_proximal_link" pos="0.05 0 0.0166034" quat="0.7071068 -0.7071068 0 0">
             <inertial pos="0.03172 0.00107 -0.000586" mass="0.057957" diaginertia="4.61e-06 3.59e-05 3.682e-05"/>
             <joint name="hand_f1_proximal_joint" axis="0 0 -1" range="0 2.443389"/>
@@ -40,7 +40,7 @@
               <joint name="hand_f1_distal_joint" axis="0 0 -1" range="0 0.837733"/>
               <geom name="hand_f1_distal_geom0" type="box" size="0.023 0.0095 0.0105" pos="0.023 0 0"/>
               <geom name="hand_f1_distal_geom1" type="capsule" size="0.0095" fromto="0.046 0 -0.0085 0.046 0 0.0085"/>
-              <site name="hand_f1_pad" type="box" pos="0.0385 -0.0060 0" size="0.0190 0.0060 0.0078"/>
+              <site name="hand_f1_pad" type="box" pos="0.0385 -0.0060 0" size="0.0190 0.0060 0.0106"/>
               <site name="hand_f1_tip_site" pos="0.0555 0 0" size="0.003"/>
             </body>
           </body>
@@ -48,7 +48,7 @@
         <body name="hand_f2_knuckle_link" pos="-0.02497 0 0.0587966" quat="0.7071068 0 0 0.7071068">
           <inertial pos="0.03201666 -0.00086502 0.00890075" mass="0.1625268" diaginertia="2.567e-05 8.818e-05 7.827e-05"/>
           <joint name="hand_spread_2_joint" axis="0 0 1" range="0 3.141593" armature="0.001"/>
-          <geom name="hand_f2_knuckle_geom0" type="box" size="0.0376 0.01395 0.01815" pos="0.0271 0 0.00196"/>
+          <geom name="hand_f2_knuckle_geom0" type="box" size="0.0376 0.01395 0.0155" pos="0.0271 0 0.00196"/>
           <body name="hand_f2_proximal_link" pos="0.05 0 0.0166034" quat="0.7071068 -0.7071068 0 0">
             <inertial pos="0.03172 0.00107 -0.000586" mass="0.057957" diaginertia="4.61e-06 3.59e-05 3.682e-05"/>
             <joint name="hand_f2_proximal_joint" axis="0 0 -1" range="0 2.443389"/>
@@ -58,7 +58,7 @@
               <joint name="hand_f2_distal_joint" axis="0 0 -1" range="0 0.837733"/>
               <geom name="hand_f2_distal_geom0" type="box" size="0.023 0.0095 0.0105" pos="0.023 0 0"/>
               <geom name="hand_f2_distal_geom1" type="capsule" size="0.0095" fromto="0.046 0 -0.0085 0.046 0 0.0085"/>
-              <site name="hand_f2_pad" type="box" pos="0.0385 -0.0060 0" size="0.0190 0.0060 0.0078"/>
+              <site name="hand_f2_pad" type="box" pos="0.0385 -0.0060 0" size="0.0190 0.0060 0.0106"/>
               <site name="hand_f2_tip_site" pos="0.0555 0 0" size="0.003"/>
             </body>
           </body>
@@ -72,7 +72,7 @@
             <joint name="hand_f3_distal_joint" axis="0 0 -1" range="0 0.837733"/>
             <geom name="hand_f3_distal_geom0" type="box" size="0.023 0.0095 0.0105" pos="0.023 0 0"/>
             <geom name="hand_f3_distal_geom1" type="capsule" size="0.0095" fromto="0.046 0 -0.0085 0.046 0 0.0085"/>
-            <site name="hand_f3_pad" type="box" pos="0.0385 -0.0060 0" size="0.0190 0.0060 0.0078"/>
+            <site name="hand_f3_pad" type="box" pos="0.0385 -0.0060 0" size="0.0190 0.0060 0.0106"/>
             <site name="hand_f3_tip_site" pos="0.0555 0 0" size="0.003"/>
           </body>
         </body>

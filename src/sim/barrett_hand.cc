@@ -46,6 +46,7 @@ void BarrettHandController::Reset(mjData* d, const Eigen::Vector4d& q) {
     f.broken = false;
     f.q_hold = q(k + 1);
     f.blocked_time = 0;
+    f.tau_locked = 0;
     m_->eq_active[f.coupling_eq] = 1;
   }
   theta_ = q;
@@ -92,7 +93,11 @@ void BarrettHandController::Update(mjData* d, double dt) {
       f.q_hold = closing ? std::max(f.q_hold, q) : q;
       const double brake =
           closing && q < f.q_hold ? std::clamp(kBrakeKp * (f.q_hold - q) - kBrakeKd * qd, 0.0, kBrakeMax) : 0;
-      tau_prox = tau_motor + brake;
+      // the worm keeps the preload it was wound to while blocked, even if the current drops
+      if (closing && std::abs(qd) < kBlockedSpeed && tau_motor >= 0.95 * limit && limit > 0)
+        f.tau_locked = std::max(f.tau_locked, tau_motor);
+      if (!closing) f.tau_locked = 0;
+      tau_prox = (closing ? std::max(tau_motor, f.tau_locked) : tau_motor) + brake;
       // TorqueSwitch: blocked proximal link under the breakaway torque
       const bool blocked = std::abs(qd) < kBlockedSpeed && tau_motor >= kBreakawayTorque && th > q;
       f.blocked_time = blocked ? f.blocked_time + dt : 0;
@@ -114,6 +119,7 @@ void BarrettHandController::Update(mjData* d, double dt) {
         f.broken = false;
         f.q_hold = q;
         f.blocked_time = 0;
+        f.tau_locked = 0;
         m_->eq_active[f.coupling_eq] = 1;
         tau_dist = 0;
       }

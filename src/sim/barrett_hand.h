@@ -7,7 +7,8 @@
 //   torque is tau = kp (theta - q) + kd (theta_dot - q_dot), clamped to +-(current limit x kTorquePerAmp);
 //   a blocked finger therefore squeezes with the current-limited torque;
 // - worm brake: while the motor closes the finger, the finger cannot be pushed back open beyond the
-//   largest angle it reached (a one-way stiff spring), as the real worm is not back-drivable;
+//   largest angle it reached (a one-way stiff spring), and it keeps the torque it was wound to while
+//   blocked even when the current drops, as the real worm is not back-drivable; opening releases both;
 // - TorqueSwitch: when the proximal link is blocked (speed below kBlockedSpeed) with the motor torque
 //   at or above kBreakawayTorque for kBreakawayTime, the clutch slips: the proximal link is locked at its
 //   break angle q_b, the distal coupling (an equality constraint) is switched off and the motor drives
@@ -70,6 +71,7 @@ class BarrettHandController {
     double q_break = 0;
     double q_hold = 0;          // worm brake: largest angle reached while closing
     double blocked_time = 0;
+    double tau_locked = 0;      // worm preload: the largest motor torque wound in while blocked
   };
   double MotorTorque(double theta, double theta_dot, double q, double qdot, double limit) const;
 

@@ -41,9 +41,6 @@ std::array<TactileCell, kCellsPerPad> MakePalmCells() {
   return cells;
 }
 
-// A contact counts for a pad when it lies within this distance of the pad's nearest cell centre.
-constexpr double kPadReach = 0.0065;
-
 }  // namespace
 
 const std::array<TactileCell, kCellsPerPad>& FingertipCells() {
@@ -61,6 +58,10 @@ TactileSensor::TactileSensor(const mjModel* m) {
     const std::string body = p == 0 ? "hand_palm_link" : std::string("hand_") + pads[p] + "_distal_link";
     body_[p] = RequireId(m, mjOBJ_BODY, body);
     touch_adr_[p] = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, std::string("hand_") + pads[p] + "_touch")];
+    // the pad's extent is its touch site's box (an axis-aligned box in the body frame)
+    const int site = RequireId(m, mjOBJ_SITE, std::string("hand_") + pads[p] + "_pad");
+    pad_center_[p] = Eigen::Vector3d(m->site_pos[3 * site], m->site_pos[3 * site + 1], m->site_pos[3 * site + 2]);
+    pad_half_[p] = Eigen::Vector3d(m->site_size[3 * site], m->site_size[3 * site + 1], m->site_size[3 * site + 2]);
   }
 }
 
@@ -86,14 +87,22 @@ TactileReading TactileSensor::Read(const mjModel* m, const mjData* d) const {
       const Eigen::Vector3d p(c.pos[0], c.pos[1], c.pos[2]);
       const Eigen::Vector3d p_B = R.transpose() * (p - p_WB);
       const auto& cells = pad == 0 ? PalmCells() : FingertipCells();
-      double nearest = 1e9;
+      // only contacts on the pad count (the same region as the pad's touch sensor)
+      if (((p_B - pad_center_[pad]).cwiseAbs() - pad_half_[pad]).maxCoeff() > 0) continue;
       Eigen::Matrix<double, kCellsPerPad, 1> w;
       for (int k = 0; k < kCellsPerPad; ++k) {
         const double dist = (p_B - cells[k].center).norm();
-        nearest = std::min(nearest, dist);
         w(k) = std::exp(-0.5 * dist * dist / (kSpreadSigma * kSpreadSigma));
       }
-      if (nearest > kPadReach || w.sum() <= 0) continue;
+      if (!(w.sum() > 1e-12)) {
+        // far from every cell centre but on the pad: the nearest cell takes it
+        w.setZero();
+        double best = 1e9;
+        for (int k = 0; k < kCellsPerPad; ++k) {
+          const double dist = (p_B - cells[k].center).norm();
+          if (dist < best) best = dist, w.setZero(), w(k) = 1;
+        }
+      }
       out.contact_force(pad) += fn;
       force.segment<kCellsPerPad>(pad * kCellsPerPad) += fn * w / w.sum();
     }

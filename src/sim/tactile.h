@@ -53,6 +53,7 @@ class TactileSensor {
  private:
   std::array<int, 4> body_{};
   std::array<int, 4> touch_adr_{};
+  std::array<Eigen::Vector3d, 4> pad_center_{}, pad_half_{};  // pad box in the pad body's frame
 };
 
 }  // namespace wg::sim

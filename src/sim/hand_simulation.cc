@@ -1,0 +1,109 @@
+#include "sim/hand_simulation.h"
+
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/arm_controller.h"
+
+namespace wg::sim {
+
+HandSimulation::HandSimulation(const core::ObjectSpec& object) {
+  core::ObjectSpec o = object;
+  o.X_WO = core::Pose::Identity();
+  composed_ = ComposeHandOnlyScene(o);
+  model_ = CompileModel(composed_.xml, composed_.files, "hand-only model of " + object.name);
+  Init();
+}
+
+HandSimulation::HandSimulation(const HandSimulation& other) : composed_(other.composed_) {
+  model_ = ModelPtr(mj_copyModel(nullptr, other.model_.get()));
+  Init();
+}
+
+void HandSimulation::Init() {
+  data_ = DataPtr(mj_makeData(model_.get()));
+  hand_ = std::make_unique<BarrettHandController>(model_.get());
+  tactile_ = std::make_unique<TactileSensor>(model_.get());
+  mocap_ = model_->body_mocapid[RequireId(model_.get(), mjOBJ_BODY, "hand_mocap")];
+  const int free = RequireId(model_.get(), mjOBJ_JOINT, "hand_free");
+  free_qpos_ = model_->jnt_qposadr[free];
+  free_dof_ = model_->jnt_dofadr[free];
+  palm_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_palm_site");
+  object_body_ = model_->nbody - 1;  // the object is composed last
+  mj_forward(model_.get(), data_.get());
+  // E in the mount frame (the adapter), read from the compiled model
+  const int mount = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
+  core::Pose X_WM = core::Pose::Identity();
+  X_WM.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * mount);
+  X_WM.translation() = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * mount);
+  X_mount_E_ = X_WM.inverse() * SitePose(data_.get(), palm_site_);
+}
+
+void HandSimulation::SetHandTarget(const core::Pose& X_OE) {
+  const core::Pose X_WM = X_OE * X_mount_E_.inverse();
+  const Eigen::Quaterniond q(X_WM.linear());
+  for (int i = 0; i < 3; ++i) data_->mocap_pos[3 * mocap_ + i] = X_WM.translation()(i);
+  data_->mocap_quat[4 * mocap_ + 0] = q.w();
+  data_->mocap_quat[4 * mocap_ + 1] = q.x();
+  data_->mocap_quat[4 * mocap_ + 2] = q.y();
+  data_->mocap_quat[4 * mocap_ + 3] = q.z();
+}
+
+void HandSimulation::PlaceHand(const core::Pose& X_OE, const Eigen::Vector4d& q) {
+  mj_resetData(model_.get(), data_.get());
+  SetHandTarget(X_OE);
+  const core::Pose X_WM = X_OE * X_mount_E_.inverse();
+  const Eigen::Quaterniond quat(X_WM.linear());
+  for (int i = 0; i < 3; ++i) data_->qpos[free_qpos_ + i] = X_WM.translation()(i);
+  data_->qpos[free_qpos_ + 3] = quat.w();
+  data_->qpos[free_qpos_ + 4] = quat.x();
+  data_->qpos[free_qpos_ + 5] = quat.y();
+  data_->qpos[free_qpos_ + 6] = quat.z();
+  hand_->Reset(data_.get(), q);
+  mj_forward(model_.get(), data_.get());
+}
+
+core::Pose HandSimulation::HandPose() const { return SitePose(data_.get(), palm_site_); }
+
+void HandSimulation::Step() {
+  mj_step1(model_.get(), data_.get());
+  hand_->Update(data_.get(), model_->opt.timestep);
+  mj_step2(model_.get(), data_.get());
+  const std::string w = TakeWarning(data_.get());
+  if (!w.empty()) {
+    std::ostringstream msg;
+    msg << "hand simulation stopped at t = " << data_->time << " s: " << w;
+    throw std::runtime_error(msg.str());
+  }
+}
+
+std::vector<HandObjectContact> HandSimulation::Contacts() const {
+  std::vector<HandObjectContact> out;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
+    if (b1 != object_body_ && b2 != object_body_) continue;
+    const int hand_body = b1 == object_body_ ? b2 : b1;
+    mjtNum f[6];
+    mj_contactForce(model_.get(), data_.get(), i, f);
+    HandObjectContact hc;
+    hc.p_O = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);  // object frame = world
+    // MuJoCo's contact normal (first row of the frame) points from geom1 to geom2
+    Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
+    hc.n_O = b2 == object_body_ ? n : -n;
+    hc.normal_force = f[0];
+    hc.friction = c.friction[0];
+    hc.hand_body = mj_id2name(model_.get(), mjOBJ_BODY, hand_body);
+    out.push_back(hc);
+  }
+  return out;
+}
+
+double HandSimulation::TotalContactForce() const {
+  double sum = 0;
+  for (const auto& c : Contacts()) sum += c.normal_force;
+  return sum;
+}
+
+}  // namespace wg::sim

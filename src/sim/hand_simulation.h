@@ -1,0 +1,67 @@
+// The hand and one object alone (no arm, no table, no gravity), the object fixed in the world and
+// the hand's mount welded to a mocap body that the caller moves: the grasp generator's simulation
+// (paper IV-B) and the hand's test bench.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pose.h"
+#include "core/scenario.h"
+#include "sim/barrett_hand.h"
+#include "sim/mujoco_handle.h"
+#include "sim/scene_composer.h"
+#include "sim/tactile.h"
+
+namespace wg::sim {
+
+// A contact between the hand and the object, in the object frame O.
+struct HandObjectContact {
+  Eigen::Vector3d p_O;       // contact point
+  Eigen::Vector3d n_O;       // unit normal pointing into the object (the direction the finger pushes)
+  double normal_force = 0;   // [N]
+  double friction = 0;       // Coulomb coefficient of the pair
+  std::string hand_body;     // which link touches
+};
+
+class HandSimulation {
+ public:
+  // Compiles the hand-only model for `object`; the object sits at X_WO = identity.
+  explicit HandSimulation(const core::ObjectSpec& object);
+  // Shares an already compiled model layout: a fresh model copy (the hand controller switches
+  // couplings in its model, so every simulation owns one) and data.
+  HandSimulation(const HandSimulation& other);
+
+  // Places the hand frame E at X_OE (object frame = world) and the hand at configuration q,
+  // at rest. Only for set-up: never use it to move a hand that touches something.
+  void PlaceHand(const core::Pose& X_OE, const Eigen::Vector4d& q);
+  // Commands the mocap target of the hand frame (the weld pulls the hand there smoothly).
+  void SetHandTarget(const core::Pose& X_OE);
+  core::Pose HandPose() const;  // actual X_OE
+
+  void Step();
+  double time() const { return data_->time; }
+  BarrettHandController& hand() { return *hand_; }
+  HandState hand_state() const { return hand_->State(data_.get()); }
+  TactileReading tactile() const { return tactile_->Read(model_.get(), data_.get()); }
+  std::vector<HandObjectContact> Contacts() const;
+  // Normal force summed over every hand-object contact [N].
+  double TotalContactForce() const;
+
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const ComposedScene& composed() const { return composed_; }
+
+ private:
+  void Init();
+  ComposedScene composed_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::unique_ptr<BarrettHandController> hand_;
+  std::unique_ptr<TactileSensor> tactile_;
+  int mocap_ = -1, free_qpos_ = -1, free_dof_ = -1, object_body_ = -1, palm_site_ = -1;
+  core::Pose X_mount_E_ = core::Pose::Identity();
+};
+
+}  // namespace wg::sim
