@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace wg::grasp {
@@ -9,8 +10,46 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // a plane through the origin counts when the ray leaves it by more than this fraction of |s|
 constexpr double kRayTol = 1e-9;
-// rows of the batch product computed together: keeps B = A (-W) within a few MB
-constexpr int kBlockRows = 4096;
+
+// out[j] = max over rows r < count of sum_k a[k * stride + r] * w[6 j + k]: one column block of
+// the product B = A W fused with the column-wise max, so B is never stored. A is column-major
+// (each coordinate contiguous); 4 rows at a time with GCC/Clang vector extensions, compiled
+// for AVX2+FMA and for the baseline ISA, picked at load time.
+typedef double V4 __attribute__((vector_size(32)));
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void ColumnMax(
+    const double* a, Eigen::Index stride, int count, const double* w, int K, double* out) {
+  const double* a0 = a;
+  const double* a1 = a + stride;
+  const double* a2 = a + 2 * stride;
+  const double* a3 = a + 3 * stride;
+  const double* a4 = a + 4 * stride;
+  const double* a5 = a + 5 * stride;
+  for (int j = 0; j < K; ++j) {
+    const double* wj = w + 6 * j;
+    const double w0 = wj[0], w1 = wj[1], w2 = wj[2], w3 = wj[3], w4 = wj[4], w5 = wj[5];
+    V4 m = {-kInf, -kInf, -kInf, -kInf};
+    int r = 0;
+    for (; r + 4 <= count; r += 4) {
+      V4 x0, x1, x2, x3, x4, x5;
+      std::memcpy(&x0, a0 + r, sizeof(V4));
+      std::memcpy(&x1, a1 + r, sizeof(V4));
+      std::memcpy(&x2, a2 + r, sizeof(V4));
+      std::memcpy(&x3, a3 + r, sizeof(V4));
+      std::memcpy(&x4, a4 + r, sizeof(V4));
+      std::memcpy(&x5, a5 + r, sizeof(V4));
+      const V4 x = x0 * w0 + x1 * w1 + x2 * w2 + x3 * w3 + x4 * w4 + x5 * w5;
+      m = x > m ? x : m;
+    }
+    double best = -kInf;
+    for (int l = 0; l < 4; ++l) best = std::max(best, m[l]);
+    for (; r < count; ++r) {
+      best = std::max(best, a0[r] * w0 + a1[r] * w1 + a2[r] * w2 + a3[r] * w3 + a4[r] * w4 +
+                                a5[r] * w5);
+    }
+    out[j] = best;
+  }
+}
 
 core::Wrench Scaled(const core::Wrench& w, double lambda) {
   core::Wrench s = w;
@@ -80,36 +119,24 @@ Eigen::MatrixXd GwsBatch::Evaluate(const WrenchMatrix& W) const {
   const int K = static_cast<int>(W.cols());
   Eigen::MatrixXd wq = Eigen::MatrixXd::Constant(G, K, kInf);
   if (K == 0 || G == 0) return wq;
-  const Eigen::MatrixXd neg_w = -W;
+  const WrenchMatrix neg_w = -W;
   const Eigen::RowVectorXd f2 = W.topRows<3>().colwise().squaredNorm();
   const Eigen::RowVectorXd t2 = W.bottomRows<3>().colwise().squaredNorm();
-  Eigen::MatrixXd block;
-  int g = 0;
-  while (g < G) {
-    // a block of whole grasps with at most kBlockRows positive-offset rows (at least one grasp)
-    const int begin_row = grasps_[g].pos_begin;
-    int g_end = g + 1;
-    while (g_end < G && grasps_[g_end].pos_begin + grasps_[g_end].pos_count - begin_row <= kBlockRows) {
-      ++g_end;
-    }
-    const int rows = grasps_[g_end - 1].pos_begin + grasps_[g_end - 1].pos_count - begin_row;
-    block.noalias() = pos_.middleRows(begin_row, rows) * neg_w;
-    for (; g < g_end; ++g) {
-      const Range& r = grasps_[g];
-      if (r.pos_count > 0) {
-        const Eigen::RowVectorXd best =
-            block.middleRows(r.pos_begin - begin_row, r.pos_count).colwise().maxCoeff();
-        for (int j = 0; j < K; ++j) {
-          if (best(j) > 0) wq(g, j) = 1.0 / best(j);
-        }
+  std::vector<double> best(K);
+  for (int g = 0; g < G; ++g) {
+    const Range& r = grasps_[g];
+    if (r.pos_count > 0) {
+      ColumnMax(pos_.data() + r.pos_begin, pos_.rows(), r.pos_count, neg_w.data(), K, best.data());
+      for (int j = 0; j < K; ++j) {
+        if (best[j] > 0) wq(g, j) = 1.0 / best[j];
       }
-      if (r.zero_count > 0) {
-        const Eigen::MatrixXd zb = zero_.middleRows(r.zero_begin, r.zero_count) * neg_w;
-        const Eigen::RowVectorXd zmax = zb.colwise().maxCoeff();
-        for (int j = 0; j < K; ++j) {
-          const double s_norm = std::sqrt(f2(j) + r.torque_scale * r.torque_scale * t2(j));
-          if (zmax(j) > kRayTol * s_norm) wq(g, j) = 0;
-        }
+    }
+    if (r.zero_count > 0) {
+      ColumnMax(zero_.data() + r.zero_begin, zero_.rows(), r.zero_count, neg_w.data(), K,
+                best.data());
+      for (int j = 0; j < K; ++j) {
+        const double s_norm = std::sqrt(f2(j) + r.torque_scale * r.torque_scale * t2(j));
+        if (best[j] > kRayTol * s_norm) wq(g, j) = 0;
       }
     }
   }

@@ -28,10 +28,12 @@ double WrenchQuality(const WrenchSpace& gws, const core::Wrench& w_ext);
 // M = min over the columns of W of WQ; +infinity for an empty W.
 double MinQuality(const WrenchSpace& gws, const WrenchMatrix& W);
 
-// Evaluates a wrench set against many grasps with one matrix product per block of grasps:
-// the planes of all grasps are stacked (torque columns pre-multiplied by each grasp's lambda,
-// rows pre-divided by their offset), so B = A (-W) and a = 1 / max over a grasp's rows of B.
-// Results equal WrenchQuality up to round-off.
+// Evaluates a wrench set against many grasps as one matrix product: the planes of all grasps
+// are stacked into A (torque columns pre-multiplied by each grasp's lambda, rows pre-divided by
+// their offset d > 0), so B = A (-W) and WQ = 1 / max over the grasp's rows of B (planes through
+// the origin are kept apart and give 0 when the ray leaves through them). The product is fused
+// with the column-wise max (B is never stored) and vectorised for AVX2 when the CPU has it.
+// Results equal WrenchQuality up to round-off (1e-12 relative).
 class GwsBatch {
  public:
   GwsBatch() = default;

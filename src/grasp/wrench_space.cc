@@ -54,9 +54,75 @@ std::string QhullCommand(double merge_tolerance) {
   return cmd.str();
 }
 
+// Runs qhull on coords (rank x n) and fills hull's planes (lifted by U), volume and vertices.
+// Returns false with the message in error when qhull throws; never lets an exception out.
+bool RunQhull(const Eigen::MatrixXd& coords, int rank, const Eigen::Matrix<double, 6, 6>& U,
+              const std::string& cmd, bool want_vertices, bool want_volume, Hull& hull,
+              std::string& error) {
+  hull.normals.clear();
+  hull.offsets.clear();
+  hull.vertex_ids.clear();
+  hull.volume = 0;
+  std::ostringstream qhull_out, qhull_err;
+  try {
+    orgQhull::Qhull qhull;
+    qhull.setOutputStream(&qhull_out);
+    qhull.setErrorStream(&qhull_err);
+    qhull.runQhull("gws", rank, static_cast<int>(coords.cols()), coords.data(), cmd.c_str());
+    for (const orgQhull::QhullFacet& f : qhull.facetList()) {
+      const orgQhull::QhullHyperplane hp = f.hyperplane();
+      if (!hp.isValid()) continue;
+      Eigen::VectorXd normal_r(rank);
+      for (int k = 0; k < rank; ++k) normal_r(k) = hp.coordinates()[k];
+      // qhull: n.x + offset <= 0 inside, so d = -offset
+      const Vector6 normal = rank == 6 ? Vector6(normal_r) : Vector6(U.leftCols(rank) * normal_r);
+      hull.normals.push_back(normal.normalized());
+      hull.offsets.push_back(-hp.offset() / normal.norm());
+    }
+    if (rank == 6 && want_volume) hull.volume = qhull.volume();
+    if (want_vertices) {
+      for (const orgQhull::QhullVertex& v : qhull.vertexList()) {
+        hull.vertex_ids.push_back(v.point().id());
+      }
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
+// Whether every point satisfies every plane within tol: a cheap check that an unmerged hull
+// did not come out non-convex.
+bool PlanesContain(const Hull& hull, const WrenchMatrix& pts, double tol) {
+  for (size_t i = 0; i < hull.offsets.size(); ++i) {
+    if ((hull.normals[i].transpose() * pts).maxCoeff() > hull.offsets[i] + tol) return false;
+  }
+  return true;
+}
+
+// Keeps one plane per (n, d) up to 1e-9 (a grid of that size; planes straddling a cell
+// boundary stay duplicated, which is harmless).
+void DeduplicatePlanes(Hull& hull) {
+  std::map<std::array<long long, 7>, int> seen;
+  size_t kept = 0;
+  for (size_t i = 0; i < hull.offsets.size(); ++i) {
+    std::array<long long, 7> key;
+    for (int k = 0; k < 6; ++k) key[k] = std::llround(hull.normals[i](k) * 1e9);
+    key[6] = std::llround(hull.offsets[i] * 1e9);
+    if (!seen.emplace(key, static_cast<int>(i)).second) continue;
+    hull.normals[kept] = hull.normals[i];
+    hull.offsets[kept] = hull.offsets[i];
+    ++kept;
+  }
+  hull.normals.resize(kept);
+  hull.offsets.resize(kept);
+}
+
 // Convex hull of the columns of pts (which should include the origin), in the linear span of
 // the points: qhull in rank dimensions, lifted back to 6-D with the complement planes added.
-Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vertices) {
+Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vertices,
+                 bool want_volume) {
   Hull hull;
   const int n = static_cast<int>(pts.cols());
   const double scale = n > 0 ? pts.colwise().norm().maxCoeff() : 0.0;
@@ -89,33 +155,24 @@ Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vert
   }
 
   // full rank: hull the points as given, so no rotation round-off enters the planes
-  Eigen::MatrixXd coords = rank == 6 ? dense : Eigen::MatrixXd(U.leftCols(rank).transpose() * pts);
-  std::ostringstream qhull_out, qhull_err;
-  try {
-    orgQhull::Qhull qhull;
-    qhull.setOutputStream(&qhull_out);
-    qhull.setErrorStream(&qhull_err);
-    const std::string cmd = QhullCommand(merge_tolerance);
-    qhull.runQhull("gws", rank, n, coords.data(), cmd.c_str());
-    for (const orgQhull::QhullFacet& f : qhull.facetList()) {
-      const orgQhull::QhullHyperplane hp = f.hyperplane();
-      if (!hp.isValid()) continue;
-      Eigen::VectorXd normal_r(rank);
-      for (int k = 0; k < rank; ++k) normal_r(k) = hp.coordinates()[k];
-      // qhull: n.x + offset <= 0 inside, so d = -offset
-      const Vector6 normal = rank == 6 ? Vector6(normal_r) : Vector6(U.leftCols(rank) * normal_r);
-      hull.normals.push_back(normal.normalized());
-      hull.offsets.push_back(-hp.offset() / normal.norm());
+  const Eigen::MatrixXd coords =
+      rank == 6 ? dense : Eigen::MatrixXd(U.leftCols(rank).transpose() * pts);
+  // Fast path: no pre-merging ("Q0") and coplanar simplicial facets merged afterwards by
+  // deduplicating their planes; 2-3x faster than qhull's merging for cone-edge wrenches, which
+  // are highly coplanar. When Q0 meets a precision problem it throws: redo with merging.
+  std::string error;
+  if (merge_tolerance <= 0) {
+    if (RunQhull(coords, rank, U, "Q0", want_vertices, want_volume, hull, error) &&
+        PlanesContain(hull, pts, 1e-9 * scale)) {
+      DeduplicatePlanes(hull);
+      AddComplementPlanes(U, rank, hull);
+      return hull;
     }
-    if (rank == 6) hull.volume = qhull.volume();
-    if (want_vertices) {
-      for (const orgQhull::QhullVertex& v : qhull.vertexList()) {
-        hull.vertex_ids.push_back(v.point().id());
-      }
-    }
-  } catch (const std::exception& e) {
+  }
+  if (!RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume, hull,
+                error)) {
     hull = Hull{};
-    hull.status = core::Status::Fail(std::string("qhull failed: ") + e.what());
+    hull.status = core::Status::Fail("qhull failed: " + error);
     return hull;
   }
   AddComplementPlanes(U, rank, hull);
@@ -191,11 +248,11 @@ WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_
       col += static_cast<int>(s.cols());
     }
     points = Prune(WithOrigin(all), options.prune_distance);
-    hull = ComputeHull(points, options.merge_tolerance, false);
+    hull = ComputeHull(points, options.merge_tolerance, false, options.compute_volume);
   } else {
     // Minkowski sum contact by contact, keeping only hull vertices between steps
     points = WrenchMatrix::Zero(6, 1);
-    hull = ComputeHull(points, options.merge_tolerance, true);
+    hull = ComputeHull(points, options.merge_tolerance, true, false);
     for (const auto& s : scaled) {
       const WrenchMatrix term = WithOrigin(s);
       const long long count = static_cast<long long>(points.cols()) * term.cols();
@@ -209,7 +266,7 @@ WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_
         for (int b = 0; b < term.cols(); ++b) sum.col(a * term.cols() + b) = points.col(a) + term.col(b);
       }
       sum = Prune(sum, options.prune_distance);
-      hull = ComputeHull(sum, options.merge_tolerance, true);
+      hull = ComputeHull(sum, options.merge_tolerance, true, options.compute_volume);
       if (!hull.status) break;
       WrenchMatrix vertices(6, hull.vertex_ids.size());
       for (size_t k = 0; k < hull.vertex_ids.size(); ++k) vertices.col(k) = sum.col(hull.vertex_ids[k]);

@@ -36,6 +36,9 @@ struct GwsOptions {
   // fails). Sums are reduced to hull vertices after each contact, so 3 contacts x 8 edges
   // (<= 729 points) and 4 contacts x 4 edges are practical; 4 x 8 usually is not.
   int max_linf_points = 4000;
+  // The 6-D volume costs about a third of the construction; callers that only need planes,
+  // force closure and epsilon can skip it (volume is then reported as 0).
+  bool compute_volume = true;
 };
 
 // Planes describe the hull: n_i . s <= d_i for every scaled wrench s inside, |n_i| = 1.

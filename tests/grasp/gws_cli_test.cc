@@ -15,7 +15,7 @@ struct Result {
   std::string out;
 };
 
-Result Run(const std::string& args) {
+Result RunGws(const std::string& args) {
   const std::string cmd = std::string(WG_BINARY) + " gws " + args + " 2>/dev/null";
   FILE* pipe = popen(cmd.c_str(), "r");
   Result r;
@@ -43,7 +43,7 @@ const char* kTripod = R"({"model": "pcwf", "mu": 0.5, "com": [0, 0, 0.02],
 TEST(GwsCli, JsonOutputHasTheIssueFields) {
   const std::string c = Write("tripod.json", kTripod);
   const std::string w = Write("w.json", R"({"wrenches": [[0, 0, -2, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0,0,0,0,0,0]]})");
-  const Result r = Run("--contacts " + c + " --wrenches " + w + " --json --planes");
+  const Result r = RunGws("--contacts " + c + " --wrenches " + w + " --json --planes");
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);  // exactly one document
   EXPECT_EQ(j["force_closure"], false);
@@ -61,24 +61,24 @@ TEST(GwsCli, JsonOutputHasTheIssueFields) {
 }
 
 TEST(GwsCli, TextOutputByDefault) {
-  const Result r = Run("--contacts " + Write("tripod2.json", kTripod));
+  const Result r = RunGws("--contacts " + Write("tripod2.json", kTripod));
   ASSERT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("force closure: no"), std::string::npos) << r.out;
 }
 
 TEST(GwsCli, BadInputExitsTwo) {
-  EXPECT_EQ(Run("--contacts /nonexistent/c.json").code, 2);
-  EXPECT_EQ(Run("--contacts " + Write("bad.json", "{\"model\": ")).code, 2);
-  EXPECT_EQ(Run("--contacts " + Write("nonunit.json",
+  EXPECT_EQ(RunGws("--contacts /nonexistent/c.json").code, 2);
+  EXPECT_EQ(RunGws("--contacts " + Write("bad.json", "{\"model\": ")).code, 2);
+  EXPECT_EQ(RunGws("--contacts " + Write("nonunit.json",
                                       R"({"model": "fpc", "com": [0, 0, 0],
                                           "contacts": [{"p": [0, 0, 0], "n": [0, 0, 2]}]})"))
                 .code,
             2);
-  EXPECT_EQ(Run("--contacts " + Write("tripod3.json", kTripod) + " --wrenches " +
+  EXPECT_EQ(RunGws("--contacts " + Write("tripod3.json", kTripod) + " --wrenches " +
                 Write("w5.json", R"({"wrenches": [[1, 2, 3, 4, 5]]})"))
                 .code,
             2);
-  EXPECT_EQ(Run("").code, 2);  // --contacts is required
+  EXPECT_EQ(RunGws("").code, 2);  // --contacts is required
 }
 
 }  // namespace

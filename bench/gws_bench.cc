@@ -1,0 +1,202 @@
+// GWS construction per grasp, and M for 1000 grasps against a 100-wrench task: the stacked
+// matrix product (GwsBatch) vs a naive per-plane loop (WrenchQuality) vs one LP per wrench (GLPK).
+#include <benchmark/benchmark.h>
+#include <glpk.h>
+
+#include <random>
+#include <vector>
+
+#include "grasp/quality.h"
+#include "grasp/task_wrenches.h"
+#include "grasp/wrench_space.h"
+
+namespace wg::grasp {
+namespace {
+
+// Fingertip-like grasps: contacts on a sphere of radius 4-6 cm, normals within ~20 deg of the
+// centre, 8-edge cones, mu 0.5; mostly force closure with 3-4 contacts.
+std::vector<ContactSet> Grasps(int count, int contacts, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<ContactSet> sets;
+  for (int i = 0; i < count; ++i) {
+    ContactSet set;
+    set.params.mu = 0.5;
+    set.params.cone_edges = 8;
+    for (int k = 0; k < contacts; ++k) {
+      const Eigen::Vector3d d = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      Contact c;
+      c.p = (0.04 + 0.02 * u(rng)) * d;
+      c.n = (-d + 0.35 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized() * u(rng)).normalized();
+      set.contacts.push_back(c);
+    }
+    sets.push_back(set);
+  }
+  return sets;
+}
+
+// 50 gravity wrenches (0.5 kg) at poses rotated about random axes plus 50 random wrenches.
+WrenchMatrix Task() {
+  std::mt19937 rng(99);
+  std::normal_distribution<double> g(0, 1);
+  TaskWrenchSpec spec;
+  spec.mass = 0.5;
+  for (int k = 0; k < 50; ++k) {
+    core::Pose X = core::Pose::Identity();
+    X.linear() = Eigen::AngleAxisd(0.05 * k, Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized())
+                     .toRotationMatrix();
+    spec.poses_WO.push_back(X);
+  }
+  for (int k = 0; k < 50; ++k) {
+    core::Wrench w;
+    w << g(rng), g(rng), g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng);
+    spec.user.push_back({w, WrenchFrame::kObject});
+  }
+  return TaskWrenchSet(spec);
+}
+
+const std::vector<WrenchSpace>& Built() {
+  static const std::vector<WrenchSpace> grasps = [] {
+    std::vector<WrenchSpace> out;
+    for (const ContactSet& s : Grasps(500, 3, 1)) out.push_back(BuildWrenchSpace(s));
+    for (const ContactSet& s : Grasps(500, 4, 2)) out.push_back(BuildWrenchSpace(s));
+    return out;
+  }();
+  return grasps;
+}
+
+void BM_BuildL1Gws(benchmark::State& state) {
+  const std::vector<ContactSet> sets = Grasps(64, static_cast<int>(state.range(0)), 7);
+  GwsOptions options;
+  options.compute_volume = state.range(1) != 0;
+  size_t i = 0;
+  double facets = 0, fc = 0, built = 0;
+  for (auto _ : state) {
+    const WrenchSpace gws = BuildWrenchSpace(sets[i++ % sets.size()], options);
+    benchmark::DoNotOptimize(gws.offsets.data());
+    facets += gws.n_planes();
+    fc += gws.force_closure;
+    built += 1;
+  }
+  state.counters["facets_per_grasp"] = facets / built;
+  state.counters["force_closure_frac"] = fc / built;
+}
+// args: contacts, compute_volume
+BENCHMARK(BM_BuildL1Gws)
+    ->Args({3, 1})
+    ->Args({4, 1})
+    ->Args({3, 0})
+    ->Args({4, 0})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_BuildLInfGws(benchmark::State& state) {
+  const std::vector<ContactSet> sets = Grasps(16, static_cast<int>(state.range(0)), 8);
+  GwsOptions options;
+  options.norm = GwsNorm::kLInf;
+  options.max_linf_points = 1000000;
+  size_t i = 0;
+  double facets = 0, built = 0;
+  for (auto _ : state) {
+    const WrenchSpace gws = BuildWrenchSpace(sets[i++ % sets.size()], options);
+    facets += gws.n_planes();
+    built += 1;
+  }
+  state.counters["facets_per_grasp"] = facets / built;
+}
+BENCHMARK(BM_BuildLInfGws)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+
+void BM_MinQualityBatch1000x100(benchmark::State& state) {
+  const GwsBatch batch(Built());
+  const WrenchMatrix W = Task();
+  for (auto _ : state) {
+    const Eigen::VectorXd M = batch.MinQuality(W);
+    benchmark::DoNotOptimize(M.data());
+  }
+  state.counters["grasps"] = batch.size();
+  state.counters["wrenches"] = static_cast<double>(W.cols());
+}
+BENCHMARK(BM_MinQualityBatch1000x100)->Unit(benchmark::kMillisecond);
+
+void BM_MinQualityNaiveLoop1000x100(benchmark::State& state) {
+  const std::vector<WrenchSpace>& grasps = Built();
+  const WrenchMatrix W = Task();
+  for (auto _ : state) {
+    double sum = 0;
+    for (const WrenchSpace& g : grasps) sum += MinQuality(g, W);
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_MinQualityNaiveLoop1000x100)->Unit(benchmark::kMillisecond);
+
+// One LP per (grasp, wrench) on the primitive wrenches, as an LP-based evaluator would do.
+double LpQuality(const WrenchMatrix& prims, const core::Wrench& w) {
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MAX);
+  const int n = static_cast<int>(prims.cols());
+  glp_add_rows(lp, 7);
+  for (int r = 1; r <= 6; ++r) glp_set_row_bnds(lp, r, GLP_FX, 0, 0);
+  glp_set_row_bnds(lp, 7, GLP_UP, 0, 1);
+  glp_add_cols(lp, n + 1);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0};
+  for (int c = 1; c <= n + 1; ++c) {
+    glp_set_col_bnds(lp, c, GLP_LO, 0, 0);
+    glp_set_obj_coef(lp, c, c == n + 1 ? 1 : 0);
+    for (int r = 1; r <= 6; ++r) {
+      ia.push_back(r);
+      ja.push_back(c);
+      ar.push_back(c == n + 1 ? w(r - 1) : prims(r - 1, c - 1));
+    }
+    if (c <= n) {
+      ia.push_back(7);
+      ja.push_back(c);
+      ar.push_back(1);
+    }
+  }
+  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp params;
+  glp_init_smcp(&params);
+  params.msg_lev = GLP_MSG_OFF;
+  glp_simplex(lp, &params);
+  const double a = glp_get_obj_val(lp);
+  glp_delete_prob(lp);
+  return a;
+}
+
+void BM_MinQualityLpPerWrench(benchmark::State& state) {
+  // 20 of the grasps (LPs are slow); the time per 1000 grasps is extrapolated in the counter
+  const int count = 20;
+  std::vector<WrenchMatrix> prims;
+  for (const auto& list : {Grasps(count / 2, 3, 1), Grasps(count / 2, 4, 2)}) {
+    for (const ContactSet& s : list) {
+      WrenchMatrix p(6, 0);
+      for (const Contact& c : s.contacts) {
+        const WrenchMatrix pc = PrimitiveWrenches(c, s.params, s.com);
+        p.conservativeResize(6, p.cols() + pc.cols());
+        p.rightCols(pc.cols()) = pc;
+      }
+      prims.push_back(p);
+    }
+  }
+  const WrenchMatrix W = Task();
+  for (auto _ : state) {
+    double sum = 0;
+    for (const WrenchMatrix& p : prims) {
+      double m = 1e300;
+      for (int j = 0; j < W.cols(); ++j) m = std::min(m, LpQuality(p, W.col(j)));
+      sum += m;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["grasps"] = count;
+  // seconds per 1000 grasps = (time per iteration) * 1000 / count
+  state.counters["s_per_1000_grasps"] = benchmark::Counter(
+      count / 1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_MinQualityLpPerWrench)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace wg::grasp
+
+BENCHMARK_MAIN();
