@@ -172,9 +172,9 @@ TEST(WrenchSpace, SymmetricFourContactsLiftMuTimesTheNormalForce) {
 }
 
 TEST(WrenchSpace, SymmetricThreeContactsResistATwistOfMuRho) {
-  // contacts at 120 deg on a circle of radius rho, normals at the centre, first edge along
-  // -t = +e_theta after edge 4 (t = -e_theta): tau_z = rho f_theta <= rho mu f_n, attained by
-  // weights 1/3 on those edges (forces cancel by symmetry), so WQ([0; 0 0 -1]) = mu rho.
+  // contacts at 120 deg on a circle of radius rho, normals at the centre, t = -e_theta, so
+  // edge 4 = n + mu e_theta: tau_z = rho f_theta <= rho mu f_n, attained by weights 1/3 on
+  // those edges (forces cancel by symmetry), so WQ([0; 0 0 -1]) = mu rho.
   const double mu = 0.6, rho = 0.05;
   const WrenchSpace gws = BuildWrenchSpace(RingGrasp(3, rho, mu));
   ASSERT_TRUE(gws.status.ok) << gws.status.reason;
