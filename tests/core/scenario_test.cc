@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/scenario.h"
+
+namespace wg::core {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseScenario(text, std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kBase = R"(name: t
+workcell: workcell.xml
+objects:
+  - name: box
+    size: [0.06, 0.06, 0.2]
+    mass: MASS
+    pose: {xyz: [0.6, 0, 0.85], rpy_deg: [0, 0, 90]}
+    markers: [{id: 3, size: 0.04, face: FACE}]
+task: {object: box, poses: [{translate: [0, 0, 0.05]}, {translate: [0, 0, 0.05], rotate_deg: {axis: [1, 0, 0], angle: 90}}]}
+)";
+
+std::string With(const std::string& mass, const std::string& face) {
+  std::string s = kBase;
+  s.replace(s.find("MASS"), 4, mass);
+  s.replace(s.find("FACE"), 4, face);
+  return s;
+}
+
+TEST(Scenario, MarkerFramesSitOnTheirFacesFacingOut) {
+  const Scenario s = ParseScenario(With("0.5", "+x"), std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
+  const MarkerSpec& m = s.objects[0].markers[0];
+  EXPECT_NEAR((m.X_OM.translation() - Eigen::Vector3d(0.03, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((m.X_OM.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
+  EXPECT_NEAR((m.X_OM.linear().col(1) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);  // tag up = object up
+  EXPECT_NEAR(m.X_OM.linear().determinant(), 1.0, 1e-12);
+  for (const char* face : {"-x", "+y", "-y", "+z", "-z"}) {
+    const Pose X = MarkerPoseOnFace(face, Eigen::Vector3d(0.06, 0.06, 0.2), "", "");
+    EXPECT_NEAR(X.linear().determinant(), 1.0, 1e-12) << face;
+    EXPECT_NEAR(X.translation().dot(X.linear().col(2)), face[1] == 'z' ? 0.1 : 0.03, 1e-12) << face;
+  }
+}
+
+TEST(Scenario, TaskPosesRotateAboutTheObjectCentreInWorldAxes) {
+  const Scenario s = ParseScenario(With("0.5", "+x"), std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
+  const auto poses = TaskObjectPoses(s.objects[0].X_WO, *s.task);
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_NEAR((poses[1].translation() - Eigen::Vector3d(0.6, 0, 0.9)).norm(), 0, 1e-12);
+  // the object's z axis (up) is turned by 90 deg about world x: it points along -y
+  EXPECT_NEAR((poses[1].linear().col(2) - Eigen::Vector3d(0, -1, 0)).norm(), 0, 1e-12);
+}
+
+TEST(Scenario, BadInputNamesTheFileAndTheField) {
+  const std::string file = std::string(WG_SOURCE_DIR) + "/scenes/test.yaml";
+  EXPECT_EQ(ErrorOf(With("-1", "+x")), file + ": objects[0].mass: must be a positive number, got -1.000000");
+  EXPECT_EQ(ErrorOf(With("0.5", "+w")),
+            file + ": objects[0].markers[0].face: unknown face '+w' (use +x, -x, +y, -y, +z or -z)");
+  EXPECT_EQ(ErrorOf(With("heavy", "+x")), file + ": objects[0].mass: has the wrong type (expected a number)");
+  EXPECT_EQ(ErrorOf("name: t\nobjects: [{name: b}]\n"), file + ": objects[0].size: missing required field");
+  EXPECT_NE(ErrorOf("name: [t\n").find("YAML syntax error at line"), std::string::npos);
+  EXPECT_EQ(ErrorOf("seed: 1\n"), file + ": name: missing required field");
+}
+
+}  // namespace
+}  // namespace wg::core
