@@ -1,0 +1,8 @@
+# The hardware interfaces alone, for sim/ to implement (sim must not depend on the whole agent).
+add_library(wg_agent_hardware INTERFACE)
+target_include_directories(wg_agent_hardware INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(wg_agent_hardware INTERFACE wg_core)
+
+wg_module(agent
+  SOURCES manipulator_effector.cc gripper_effector.cc plan_executor.cc
+  DEPS wg_agent_hardware wg_core)
