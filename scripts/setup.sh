@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages wrenchgrasp needs (only those missing), then configures and builds
+# it in Release into build/. Idempotent: quiet when everything is already there. Run as root (or with
+# sudo available) on Debian 12; only Debian's package registry is needed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config git
+  libmujoco-dev libmujoco-samples libeigen3-dev libompl-dev libfcl-dev liburdfdom-dev libtinyxml2-dev
+  libosmesa6-dev libopencv-dev libapriltag-dev libqhull-dev libgtest-dev libbenchmark-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev nlohmann-json3-dev libsqlite3-dev libcli11-dev libspdlog-dev ffmpeg
+  libglpk-dev liborocos-kdl-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} missing Debian packages: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs="${WG_JOBS:-2}"
+if [ ! -f build/CMakeCache.txt ]; then
+  echo "setup: configuring build/ (Release)"
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+# build quietly; show the log only when the build fails
+if ! cmake --build build -j"$jobs" >build/build.log 2>&1; then
+  tail -n 60 build/build.log
+  echo "setup: the build failed (full log: build/build.log)" >&2
+  exit 1
+fi
+mkdir -p out
