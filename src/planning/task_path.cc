@@ -1,0 +1,109 @@
+#include "planning/task_path.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "core/interpolation.h"
+
+namespace wg::planning {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, const core::Pose& X_WE,
+                                    const core::Vector7& q_prev, double max_jump,
+                                    int free_neighbours) {
+  const core::Pose X_BF = ik.FlangeTarget(X_WB.inverse() * X_WE, IkFrame::kHand);
+  const int f = ik.options().free_joint;
+  const double inc = ik.options().free_increment;
+  std::vector<IkSolution> solutions;
+  solutions.reserve(LwrIk::kMaxSolutionsPerSample * (2 * free_neighbours + 1));
+  // the previous value first: keeping q3 where it was is what the arm would do
+  for (int k = 0; k <= free_neighbours; ++k) {
+    for (int sign : {1, -1}) {
+      if (k == 0 && sign < 0) continue;
+      const double value = q_prev(f) + sign * k * inc;
+      if (value < ik.lower()(f) || value > ik.upper()(f)) continue;
+      ik.SolveInto(X_BF, value, &solutions);
+    }
+  }
+  return SelectClosest(solutions, q_prev, max_jump);
+}
+
+TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core::Vector7& v_max,
+                             const core::Vector7& q_start, const core::Pose& X_WE_start,
+                             const std::vector<core::Pose>& X_WE_targets,
+                             const std::vector<double>& durations, const ConfigurationCheck& check,
+                             const TaskPathOptions& options) {
+  TaskPathResult out;
+  out.q.push_back(q_start);
+  core::Vector7 q_prev = q_start;
+  core::Pose X_prev = X_WE_start;
+  char buf[256];
+  double ik_time = 0, check_time = 0;
+  auto finish = [&](core::Status status) {
+    out.status = std::move(status);
+    out.q_end = q_prev;
+    out.ik_seconds = ik_time;
+    out.check_seconds = check_time;
+    return out;
+  };
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string why = check(q_start);
+    check_time += Seconds(t0);
+    if (!why.empty()) return finish(core::Status::Fail("start configuration: " + why));
+  }
+  for (std::size_t k = 0; k < X_WE_targets.size(); ++k) {
+    const core::Pose& X_next = X_WE_targets[k];
+    const core::PoseError d = core::ComparePoses(X_prev, X_next);
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max(
+                                  d.position / options.position_step, d.rotation / options.rotation_step))));
+    double t = std::max(d.position / options.max_linear_speed, d.rotation / options.max_angular_speed);
+    if (k < durations.size() && durations[k] > 0) t = durations[k];
+    t = std::max(t, 1e-3);
+    const double dt = t / n;
+    for (int i = 1; i <= n; ++i) {
+      const core::Pose X = core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n);
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::optional<IkSolution> s = SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump,
+                                                    options.free_neighbours);
+      ik_time += Seconds(t0);
+      ++out.samples;
+      if (!s) {
+        std::snprintf(buf, sizeof(buf),
+                      "segment %zu, sample %d/%d: no IK solution within %.3f rad of the previous "
+                      "configuration",
+                      k, i, n, options.max_joint_jump);
+        return finish(core::Status::Fail(buf));
+      }
+      const core::Vector7 dq = s->q - q_prev;
+      const double ratio = (dq.cwiseAbs() / dt).cwiseQuotient(v_max).maxCoeff();
+      if (ratio > options.joint_velocity_fraction) {
+        std::snprintf(buf, sizeof(buf),
+                      "segment %zu, sample %d/%d: joint speed %.0f %% of the limit (max %.0f %%)", k,
+                      i, n, 100 * ratio, 100 * options.joint_velocity_fraction);
+        return finish(core::Status::Fail(buf));
+      }
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::string why = check(s->q);
+      check_time += Seconds(t1);
+      if (!why.empty()) {
+        std::snprintf(buf, sizeof(buf), "segment %zu, sample %d/%d: ", k, i, n);
+        return finish(core::Status::Fail(buf + why));
+      }
+      q_prev = s->q;
+      out.q.push_back(q_prev);
+    }
+    out.s_r.push_back({X_next, t});
+    X_prev = X_next;
+  }
+  return finish(core::Status::Ok());
+}
+
+}  // namespace wg::planning
