@@ -42,7 +42,7 @@
     <geom name="table_leg_3" class="static" type="cylinder" pos="0.32 0.45 0.35" size="0.025 0.35" material="table_mat"/>
     <geom name="table_leg_4" class="static" type="cylinder" pos="0.92 0.45 0.35" size="0.025 0.35" material="table_mat"/>
     <!-- the stand-alone camera (SAC), looking at the table's workspace from the front-right, 0.85 m from the default object -->
-    <camera name="scene_cam" pos="1.107 -0.273 1.475" xyaxes="0.47410 0.88047 0 -0.64706 0.34842 0.67817" fovy="40"/>
+    <camera name="scene_cam" pos="1.107 -0.273 1.475" xyaxes="0.47410 0.88047 0 -0.64706 0.34842 0.67817" fovy="30"/>
     <!-- a wide view for videos -->
     <camera name="overview_cam" pos="1.9 -1.5 1.75" xyaxes="0.62 0.78 0 -0.30 0.24 0.92" fovy="50"/>
     <body name="arm_mount" pos="0 0 0.78"/>

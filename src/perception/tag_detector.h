@@ -28,7 +28,8 @@ struct DetectorConfig {
   int max_bits_corrected = 1;
 };
 
-// One decoded tag in image coordinates (pixel centres at integer coordinates, x right, y down).
+// One decoded tag in libapriltag's image coordinates: x right, y down, pixel (u, v) covers
+// [u, u + 1) x [v, v + 1), so its centre is at (u + 0.5, v + 0.5) (pinned by perception_test).
 struct TagDetection {
   int id = -1;
   int hamming = 0;              // bits corrected

@@ -1,0 +1,128 @@
+// TagDetector + EstimateMarkerPose on tags rendered in software by exact ray casting (no MuJoCo, no
+// OpenGL): pins libapriltag's pixel convention (pixel u covers [u, u + 1), its centre is u + 0.5)
+// and the tag frame, independently of the renderer.
+#include <apriltag/apriltag.h>
+#include <apriltag/common/image_u8.h>
+#include <apriltag/tag36h11.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "perception/marker_pose.h"
+#include "perception/tag_detector.h"
+
+namespace wg::perception {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The printed tag's 10 x 10 cells, 0 = black, 255 = white, row 0 at the top.
+std::vector<std::uint8_t> TagCells(int id) {
+  apriltag_family_t* family = tag36h11_create();
+  image_u8_t* im = apriltag_to_image(family, id);
+  std::vector<std::uint8_t> cells(100);
+  for (int r = 0; r < 10; ++r)
+    for (int c = 0; c < 10; ++c) cells[r * 10 + c] = im->buf[r * im->stride + c];
+  image_u8_destroy(im);
+  tag36h11_destroy(family);
+  return cells;
+}
+
+// Renders tag `id` (black square edge `tag_size`) at pose X_KA in the optical frame with 4 x 4
+// supersampling; pixel (u, v) covers [u, u + 1) x [v, v + 1) of the intrinsics' coordinates.
+core::Image RenderTag(int id, double tag_size, const core::Pose& X_KA, const core::CameraIntrinsics& k) {
+  const std::vector<std::uint8_t> cells = TagCells(id);
+  const double cell = tag_size / 8.0;
+  const Eigen::Matrix3d R = X_KA.linear();
+  const Eigen::Vector3d t = X_KA.translation(), n = R.col(2);
+  core::Image image(k.width, k.height, 1);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      int sum = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const double x = u + (j + 0.5) / 4, y = v + (i + 0.5) / 4;
+          const Eigen::Vector3d d((x - k.cx) / k.fx, (y - k.cy) / k.fy, 1);
+          const Eigen::Vector3d p_A = R.transpose() * (n.dot(t) / n.dot(d) * d - t);
+          // frame A: x right and y down as printed, so columns follow x and rows follow y
+          const int c = int(std::floor(p_A.x() / cell + 5)), r = int(std::floor(p_A.y() / cell + 5));
+          sum += (c >= 0 && c < 10 && r >= 0 && r < 10) ? cells[r * 10 + c] : 150;
+        }
+      image.Row(v)[u] = std::uint8_t((sum + 8) / 16);
+    }
+  return image;
+}
+
+core::Pose MakeX(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
+  core::Pose X = core::Pose::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
+struct Case {
+  int id;
+  double tag_size, roll, pitch, spin, x, y, z;
+};
+
+TEST(SyntheticTag, PoseAndCornerConvention) {
+  core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(640, 480, 40);
+  // principal point at w/2, h/2: the image centre in pixel-edge coordinates (measured: with the
+  // pixel-centre convention, libapriltag's corners came out shifted by +0.5 px in x and y)
+  TagDetector detector;
+  const Case cases[] = {{3, 0.045, 25, 5, 10, 0, 0, 0.6},       {17, 0.045, 20, -10, 37, 0.05, -0.03, 0.7},
+                        {0, 0.06, -30, 15, 160, -0.1, 0.05, 0.9}, {586, 0.045, 10, 35, -80, 0.08, 0.06, 0.8}};
+  for (const Case& c : cases) {
+    const core::Pose X_KA = MakeX(Eigen::Vector3d(c.x, c.y, c.z),
+                                  (Eigen::AngleAxisd(c.roll * kDeg, Eigen::Vector3d::UnitX()) *
+                                   Eigen::AngleAxisd(c.pitch * kDeg, Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(c.spin * kDeg, Eigen::Vector3d::UnitZ()))
+                                      .matrix());
+    const std::vector<TagDetection> dets = detector.Detect(RenderTag(c.id, c.tag_size, X_KA, k));
+    ASSERT_EQ(dets.size(), 1u) << "id " << c.id;
+    EXPECT_EQ(dets[0].id, c.id);
+    EXPECT_EQ(dets[0].hamming, 0);
+    // the detected corners sit on the projected true corners, in libapriltag's order
+    const double s = c.tag_size / 2;
+    const Eigen::Vector3d corners_A[4] = {{-s, s, 0}, {s, s, 0}, {s, -s, 0}, {-s, -s, 0}};
+    Eigen::Vector2d bias = Eigen::Vector2d::Zero();
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector2d truth = Project(k, X_KA * corners_A[i]);
+      EXPECT_LT((dets[0].corners[i] - truth).norm(), 0.3) << "id " << c.id << " corner " << i;
+      bias += (dets[0].corners[i] - truth) / 4;
+    }
+    EXPECT_LT(bias.norm(), 0.15) << "corner bias " << bias.transpose();
+    const MarkerObservation obs = EstimateMarkerPose(dets[0], c.tag_size, k, core::Pose::Identity());
+    const core::PoseError e = core::ComparePoses(obs.X_KA, X_KA);
+    std::printf("synthetic id %3d: %.3f mm %.3f deg, corner bias (%.3f, %.3f) px, reproj %.3f px\n", c.id,
+                e.position * 1e3, e.rotation / kDeg, bias.x(), bias.y(), obs.reprojection_error);
+    // a 0.045 m tag spans 35-50 px here: the pose is good to ~1-2 mm and ~1 deg; a wrong frame or
+    // corner order would be off by 90 or 180 deg
+    EXPECT_LT(e.position, 0.003);
+    EXPECT_LT(e.rotation, 2 * kDeg);
+    EXPECT_LT(obs.reprojection_error, 0.3);
+  }
+}
+
+TEST(SyntheticTag, DetectorConfigIsValidated) {
+  DetectorConfig bad;
+  bad.quad_decimate = 0.5f;
+  EXPECT_THROW(TagDetector{bad}, std::invalid_argument);
+  bad = DetectorConfig();
+  bad.max_bits_corrected = 3;
+  EXPECT_THROW(TagDetector{bad}, std::invalid_argument);
+  TagDetector ok;
+  EXPECT_TRUE(ok.Detect(core::Image()).empty());
+  EXPECT_TRUE(ok.Detect(core::Image(64, 48, 3)).empty());
+}
+
+TEST(SyntheticTag, EstimatorRejectsCallerBugs) {
+  TagDetection d;
+  core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(640, 480, 40);
+  EXPECT_THROW(EstimateMarkerPose(d, 0, k, core::Pose::Identity()), std::invalid_argument);
+  k.fx = 0;
+  EXPECT_THROW(EstimateMarkerPose(d, 0.04, k, core::Pose::Identity()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wg::perception
