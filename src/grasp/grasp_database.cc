@@ -1,0 +1,533 @@
+#include "grasp/grasp_database.h"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "grasp/contacts_json.h"
+
+namespace wg::grasp {
+namespace {
+
+constexpr int kApplicationId = 0x57474442;  // "WGDB"
+constexpr const char* kFormat = "wrenchgrasp-grasps";
+
+// A prepared statement that finalises itself; Bind* take 1-based parameter indices.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("sqlite prepare: ") + sqlite3_errmsg(db) + " in " + sql);
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  void Bind(int i, int64_t x) { sqlite3_bind_int64(stmt_, i, x); }
+  void Bind(int i, double x) { sqlite3_bind_double(stmt_, i, x); }
+  void Bind(int i, const std::string& s) {
+    sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
+  }
+  void BindBlob(int i, const std::vector<double>& v) {
+    sqlite3_bind_blob(stmt_, i, v.data(), static_cast<int>(v.size() * sizeof(double)),
+                      SQLITE_TRANSIENT);
+  }
+  // true while a row is available
+  bool Step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw std::runtime_error(std::string("sqlite step: ") + sqlite3_errmsg(db_));
+  }
+  void Reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+  int64_t Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  double Real(int col) const { return sqlite3_column_double(stmt_, col); }
+  std::string Text(int col) const {
+    const unsigned char* t = sqlite3_column_text(stmt_, col);
+    return t ? std::string(reinterpret_cast<const char*>(t), sqlite3_column_bytes(stmt_, col)) : "";
+  }
+  std::vector<double> Blob(int col) const {
+    const int n = sqlite3_column_bytes(stmt_, col);
+    std::vector<double> v(n / sizeof(double));
+    if (n > 0) std::memcpy(v.data(), sqlite3_column_blob(stmt_, col), v.size() * sizeof(double));
+    return v;
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+std::vector<double> PoseBlob(const core::Pose& X) {
+  std::vector<double> v;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) v.push_back(X.linear()(r, c));
+  for (int i = 0; i < 3; ++i) v.push_back(X.translation()(i));
+  return v;
+}
+
+template <int N>
+std::vector<double> VectorBlob(const Eigen::Matrix<double, N, 1>& x) {
+  return std::vector<double>(x.data(), x.data() + N);
+}
+
+std::vector<double> PlanesBlob(const WrenchSpace& gws) {
+  std::vector<double> v;
+  v.reserve(size_t(gws.n_planes()) * 7);
+  for (int i = 0; i < gws.n_planes(); ++i) {
+    for (int k = 0; k < 6; ++k) v.push_back(gws.normals(i, k));
+    v.push_back(gws.offsets(i));
+  }
+  return v;
+}
+
+nlohmann::json ContactsDocument(const GraspRecord& g) {
+  nlohmann::json doc = ContactsToJson(g.contacts);
+  for (size_t i = 0; i < g.contacts.contacts.size(); ++i) {
+    if (i < g.parts.size()) doc["contacts"][i]["part"] = g.parts[i];
+    if (i < g.normal_forces.size()) doc["contacts"][i]["normal_force"] = g.normal_forces[i];
+  }
+  return doc;
+}
+
+// The columns LoadGrasp(s) read, in the order RowToRecord expects.
+constexpr const char* kGraspColumns =
+    "g.id, o.name, g.candidate, g.face, g.u, g.v, g.roll, g.preshape, g.standoff, g.x_oe, g.q_pre, "
+    "g.q_gr, g.q_gr_distal, g.force_closure, g.epsilon, g.volume, g.torque_scale, g.rank, "
+    "g.n_primitives, g.reason, g.planes, g.contacts";
+
+GraspRecord RowToRecord(const Statement& s, const std::string& path) {
+  GraspRecord g;
+  g.id = s.Int(0);
+  g.object = s.Text(1);
+  g.candidate.index = static_cast<int>(s.Int(2));
+  g.candidate.face = static_cast<int>(s.Int(3));
+  g.candidate.u = s.Real(4);
+  g.candidate.v = s.Real(5);
+  g.candidate.roll = s.Real(6);
+  g.candidate.preshape = static_cast<int>(s.Int(7));
+  g.candidate.standoff = s.Real(8);
+  const std::string where = path + ": grasp " + std::to_string(g.id);
+  const std::vector<double> x = s.Blob(9), q_pre = s.Blob(10), q_gr = s.Blob(11),
+                            q_dist = s.Blob(12), planes = s.Blob(20);
+  if (x.size() != 12 || q_pre.size() != 4 || q_gr.size() != 4 || q_dist.size() != 3 ||
+      planes.size() % 7 != 0)
+    throw core::InputError(where, "", "malformed blob (corrupt database)");
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) g.X_OE.linear()(r, c) = x[3 * r + c];
+  g.X_OE.translation() << x[9], x[10], x[11];
+  g.q_pre = Eigen::Map<const Eigen::Vector4d>(q_pre.data());
+  g.q_gr = Eigen::Map<const Eigen::Vector4d>(q_gr.data());
+  g.q_gr_distal = Eigen::Map<const Eigen::Vector3d>(q_dist.data());
+  WrenchSpace& w = g.gws;
+  w.norm = GwsNorm::kL1;
+  w.force_closure = s.Int(13) != 0;
+  w.epsilon = s.Real(14);
+  w.volume = s.Real(15);
+  w.torque_scale = s.Real(16);
+  w.rank = static_cast<int>(s.Int(17));
+  w.n_primitives = static_cast<int>(s.Int(18));
+  w.reason = s.Text(19);
+  const int P = static_cast<int>(planes.size() / 7);
+  w.normals.resize(P, 6);
+  w.offsets.resize(P);
+  for (int i = 0; i < P; ++i) {
+    for (int k = 0; k < 6; ++k) w.normals(i, k) = planes[7 * i + k];
+    w.offsets(i) = planes[7 * i + 6];
+  }
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(s.Text(21));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw core::InputError(where, "contacts", std::string("invalid JSON: ") + e.what());
+  }
+  g.contacts = ParseContacts(doc, where);
+  for (const auto& c : doc["contacts"]) {
+    g.parts.push_back(c.value("part", std::string()));
+    g.normal_forces.push_back(c.value("normal_force", 0.0));
+  }
+  return g;
+}
+
+std::string FormatVector(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << "[" << v(0) << ", " << v(1) << ", " << v(2) << "]";
+  return s.str();
+}
+
+}  // namespace
+
+const char* FaceName(int face) {
+  static const char* kNames[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  return face >= 0 && face < 6 ? kNames[face] : "?";
+}
+
+const char* CandidateOutcomeName(CandidateOutcome outcome) {
+  switch (outcome) {
+    case CandidateOutcome::kGrasp: return "grasp";
+    case CandidateOutcome::kStartCollision: return "start_collision";
+    case CandidateOutcome::kNoTouch: return "no_touch";
+    case CandidateOutcome::kTooFewContacts: return "too_few_contacts";
+    case CandidateOutcome::kSimulationError: return "simulation_error";
+  }
+  return "?";
+}
+
+std::string StableHash(const std::string& bytes) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+GraspDatabase::GraspDatabase(const std::string& path, bool create) : path_(path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool exists = fs::exists(path, ec);
+  if (!exists && !create) throw core::InputError(path, "", "no such grasp database");
+  const bool fresh = !exists || fs::file_size(path, ec) == 0;
+  if (fresh && !create) throw core::InputError(path, "", "empty file: not a grasp database");
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw core::InputError(path, "", "cannot open the grasp database: " + msg);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  try {
+    if (fresh) {
+      CreateSchema();
+    } else {
+      VerifySchema();
+    }
+    Exec("PRAGMA journal_mode=WAL");
+    // with WAL, NORMAL keeps every committed transaction across a process kill (only an OS
+    // crash or power loss may lose the last ones), at a fraction of FULL's fsyncs
+    Exec("PRAGMA synchronous=NORMAL");
+    Exec("PRAGMA foreign_keys=ON");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+GraspDatabase::~GraspDatabase() {
+  if (db_) sqlite3_close(db_);
+}
+
+void GraspDatabase::Check(int rc, const char* what) const {
+  if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
+    throw std::runtime_error(path_ + ": " + what + ": " + sqlite3_errmsg(db_));
+}
+
+void GraspDatabase::Exec(const char* sql) {
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    const std::string msg = err ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    if (rc == SQLITE_NOTADB || rc == SQLITE_CORRUPT)
+      throw core::InputError(path_, "", "not a valid SQLite file (" + msg + ")");
+    throw std::runtime_error(path_ + ": " + msg + " in " + sql);
+  }
+}
+
+void GraspDatabase::CreateSchema() {
+  Exec("BEGIN IMMEDIATE");
+  Exec(R"sql(
+    CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+    CREATE TABLE objects(
+      id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE,
+      size_x REAL NOT NULL, size_y REAL NOT NULL, size_z REAL NOT NULL,
+      mass REAL NOT NULL, friction REAL NOT NULL,
+      hand_hash TEXT NOT NULL, params_hash TEXT NOT NULL, params_json TEXT NOT NULL,
+      n_candidates INTEGER NOT NULL, complete INTEGER NOT NULL DEFAULT 0);
+    CREATE TABLE candidates(
+      object_id INTEGER NOT NULL REFERENCES objects(id), idx INTEGER NOT NULL,
+      outcome INTEGER NOT NULL, PRIMARY KEY(object_id, idx)) WITHOUT ROWID;
+    CREATE TABLE grasps(
+      id INTEGER PRIMARY KEY, object_id INTEGER NOT NULL REFERENCES objects(id),
+      candidate INTEGER NOT NULL, face INTEGER NOT NULL, u REAL NOT NULL, v REAL NOT NULL,
+      roll REAL NOT NULL, preshape INTEGER NOT NULL, standoff REAL NOT NULL,
+      x_oe BLOB NOT NULL, q_pre BLOB NOT NULL, q_gr BLOB NOT NULL, q_gr_distal BLOB NOT NULL,
+      force_closure INTEGER NOT NULL, epsilon REAL NOT NULL, volume REAL NOT NULL,
+      torque_scale REAL NOT NULL, rank INTEGER NOT NULL, n_primitives INTEGER NOT NULL,
+      reason TEXT NOT NULL, n_planes INTEGER NOT NULL, planes BLOB NOT NULL,
+      contacts TEXT NOT NULL, UNIQUE(object_id, candidate));
+  )sql");
+  {
+    Statement s(db_, "INSERT INTO meta(key, value) VALUES (?, ?)");
+    s.Bind(1, std::string("format"));
+    s.Bind(2, std::string(kFormat));
+    s.Step();
+    s.Reset();
+    s.Bind(1, std::string("schema"));
+    s.Bind(2, std::to_string(kGraspDbSchemaVersion));
+    s.Step();
+  }
+  Exec(("PRAGMA user_version=" + std::to_string(kGraspDbSchemaVersion)).c_str());
+  Exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
+  Exec("COMMIT");
+}
+
+void GraspDatabase::VerifySchema() {
+  auto pragma = [&](const char* sql) -> int64_t {
+    sqlite3_stmt* st = nullptr;
+    int rc = sqlite3_prepare_v2(db_, sql, -1, &st, nullptr);
+    if (rc == SQLITE_OK) rc = sqlite3_step(st);
+    const int64_t v = rc == SQLITE_ROW ? sqlite3_column_int64(st, 0) : 0;
+    sqlite3_finalize(st);
+    if (rc != SQLITE_ROW) {
+      const int code = sqlite3_errcode(db_);
+      const std::string msg = sqlite3_errmsg(db_);
+      if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT)
+        throw core::InputError(path_, "", "not a grasp database: not a valid SQLite file (" + msg +
+                                              ")");
+      throw core::InputError(path_, "", "cannot read the grasp database: " + msg);
+    }
+    return v;
+  };
+  const int64_t app = pragma("PRAGMA application_id");
+  if (app != kApplicationId)
+    throw core::InputError(path_, "", "not a wrenchgrasp grasp database (SQLite application_id " +
+                                          std::to_string(app) + ")");
+  const int64_t version = pragma("PRAGMA user_version");
+  if (version != kGraspDbSchemaVersion)
+    throw core::InputError(path_, "", "grasp database schema version " + std::to_string(version) +
+                                          ", this program reads version " +
+                                          std::to_string(kGraspDbSchemaVersion) +
+                                          ": regenerate it");
+  // a damaged page shows here rather than halfway through a command
+  sqlite3_stmt* st = nullptr;
+  int rc = sqlite3_prepare_v2(db_, "PRAGMA quick_check", -1, &st, nullptr);
+  std::string result = "?";
+  if (rc == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+    result = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  else
+    result = sqlite3_errmsg(db_);
+  sqlite3_finalize(st);
+  if (result != "ok") throw core::InputError(path_, "", "corrupt grasp database: " + result);
+  try {
+    Statement s(db_, "SELECT value FROM meta WHERE key = 'format'");
+    if (!s.Step() || s.Text(0) != kFormat)
+      throw core::InputError(path_, "", "not a wrenchgrasp grasp database (meta.format)");
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const core::InputError*>(&e)) throw;
+    throw core::InputError(path_, "", std::string("not a wrenchgrasp grasp database: ") + e.what());
+  }
+}
+
+int64_t GraspDatabase::EnsureObject(const ObjectKey& key) {
+  if (auto stored = FindObject(key.name)) {
+    const ObjectKey& s = stored->key;
+    std::vector<std::string> diff;
+    if ((s.size - key.size).cwiseAbs().maxCoeff() > 1e-12)
+      diff.push_back("size " + FormatVector(s.size) + " (wanted " + FormatVector(key.size) + ")");
+    if (std::abs(s.friction - key.friction) > 1e-12)
+      diff.push_back("friction " + std::to_string(s.friction) + " (wanted " +
+                     std::to_string(key.friction) + ")");
+    if (s.hand_hash != key.hand_hash)
+      diff.push_back("hand model " + s.hand_hash + " (this program's: " + key.hand_hash + ")");
+    if (s.params_hash != key.params_hash)
+      diff.push_back("generator parameters " + s.params_json + " (wanted " + key.params_json + ")");
+    else if (s.n_candidates != key.n_candidates)
+      diff.push_back("candidate count " + std::to_string(s.n_candidates) + " (wanted " +
+                     std::to_string(key.n_candidates) + ")");
+    if (!diff.empty()) {
+      std::string msg = "the grasps of object '" + key.name + "' were made for another ";
+      for (size_t i = 0; i < diff.size(); ++i) msg += (i ? "; " : "") + diff[i];
+      msg += "; use another --db file or delete this one";
+      throw core::InputError(path_, "objects." + key.name, msg);
+    }
+    return stored->id;
+  }
+  Statement s(db_,
+              "INSERT INTO objects(name, size_x, size_y, size_z, mass, friction, hand_hash, "
+              "params_hash, params_json, n_candidates) VALUES (?,?,?,?,?,?,?,?,?,?)");
+  s.Bind(1, key.name);
+  for (int i = 0; i < 3; ++i) s.Bind(2 + i, key.size(i));
+  s.Bind(5, key.mass);
+  s.Bind(6, key.friction);
+  s.Bind(7, key.hand_hash);
+  s.Bind(8, key.params_hash);
+  s.Bind(9, key.params_json);
+  s.Bind(10, int64_t(key.n_candidates));
+  s.Step();
+  return sqlite3_last_insert_rowid(db_);
+}
+
+std::vector<ObjectSummary> GraspDatabase::ListObjects() const {
+  std::vector<ObjectSummary> out;
+  Statement s(db_,
+              "SELECT id, name, size_x, size_y, size_z, mass, friction, hand_hash, params_hash, "
+              "params_json, n_candidates, complete FROM objects ORDER BY id");
+  while (s.Step()) {
+    ObjectSummary o;
+    o.id = s.Int(0);
+    o.key.name = s.Text(1);
+    o.key.size << s.Real(2), s.Real(3), s.Real(4);
+    o.key.mass = s.Real(5);
+    o.key.friction = s.Real(6);
+    o.key.hand_hash = s.Text(7);
+    o.key.params_hash = s.Text(8);
+    o.key.params_json = s.Text(9);
+    o.key.n_candidates = static_cast<int>(s.Int(10));
+    o.complete = s.Int(11) != 0;
+    o.outcome_counts.assign(kNumCandidateOutcomes, 0);
+    out.push_back(o);
+  }
+  for (ObjectSummary& o : out) {
+    Statement c(db_, "SELECT outcome, count(*) FROM candidates WHERE object_id = ? GROUP BY outcome");
+    c.Bind(1, o.id);
+    while (c.Step()) {
+      const int k = static_cast<int>(c.Int(0));
+      if (k >= 0 && k < kNumCandidateOutcomes) o.outcome_counts[k] = static_cast<int>(c.Int(1));
+      o.candidates_done += static_cast<int>(c.Int(1));
+    }
+    Statement g(db_, "SELECT count(*), sum(force_closure) FROM grasps WHERE object_id = ?");
+    g.Bind(1, o.id);
+    if (g.Step()) {
+      o.grasps = static_cast<int>(g.Int(0));
+      o.force_closure = static_cast<int>(g.Int(1));
+    }
+  }
+  return out;
+}
+
+std::optional<ObjectSummary> GraspDatabase::FindObject(const std::string& name) const {
+  for (ObjectSummary& o : ListObjects())
+    if (o.key.name == name) return o;
+  return std::nullopt;
+}
+
+ObjectSummary GraspDatabase::RequireObject(const std::string& name, const Eigen::Vector3d& size,
+                                           double friction) const {
+  const std::optional<ObjectSummary> o = FindObject(name);
+  if (!o) {
+    std::string have;
+    for (const ObjectSummary& s : ListObjects()) have += (have.empty() ? "" : ", ") + s.key.name;
+    throw core::InputError(path_, "objects." + name,
+                           "no grasps for this object (the database has: " +
+                               (have.empty() ? std::string("none") : have) + ")");
+  }
+  std::vector<std::string> diff;
+  if ((o->key.size - size).cwiseAbs().maxCoeff() > 1e-12)
+    diff.push_back("size " + FormatVector(o->key.size) + " (scenario: " + FormatVector(size) + ")");
+  if (std::abs(o->key.friction - friction) > 1e-12)
+    diff.push_back("friction " + std::to_string(o->key.friction) + " (scenario: " +
+                   std::to_string(friction) + ")");
+  if (!diff.empty()) {
+    std::string msg = "stale grasp set: made for another object, ";
+    for (size_t i = 0; i < diff.size(); ++i) msg += (i ? "; " : "") + diff[i];
+    throw core::InputError(path_, "objects." + name, msg);
+  }
+  return *o;
+}
+
+std::vector<int> GraspDatabase::DoneCandidates(int64_t object_id) const {
+  std::vector<int> out;
+  Statement s(db_, "SELECT idx FROM candidates WHERE object_id = ? ORDER BY idx");
+  s.Bind(1, object_id);
+  while (s.Step()) out.push_back(static_cast<int>(s.Int(0)));
+  return out;
+}
+
+void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateResult>& batch) {
+  Exec("BEGIN IMMEDIATE");
+  try {
+    Statement done(db_, "INSERT OR IGNORE INTO candidates(object_id, idx, outcome) VALUES (?,?,?)");
+    Statement grasp(db_,
+                    "INSERT INTO grasps(object_id, candidate, face, u, v, roll, preshape, standoff, "
+                    "x_oe, q_pre, q_gr, q_gr_distal, force_closure, epsilon, volume, torque_scale, "
+                    "rank, n_primitives, reason, n_planes, planes, contacts) "
+                    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    for (const CandidateResult& r : batch) {
+      done.Reset();
+      done.Bind(1, object_id);
+      done.Bind(2, int64_t(r.index));
+      done.Bind(3, int64_t(static_cast<int>(r.outcome)));
+      done.Step();
+      // a candidate marked done earlier (a batch written twice) keeps its first grasp
+      if (sqlite3_changes(db_) == 0 || r.outcome != CandidateOutcome::kGrasp || !r.grasp) continue;
+      const GraspRecord& g = *r.grasp;
+      grasp.Reset();
+      grasp.Bind(1, object_id);
+      grasp.Bind(2, int64_t(r.index));
+      grasp.Bind(3, int64_t(g.candidate.face));
+      grasp.Bind(4, g.candidate.u);
+      grasp.Bind(5, g.candidate.v);
+      grasp.Bind(6, g.candidate.roll);
+      grasp.Bind(7, int64_t(g.candidate.preshape));
+      grasp.Bind(8, g.candidate.standoff);
+      grasp.BindBlob(9, PoseBlob(g.X_OE));
+      grasp.BindBlob(10, VectorBlob<4>(g.q_pre));
+      grasp.BindBlob(11, VectorBlob<4>(g.q_gr));
+      grasp.BindBlob(12, VectorBlob<3>(g.q_gr_distal));
+      grasp.Bind(13, int64_t(g.gws.force_closure ? 1 : 0));
+      grasp.Bind(14, g.gws.epsilon);
+      grasp.Bind(15, g.gws.volume);
+      grasp.Bind(16, g.gws.torque_scale);
+      grasp.Bind(17, int64_t(g.gws.rank));
+      grasp.Bind(18, int64_t(g.gws.n_primitives));
+      grasp.Bind(19, g.gws.reason);
+      grasp.Bind(20, int64_t(g.gws.n_planes()));
+      grasp.BindBlob(21, PlanesBlob(g.gws));
+      grasp.Bind(22, ContactsDocument(g).dump());
+      grasp.Step();
+    }
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  Exec("COMMIT");
+}
+
+void GraspDatabase::MarkComplete(int64_t object_id) {
+  Statement s(db_, "UPDATE objects SET complete = 1 WHERE id = ?");
+  s.Bind(1, object_id);
+  s.Step();
+}
+
+std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object) const {
+  std::vector<GraspRecord> out;
+  Statement s(db_, (std::string("SELECT ") + kGraspColumns +
+                    " FROM grasps g JOIN objects o ON g.object_id = o.id WHERE o.name = ? "
+                    "ORDER BY g.id")
+                       .c_str());
+  s.Bind(1, object);
+  while (s.Step()) out.push_back(RowToRecord(s, path_));
+  return out;
+}
+
+std::optional<GraspRecord> GraspDatabase::LoadGrasp(int64_t id) const {
+  Statement s(db_, (std::string("SELECT ") + kGraspColumns +
+                    " FROM grasps g JOIN objects o ON g.object_id = o.id WHERE g.id = ?")
+                       .c_str());
+  s.Bind(1, id);
+  if (!s.Step()) return std::nullopt;
+  return RowToRecord(s, path_);
+}
+
+int64_t GraspDatabase::FileBytes() {
+  sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(path_, ec);
+  return ec ? -1 : static_cast<int64_t>(n);
+}
+
+}  // namespace wg::grasp

@@ -1,0 +1,562 @@
+#include "sim/grasp_generator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "core/error.h"
+#include "grasp/wrench_space.h"
+
+namespace wg::sim {
+namespace {
+
+// Palm surface (palm box top and pad) above E along z_E, from models/barrett_hand.xml.
+constexpr double kPalmSurface = 0.0775;
+// The sweep starts this far from the face: beyond the reach of fully extended fingers
+// (knuckle 0.0754 + 0.07 + 0.0555 + tip 0.0095 above E, i.e. 0.133 m above the palm).
+constexpr double kSweepStart = 0.16;
+
+Eigen::Vector3d Axis(int i) { return Eigen::Vector3d::Unit(i); }
+
+struct Face {
+  int axis;              // 0, 1, 2
+  double sign;           // +1 / -1
+  int a1, a2;            // axes of the face's first and second directions
+};
+Face FaceOf(int face) { return {face / 2, face % 2 == 0 ? 1.0 : -1.0, (face / 2 + 1) % 3, (face / 2 + 2) % 3}; }
+
+// Centred grid of max(1, floor(edge / spacing)) points spaced `spacing` apart.
+std::vector<double> GridPoints(double edge, double spacing) {
+  const int n = std::max(1, static_cast<int>(std::floor(edge / spacing + 1e-9)));
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back((i - 0.5 * (n - 1)) * spacing);
+  return out;
+}
+
+// Which hand part a MuJoCo body belongs to: "f1", "f2", "f3" or "palm" (palm, knuckles, mount).
+std::string PartOf(const std::string& body) {
+  for (const char* f : {"f1", "f2", "f3"})
+    if (body.find(std::string("_") + f + "_") != std::string::npos) return f;
+  return "palm";
+}
+
+nlohmann::json Vec(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+std::string Fmt(double x) {
+  std::ostringstream s;
+  s.precision(9);
+  s << x;
+  return s.str();
+}
+std::string Fmt(const Eigen::VectorXd& v) {
+  std::string s;
+  for (int i = 0; i < v.size(); ++i) s += (i ? " " : "") + Fmt(v(i));
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json GeneratorParams::ToJson() const {
+  nlohmann::json j;
+  j["spacing"] = spacing;
+  j["rolls_deg"] = rolls_deg;
+  nlohmann::json pre = nlohmann::json::array();
+  for (const auto& p : preshapes) pre.push_back(Vec(p));
+  j["preshapes"] = pre;
+  j["standoffs"] = standoffs;
+  j["start_clearance"] = start_clearance;
+  j["sweep_step"] = sweep_step;
+  j["approach_speed"] = approach_speed;
+  j["backoff_speed"] = backoff_speed;
+  j["settle_time"] = settle_time;
+  j["close_velocity"] = close_velocity;
+  j["close_current"] = close_current;
+  j["stall_speed"] = stall_speed;
+  j["stall_time"] = stall_time;
+  j["close_timeout"] = close_timeout;
+  j["min_contact_force"] = min_contact_force;
+  j["merge_distance"] = merge_distance;
+  j["cone_edges"] = cone_edges;
+  j["contact_model"] = "pcwf";
+  return j;
+}
+
+void GeneratorParams::Validate(const std::string& source) const {
+  auto positive = [&](double x, const char* name) {
+    if (!(x > 0) || !std::isfinite(x)) throw core::InputError(source, name, "must be > 0");
+  };
+  positive(spacing, "spacing");
+  positive(start_clearance, "start_clearance");
+  positive(sweep_step, "sweep_step");
+  positive(approach_speed, "approach_speed");
+  positive(backoff_speed, "backoff_speed");
+  positive(close_velocity, "close_velocity");
+  positive(close_current, "close_current");
+  positive(stall_speed, "stall_speed");
+  positive(stall_time, "stall_time");
+  positive(close_timeout, "close_timeout");
+  if (rolls_deg.empty()) throw core::InputError(source, "rolls", "at least one roll angle");
+  if (preshapes.empty()) throw core::InputError(source, "preshapes", "at least one preshape");
+  if (standoffs.empty()) throw core::InputError(source, "standoffs", "at least one standoff");
+  for (double s : standoffs)
+    if (!(s >= 0) || s > 0.2) throw core::InputError(source, "standoffs", "each in [0, 0.2] m");
+  for (const auto& p : preshapes)
+    if (p(0) < 0 || p(0) > kSpreadMax || (p.tail<3>().array() < 0).any() ||
+        (p.tail<3>().array() > kProximalMax).any())
+      throw core::InputError(source, "preshapes", "spread in [0, pi], fingers in [0, 2.44] rad");
+  if (cone_edges < 3) throw core::InputError(source, "cone_edges", "must be >= 3");
+}
+
+std::vector<grasp::GraspCandidate> EnumerateCandidates(const core::ObjectSpec& object,
+                                                       const GeneratorParams& params) {
+  std::vector<grasp::GraspCandidate> out;
+  for (int face = 0; face < 6; ++face) {
+    const Face f = FaceOf(face);
+    for (double u : GridPoints(object.size(f.a1), params.spacing))
+      for (double v : GridPoints(object.size(f.a2), params.spacing))
+        for (double roll : params.rolls_deg)
+          for (int pre = 0; pre < static_cast<int>(params.preshapes.size()); ++pre)
+            for (double standoff : params.standoffs) {
+              grasp::GraspCandidate c;
+              c.index = static_cast<int>(out.size());
+              c.face = face;
+              c.u = u;
+              c.v = v;
+              c.roll = roll * M_PI / 180.0;
+              c.preshape = pre;
+              c.standoff = standoff;
+              out.push_back(c);
+            }
+  }
+  return out;
+}
+
+core::Pose CandidatePose(const core::ObjectSpec& object, const grasp::GraspCandidate& c,
+                         double palm_gap) {
+  const Face f = FaceOf(c.face);
+  const Eigen::Vector3d n = f.sign * Axis(f.axis);
+  const Eigen::Vector3d e1 = Axis(f.a1), e2 = Axis(f.a2);
+  const Eigen::Vector3d p_face = 0.5 * object.size(f.axis) * n + c.u * e1 + c.v * e2;
+  core::Pose X = core::Pose::Identity();
+  const Eigen::Vector3d z = -n;
+  const Eigen::Vector3d x = std::cos(c.roll) * e1 + std::sin(c.roll) * e2;
+  X.linear().col(0) = x;
+  X.linear().col(1) = z.cross(x);
+  X.linear().col(2) = z;
+  X.translation() = p_face + n * (kPalmSurface + palm_gap);
+  return X;
+}
+
+std::string HandModelHash() {
+  const std::string path = core::ResolvePath("models/barrett_hand.xml", WG_SOURCE_DIR);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path, "", "cannot read the hand model");
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  std::ostringstream constants;
+  constants.precision(17);
+  constants << kTorquePerAmp << " " << kBreakawayTorque << " " << kBreakawayTime << " "
+            << kBlockedSpeed << " " << kProximalMax << " " << kDistalMax << " " << kSpreadMax;
+  return grasp::StableHash(bytes.str() + "\n" + constants.str());
+}
+
+grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params) {
+  grasp::ObjectKey k;
+  k.name = object.name;
+  k.size = object.size;
+  k.mass = object.mass;
+  k.friction = object.friction;
+  k.hand_hash = HandModelHash();
+  k.params_json = params.ToJson().dump();
+  k.params_hash = grasp::StableHash(k.params_json);
+  k.n_candidates = static_cast<int>(EnumerateCandidates(object, params).size());
+  return k;
+}
+
+GraspGenerator::GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params)
+    : object_(object), params_(params), sim_(std::make_unique<HandSimulation>(object)) {}
+
+GraspGenerator::GraspGenerator(const GraspGenerator& other)
+    : object_(other.object_),
+      params_(other.params_),
+      sim_(std::make_unique<HandSimulation>(*other.sim_)) {}
+
+bool GraspGenerator::TouchesObject() {
+  const mjData* d = sim_->data();
+  const mjModel* m = sim_->model();
+  const int object_body = m->nbody - 1;  // the object is composed last (hand_simulation.cc)
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if ((m->geom_bodyid[c.geom1] == object_body) != (m->geom_bodyid[c.geom2] == object_body) &&
+        c.dist < 0)
+      return true;
+  }
+  return false;
+}
+
+double GraspGenerator::FirstTouchGap(const grasp::GraspCandidate& c, bool* start_collision) {
+  // the hand is placed once (PlaceHand resets the whole mjData, which costs more than the rest of
+  // a candidate), then only its free joint is shifted along z_E and collisions are recomputed:
+  // a rigid translation of the whole hand, so X_OE(gap) = CandidatePose(gap) exactly
+  sim_->PlaceHand(CandidatePose(object_, c, kSweepStart), params_.preshapes[c.preshape]);
+  const mjModel* m = sim_->model();
+  mjData* d = sim_->data();
+  free_qpos_ = m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, "hand_free")];
+  sweep_p0_ = Eigen::Vector3d(d->qpos[free_qpos_], d->qpos[free_qpos_ + 1], d->qpos[free_qpos_ + 2]);
+  sweep_z_ = CandidatePose(object_, c, 0).linear().col(2);
+  auto touches = [&](double gap) {
+    ShiftHand(kSweepStart - gap);
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+    return TouchesObject();
+  };
+  *start_collision = touches(kSweepStart);
+  if (*start_collision) return kSweepStart;
+  // linear sweep towards the face, then bisection of the step that first touches
+  double clear = kSweepStart, hit = -1;
+  for (double gap = kSweepStart - params_.sweep_step; gap > -0.01; gap -= params_.sweep_step) {
+    if (touches(gap)) {
+      hit = gap;
+      break;
+    }
+    clear = gap;
+  }
+  if (hit < -0.5) return -1;  // the palm passed the face without touching: cannot happen
+  for (int i = 0; i < 6; ++i) {
+    const double mid = 0.5 * (clear + hit);
+    (touches(mid) ? hit : clear) = mid;
+  }
+  return clear;
+}
+
+void GraspGenerator::ShiftHand(double along) {
+  const Eigen::Vector3d p = sweep_p0_ + along * sweep_z_;
+  for (int i = 0; i < 3; ++i) sim_->data()->qpos[free_qpos_ + i] = p(i);
+}
+
+grasp::CandidateResult GraspGenerator::Simulate(const grasp::GraspCandidate& c) {
+  grasp::CandidateResult result;
+  result.index = c.index;
+  HandSimulation& hs = *sim_;
+  const double dt = hs.model()->opt.timestep;
+  const Eigen::Vector4d q_pre = params_.preshapes[c.preshape];
+  try {
+    // 1. start: the preshaped hand start_clearance before the first touch
+    bool start_collision = false;
+    const double touch_gap = FirstTouchGap(c, &start_collision);
+    if (start_collision) {
+      result.outcome = grasp::CandidateOutcome::kStartCollision;
+      return result;
+    }
+    if (touch_gap < -0.5) {
+      result.outcome = grasp::CandidateOutcome::kNoTouch;
+      return result;
+    }
+    // the hand is still at rest where PlaceHand put it (only collisions were computed since):
+    // shift it to the start, aim the mocap target there and recompute the state
+    double gap = touch_gap + params_.start_clearance;
+    ShiftHand(kSweepStart - gap);
+    hs.SetHandTarget(CandidatePose(object_, c, gap));
+    mj_forward(hs.model(), hs.data());
+    if (TouchesObject()) {
+      result.outcome = grasp::CandidateOutcome::kStartCollision;
+      return result;
+    }
+    // 2. approach until the first hand-object contact
+    const double travel_end = touch_gap - params_.start_clearance;
+    bool touched = false;
+    while (gap > travel_end) {
+      gap -= params_.approach_speed * dt;
+      hs.SetHandTarget(CandidatePose(object_, c, gap));
+      hs.Step();
+      ++steps_;
+      if (TouchesObject()) {
+        touched = true;
+        break;
+      }
+    }
+    if (!touched) {
+      result.outcome = grasp::CandidateOutcome::kNoTouch;
+      return result;
+    }
+    // 3. back off by the standoff from the actual touch position, keeping the approach direction
+    const core::Pose X_cmd = CandidatePose(object_, c, gap);
+    const Eigen::Vector3d z_E = X_cmd.linear().col(2);
+    const Eigen::Vector3d p_touch = hs.HandPose().translation();
+    core::Pose target = X_cmd;
+    const int backoff_steps =
+        static_cast<int>(std::ceil(c.standoff / (params_.backoff_speed * dt)));
+    const int settle_steps = static_cast<int>(std::ceil(params_.settle_time / dt));
+    for (int i = 1; i <= backoff_steps + settle_steps; ++i) {
+      const double s = c.standoff * std::min(1.0, double(i) / std::max(1, backoff_steps));
+      target.translation() = p_touch - s * z_E;
+      hs.SetHandTarget(target);
+      hs.Step();
+      ++steps_;
+    }
+    // 4. close the fingers with the gripper model until they stall
+    HandCommand close;
+    close.target << q_pre(0), kProximalMax, kProximalMax, kProximalMax;
+    close.max_velocity.setConstant(params_.close_velocity);
+    close.max_current.setConstant(params_.close_current);
+    hs.hand().SetCommand(close);
+    const mjModel* m = hs.model();
+    std::vector<int> dofs;
+    for (int k = 1; k <= 3; ++k)
+      for (const char* j : {"_proximal_joint", "_distal_joint"})
+        dofs.push_back(m->jnt_dofadr[RequireId(m, mjOBJ_JOINT, "hand_f" + std::to_string(k) + j)]);
+    double t = 0, still = 0;
+    while (t < params_.close_timeout) {
+      hs.Step();
+      ++steps_;
+      t += dt;
+      double fastest = 0;
+      for (int dof : dofs) fastest = std::max(fastest, std::abs(hs.data()->qvel[dof]));
+      still = fastest < params_.stall_speed ? still + dt : 0;
+      // the motors need a few steps to start moving: no stall before 50 ms
+      if (t > 0.05 && still >= params_.stall_time) break;
+    }
+    // 5. contacts at stall, merged per hand part
+    struct Merged {
+      std::string part;
+      Eigen::Vector3d p_sum = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
+      Eigen::Vector3d first = Eigen::Vector3d::Zero();
+      double force = 0, friction = 0;
+    };
+    std::vector<Merged> merged;
+    for (const HandObjectContact& hc : hs.Contacts()) {
+      if (!(hc.normal_force > params_.min_contact_force)) continue;
+      const std::string part = PartOf(hc.hand_body);
+      Merged* into = nullptr;
+      for (Merged& mg : merged)
+        if (mg.part == part && (mg.first - hc.p_O).norm() < params_.merge_distance) into = &mg;
+      if (!into) {
+        merged.push_back({part, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), hc.p_O, 0,
+                          hc.friction});
+        into = &merged.back();
+      }
+      into->p_sum += hc.normal_force * hc.p_O;
+      into->n_sum += hc.normal_force * hc.n_O;
+      into->force += hc.normal_force;
+    }
+    std::vector<std::string> parts;
+    for (const Merged& mg : merged)
+      if (std::find(parts.begin(), parts.end(), mg.part) == parts.end()) parts.push_back(mg.part);
+    if (parts.size() < 2) {
+      result.outcome = grasp::CandidateOutcome::kTooFewContacts;
+      return result;
+    }
+    grasp::GraspRecord g;
+    g.object = object_.name;
+    g.candidate = c;
+    g.X_OE = hs.HandPose();
+    g.q_pre = q_pre;
+    const HandState state = hs.hand_state();
+    g.q_gr = state.q;
+    g.q_gr_distal = state.q_distal;
+    g.contacts.params.model = grasp::ContactModel::kPointWithFriction;
+    g.contacts.params.mu = merged.front().friction;
+    g.contacts.params.cone_edges = params_.cone_edges;
+    g.contacts.com = Eigen::Vector3d::Zero();
+    g.contacts.r_max = 0.5 * object_.size.norm();
+    for (const Merged& mg : merged) {
+      grasp::Contact ct;
+      ct.p = mg.p_sum / mg.force;
+      ct.n = mg.n_sum.normalized();
+      ct.t = grasp::DefaultTangent(ct.n);
+      if (mg.friction != g.contacts.params.mu) ct.mu = mg.friction;
+      g.contacts.contacts.push_back(ct);
+      g.parts.push_back(mg.part);
+      g.normal_forces.push_back(mg.force);
+    }
+    g.gws = grasp::BuildWrenchSpace(g.contacts);
+    result.outcome = grasp::CandidateOutcome::kGrasp;
+    result.grasp = std::move(g);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const core::InputError*>(&e)) throw;
+    // an unstable step (MuJoCo's warning): counted, never stored
+    result.outcome = grasp::CandidateOutcome::kSimulationError;
+    result.grasp.reset();
+  }
+  return result;
+}
+
+GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& object,
+                              const GeneratorParams& params, const GenerateOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  params.Validate("generator parameters");
+  const grasp::ObjectKey key = MakeObjectKey(object, params);
+  const int64_t object_id = db.EnsureObject(key);
+  const std::vector<grasp::GraspCandidate> candidates = EnumerateCandidates(object, params);
+  std::vector<bool> done(candidates.size(), false);
+  for (int i : db.DoneCandidates(object_id))
+    if (i >= 0 && i < static_cast<int>(done.size())) done[i] = true;
+  std::vector<int> todo;
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (!done[i]) todo.push_back(static_cast<int>(i));
+  GenerateReport report;
+  report.total = static_cast<int>(candidates.size());
+  report.resumed = report.total - static_cast<int>(todo.size());
+  if (options.limit >= 0 && static_cast<int>(todo.size()) > options.limit) todo.resize(options.limit);
+
+  // workers take candidates in order from a shared counter; the calling thread commits results
+  // strictly in candidate order, so ids and the set of done candidates never depend on timing
+  const int jobs = std::max(1, std::min<int>(options.jobs, std::max<size_t>(1, todo.size())));
+  std::vector<std::unique_ptr<GraspGenerator>> generators;
+  if (!todo.empty()) {
+    generators.push_back(std::make_unique<GraspGenerator>(object, params));
+    for (int w = 1; w < jobs; ++w) generators.push_back(std::make_unique<GraspGenerator>(*generators[0]));
+  }
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<std::optional<grasp::CandidateResult>> results(todo.size());
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;
+  std::vector<std::thread> threads;
+  for (size_t w = 0; w < generators.size(); ++w) {
+    threads.emplace_back([&, w] {
+      for (;;) {
+        if (stop.load() || (options.cancel && options.cancel->load())) break;
+        const size_t i = next.fetch_add(1);
+        if (i >= todo.size()) break;
+        try {
+          grasp::CandidateResult r = generators[w]->Simulate(candidates[todo[i]]);
+          std::lock_guard<std::mutex> lock(mu);
+          results[i] = std::move(r);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mu);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+        }
+        cv.notify_all();
+      }
+      cv.notify_all();
+    });
+  }
+
+  size_t committed = 0;
+  auto last_commit = Clock::now();
+  std::vector<grasp::CandidateResult> batch;
+  GenerateProgress progress;
+  progress.total = report.total;
+  progress.resumed = report.resumed;
+  progress.done = report.resumed;
+  auto commit = [&] {
+    if (batch.empty()) return;
+    db.CommitBatch(object_id, batch);
+    for (const grasp::CandidateResult& r : batch) {
+      ++report.simulated;
+      ++report.outcome_counts[static_cast<int>(r.outcome)];
+      if (r.grasp) {
+        ++report.grasps;
+        if (r.grasp->gws.force_closure) ++report.force_closure;
+      }
+    }
+    batch.clear();
+    last_commit = Clock::now();
+    progress.done = report.resumed + report.simulated;
+    progress.grasps = report.grasps;
+    progress.elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (options.progress) options.progress(progress);
+  };
+  try {
+    while (committed < todo.size()) {
+      std::unique_lock<std::mutex> lock(mu);
+      cv.wait_for(lock, std::chrono::milliseconds(100), [&] {
+        return results[committed].has_value() || failure || stop.load() ||
+               (options.cancel && options.cancel->load());
+      });
+      while (committed < todo.size() && results[committed]) {
+        batch.push_back(std::move(*results[committed]));
+        results[committed].reset();
+        ++committed;
+      }
+      const bool cancelled = options.cancel && options.cancel->load();
+      const bool halted = failure || stop.load() || cancelled;
+      lock.unlock();
+      const bool due = static_cast<int>(batch.size()) >= options.batch ||
+                       Clock::now() - last_commit > std::chrono::milliseconds(500) ||
+                       committed == todo.size();
+      if (halted) {
+        // keep what is complete in order; the rest is simulated again on resume
+        commit();
+        report.cancelled = cancelled;
+        break;
+      }
+      if (due) commit();
+    }
+  } catch (...) {
+    stop = true;
+    for (auto& t : threads) t.join();
+    throw;
+  }
+  stop = true;
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (const auto& g : generators) report.steps += g->steps();
+  report.complete = report.resumed + report.simulated == report.total;
+  if (report.complete) db.MarkComplete(object_id);
+  report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return report;
+}
+
+std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(const std::string& db_path,
+                                                       const core::ObjectSpec& object,
+                                                       const GeneratorParams& params,
+                                                       const GenerateOptions& options) {
+  grasp::GraspDatabase db(db_path, true);
+  const std::optional<grasp::ObjectSummary> stored = db.FindObject(object.name);
+  if (stored && stored->complete) {
+    db.EnsureObject(MakeObjectKey(object, params));  // refuses a stale set
+  } else {
+    GenerateGrasps(db, object, params, options);
+  }
+  return db.LoadGrasps(object.name);
+}
+
+ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object, const std::vector<PlotSphere>& spheres,
+                               const Eigen::Vector3d& view_dir, int width, int height) {
+  double reach = 0.5 * object.size.norm();
+  for (const PlotSphere& s : spheres) reach = std::max(reach, s.p_O.norm() + s.radius);
+  const double fovy = 40;
+  const double distance = 1.1 * reach / std::sin(0.5 * fovy * M_PI / 180.0);
+  const Eigen::Vector3d f = -view_dir.normalized();  // camera looks along f at the origin
+  Eigen::Vector3d x = f.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d y = x.cross(f);
+  std::ostringstream xml;
+  xml << "<mujoco model=\"grasp_plot\">\n"
+      << "  <visual><global offwidth=\"" << width << "\" offheight=\"" << height << "\"/>"
+      << "<quality shadowsize=\"0\" offsamples=\"4\"/>"
+      << "<headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.6 0.6 0.6\"/></visual>\n"
+      << "  <worldbody>\n"
+      << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\"/>\n"
+      << "    <geom name=\"object\" type=\"box\" size=\"" << Fmt(Eigen::VectorXd(0.5 * object.size))
+      << "\" rgba=\"" << Fmt(Eigen::VectorXd(object.rgba)) << "\"/>\n";
+  for (const PlotSphere& s : spheres)
+    xml << "    <geom type=\"sphere\" contype=\"0\" conaffinity=\"0\" size=\"" << Fmt(s.radius)
+        << "\" pos=\"" << Fmt(Eigen::VectorXd(s.p_O)) << "\" rgba=\"" << Fmt(Eigen::VectorXd(s.rgba))
+        << "\"/>\n";
+  xml << "    <camera name=\"plot_cam\" fovy=\"" << fovy << "\" pos=\""
+      << Fmt(Eigen::VectorXd(-distance * f)) << "\" xyaxes=\"" << Fmt(Eigen::VectorXd(x)) << " "
+      << Fmt(Eigen::VectorXd(y)) << "\"/>\n"
+      << "  </worldbody>\n</mujoco>\n";
+  return CompileModel(xml.str(), {}, "grasp plot model");
+}
+
+}  // namespace wg::sim
