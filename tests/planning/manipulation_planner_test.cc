@@ -1,0 +1,148 @@
+// The manipulation planner (paper steps 1-5) on the default scenario with the default top grasp:
+// the action sequence, the approach and task poses reached by FK, per-grasp failures as values,
+// and the selection among grasps.
+#include <gtest/gtest.h>
+
+#include "core/plan.h"
+#include "core/scenario.h"
+#include "planning/manipulation_planner.h"
+
+namespace wg::planning {
+namespace {
+
+const std::string kScenario = std::string(WG_SOURCE_DIR) + "/scenes/lift_up.yaml";
+
+class Manipulation : public ::testing::Test {
+ protected:
+  Manipulation()
+      : scenario_(core::LoadScenario(kScenario)),
+        arm_([] {
+          robot::ArmModelConfig c;
+          c.hand_required = true;
+          return robot::ArmModel(c);
+        }()),
+        world_(CollisionWorld::FromScenario(arm_, scenario_)),
+        ik_(arm_),
+        planner_(world_, ik_) {}
+
+  core::Scenario scenario_;
+  robot::ArmModel arm_;
+  CollisionWorld world_;
+  LwrIk ik_;
+  ManipulationPlanner planner_;
+};
+
+TEST_F(Manipulation, DefaultScenarioWithTopGraspYieldsThePaperPlan) {
+  const GraspCandidate g = TopGrasp(world_, 0);
+  const ManipulationProblem problem = ProblemFromScenario(scenario_, world_, {g});
+  const ManipulationResult r = planner_.Plan(problem);
+  ASSERT_TRUE(r.status.ok) << r.status.reason;
+  ASSERT_EQ(r.best, 0);
+  const GraspOutcome& o = r.outcomes[0];
+  EXPECT_EQ(o.failed_step, PlanStep::kNone);
+  EXPECT_GE(o.ik_cost, 0);
+
+  const std::vector<core::PlanAction>& a = r.plan.actions;
+  ASSERT_EQ(a.size(), 6u);
+  const std::vector<std::string> names = {"MoveGripper", "MoveJoint", "MoveTask",
+                                          "MoveGripper", "Grasp",     "MoveTask"};
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(core::ActionName(a[i]), names[i]) << i;
+
+  const auto& preshape = std::get<core::MoveGripperAction>(a[0]);
+  EXPECT_TRUE(preshape.q.isApprox(g.q_pre));
+  // the joint path ends at the pre-grasp configuration, at rest, and E is retreated there
+  const auto& move = std::get<core::MoveJointAction>(a[1]);
+  ASSERT_FALSE(move.s_q.empty());
+  EXPECT_TRUE(move.s_q.back().q.isApprox(o.q_pregrasp));
+  EXPECT_TRUE(move.s_q.back().qdot.isZero());
+  EXPECT_LE(PeakVelocityRatio(scenario_.robot.q0, move.s_q, arm_.velocity_limits()), 0.5 + 1e-9);
+  const core::Pose X_WE_grasp = world_.objects()[0].X_WO * g.X_OE;
+  const core::Pose X_WE_pre = world_.HandPose(o.q_pregrasp);
+  EXPECT_NEAR((X_WE_pre.translation() - X_WE_grasp.translation()).norm(), 0.08, 1e-6);
+  EXPECT_NEAR((X_WE_grasp.inverse() * X_WE_pre).translation().z(), -0.08, 1e-6);
+  // the approach reaches the grasp pose, and the grasp configuration's FK is that pose
+  const auto& approach = std::get<core::MoveTaskAction>(a[2]);
+  ASSERT_EQ(approach.s_r.size(), 1u);
+  EXPECT_LT(core::ComparePoses(approach.s_r[0].X_WE, X_WE_grasp).position, 1e-9);
+  EXPECT_LT(core::ComparePoses(world_.HandPose(o.q_grasp), X_WE_grasp).position, 1e-6);
+  EXPECT_GE(approach.s_r[0].t, 0.08 / 0.05 - 1e-9);  // at most 5 cm/s
+  // closing with the squeeze beyond q_gr, below the breakaway current
+  const auto& close = std::get<core::MoveGripperAction>(a[3]);
+  for (int f = 1; f < 4; ++f) {
+    EXPECT_NEAR(close.q(f), g.q_gr(f) + 0.35, 1e-9);
+    EXPECT_LT(close.current(f), 1.0);
+  }
+  // the task: every waypoint is X_WO_k X_OE, and the IK-checked configurations' FK reaches it
+  const auto& carry = std::get<core::MoveTaskAction>(a[5]);
+  const std::vector<core::Pose> X_WO_task = problem.X_WO_task;
+  ASSERT_EQ(carry.s_r.size(), X_WO_task.size());
+  for (std::size_t k = 0; k < X_WO_task.size(); ++k) {
+    const core::PoseError e = core::ComparePoses(carry.s_r[k].X_WE, X_WO_task[k] * g.X_OE);
+    EXPECT_LT(e.position, 1e-9);
+    EXPECT_LT(e.rotation, 1e-9);
+  }
+  ASSERT_GE(o.q_task.size(), 2u);
+  const core::PoseError end = core::ComparePoses(world_.HandPose(o.q_task.back()),
+                                                 X_WO_task.back() * g.X_OE);
+  EXPECT_LT(end.position, 1e-6);
+  EXPECT_LT(end.rotation, 1e-6);
+  // the lift is 0.1 m at most 5 cm/s
+  EXPECT_GE(carry.s_r[0].t, 0.1 / 0.05 - 1e-9);
+
+  // the plan survives the file format
+  const core::Plan back = core::ParsePlan(core::PlanToYaml(r.plan), "test");
+  EXPECT_EQ(back.actions.size(), a.size());
+}
+
+TEST_F(Manipulation, SameSeedSamePlan) {
+  const ManipulationProblem p = ProblemFromScenario(scenario_, world_, {TopGrasp(world_, 0)});
+  EXPECT_EQ(core::PlanToYaml(planner_.Plan(p).plan), core::PlanToYaml(planner_.Plan(p).plan));
+}
+
+TEST_F(Manipulation, FailingGraspsAreDiscardedWithStepAndReasonAndTheBestPlanWins) {
+  GraspCandidate top = TopGrasp(world_, 0);
+  top.id = 1;
+  top.M = 0.5;
+  // E deep inside the table below the object: unreachable without collision
+  GraspCandidate below = top;
+  below.id = 2;
+  below.X_OE.translation() << 0, 0, -0.3;
+  // the same grasp again with a higher M: equal IK cost, so M decides
+  GraspCandidate better = top;
+  better.id = 3;
+  better.M = 0.9;
+  const ManipulationResult r =
+      planner_.Plan(ProblemFromScenario(scenario_, world_, {top, below, better}));
+  ASSERT_TRUE(r.status.ok) << r.status.reason;
+  ASSERT_EQ(r.outcomes.size(), 3u);
+  EXPECT_TRUE(r.outcomes[0].status.ok);
+  EXPECT_FALSE(r.outcomes[1].status.ok);
+  EXPECT_EQ(r.outcomes[1].failed_step, PlanStep::kGraspIk) << r.outcomes[1].status.reason;
+  EXPECT_FALSE(r.outcomes[1].status.reason.empty());
+  EXPECT_TRUE(r.outcomes[1].plan.actions.empty());
+  EXPECT_TRUE(r.outcomes[2].status.ok);
+  EXPECT_EQ(r.outcomes[0].ik_cost, r.outcomes[2].ik_cost);
+  EXPECT_EQ(r.best, 2);
+
+  // only the failing grasp: no plan, the reason names the grasp and the step
+  const ManipulationResult none = planner_.Plan(ProblemFromScenario(scenario_, world_, {below}));
+  EXPECT_FALSE(none.status.ok);
+  EXPECT_NE(none.status.reason.find("grasp 2: grasp_ik"), std::string::npos)
+      << none.status.reason;
+  EXPECT_TRUE(none.plan.actions.empty());
+}
+
+TEST_F(Manipulation, TaskPathThroughTheTableFailsAtStepFive) {
+  core::Scenario s = scenario_;
+  s.task->poses = {core::TaskPoseSpec{}};
+  s.task->poses[0].translate << 0, 0, -0.05;  // push the box into the table
+  const ManipulationResult r =
+      planner_.Plan(ProblemFromScenario(s, world_, {TopGrasp(world_, 0)}));
+  ASSERT_FALSE(r.status.ok);
+  EXPECT_EQ(r.outcomes[0].failed_step, PlanStep::kTaskPath) << r.outcomes[0].status.reason;
+  EXPECT_NE(r.outcomes[0].status.reason.find("table_top"), std::string::npos)
+      << r.outcomes[0].status.reason;
+}
+
+}  // namespace
+}  // namespace wg::planning
