@@ -79,7 +79,7 @@ void WriteLog(const std::vector<Sample>& samples, const std::string& path) {
 void WritePlot(const std::vector<Sample>& samples, const std::vector<std::pair<double, std::string>>& events,
                const std::string& path) {
   render::LinePlot p;
-  p.title = "External force on the tool, frame E: estimated from joint torques (solid), wrist F/T (dashed)";
+  p.title = "Force on the tool in E: from joint torques (solid), wrist F/T sensor (dashed)";
   p.x_label = "t [s]";
   p.y_label = "F [N]";
   const int colours[3][3] = {{220, 50, 50}, {40, 160, 40}, {40, 80, 220}};

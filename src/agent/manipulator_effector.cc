@@ -79,6 +79,11 @@ void ManipulatorEffector::Fail(const std::string& reason) {
 }
 
 void ManipulatorEffector::EstimateWrench() {
+  // before the arm has been commanded its torque sensors read nothing meaningful
+  if (!have_setpoint_) {
+    wrench_E_.setZero();
+    return;
+  }
   // static balance: tau_measured - tau_model = -J^T F_ext  =>  F_ext = -(J^T)^+ (tau_m - tau_model)
   const Vector7 tau_ext = reading_.tau_measured - reading_.tau_model;
   const Eigen::Matrix<double, 6, 7>& J = reading_.J_WE;
@@ -89,11 +94,11 @@ void ManipulatorEffector::EstimateWrench() {
 
 EffectorStatus ManipulatorEffector::Step(double t_now) {
   reading_ = arm_.Read();
-  EstimateWrench();
   if (!have_setpoint_) {
     HoldHere();
     return status_;
   }
+  EstimateWrench();
   if (motion_ == Motion::kNone || status_.state == EffectorState::kError) {
     arm_.Command(setpoint_);
     return status_;

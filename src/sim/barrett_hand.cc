@@ -71,7 +71,7 @@ void BarrettHandController::Update(mjData* d, double dt) {
     const double step = std::clamp(command_.target(k) - theta_(k), -command_.max_velocity(k) * dt,
                                    command_.max_velocity(k) * dt);
     theta_(k) += step;
-    theta_dot_(k) = step / dt;
+    theta_dot_(k) = dt > 0 ? step / dt : 0.0;
   }
   // spread
   {

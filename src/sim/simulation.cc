@@ -19,6 +19,10 @@ Simulation::Simulation(const core::Scenario& scenario)
   ArmCommand hold;
   hold.q_d = scenario.robot.q0;
   arm_->SetCommand(hold);
+  // a consistent state at t = 0: controls computed once, so the torque sensors read the holding torque
+  mj_forward(model_.get(), data_.get());
+  arm_->Update(model_.get(), data_.get());
+  hand_->Update(data_.get(), 0.0);
   mj_forward(model_.get(), data_.get());
 
   ft_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_ft_site");
