@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   wg::app::RegisterRender(root, registry);
   wg::app::RegisterIk(root, registry);
   wg::app::RegisterGws(root, registry);
+  wg::app::RegisterGrasps(root, registry);
 
   try {
     root.parse(argc, argv);

@@ -1,0 +1,434 @@
+// `wrenchgrasp grasps generate|list|show|evaluate`: the grasp database of paper IV-B.
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "core/scenario.h"
+#include "grasp/contacts_json.h"
+#include "grasp/grasp_database.h"
+#include "grasp/quality.h"
+#include "grasp/selection.h"
+#include "grasp/task_wrenches.h"
+#include "render/scene_renderer.h"
+#include "render/video_writer.h"
+#include "sim/grasp_generator.h"
+
+namespace wg::app {
+namespace {
+
+using nlohmann::json;
+
+// SIGINT asks the generator to stop after its next commit; a second SIGINT kills as usual.
+std::atomic<bool> g_interrupted{false};
+extern "C" void OnSigint(int) {
+  g_interrupted = true;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+json Number(double x) { return std::isfinite(x) ? json(x) : json(); }
+json Vec(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+const core::ObjectSpec& PickObject(const core::Scenario& s, const std::string& name) {
+  std::string want = name;
+  if (want.empty()) want = s.task ? s.task->object : (s.objects.empty() ? "" : s.objects[0].name);
+  const core::ObjectSpec* o = s.FindObject(want);
+  if (!o) throw core::InputError(s.file, "--object", "the scenario has no object named '" + want + "'");
+  return *o;
+}
+
+// ---------------------------------------------------------------------------------- generate
+struct GenerateArgs {
+  std::string scenario, object, db;
+  int jobs = 1;
+  int limit = -1;
+  int batch = 32;
+  sim::GeneratorParams params;
+  bool json = false;
+};
+
+// A progress bar on a terminal, plain lines every 5 s otherwise (logs, CI).
+class ProgressPrinter {
+ public:
+  ProgressPrinter() : tty_(isatty(STDERR_FILENO) != 0) {}
+  void operator()(const sim::GenerateProgress& p) {
+    const int run_done = p.done - p.resumed;
+    const double rate = p.elapsed > 0 ? run_done / p.elapsed : 0;
+    const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+    const double frac = p.total > 0 ? double(p.done) / p.total : 1;
+    char line[200];
+    if (tty_) {
+      const int width = 30, fill = static_cast<int>(frac * width);
+      std::string bar(fill, '#');
+      bar.resize(width, '.');
+      std::snprintf(line, sizeof(line), "\r[%s] %d/%d %5.1f%%  %.1f cand/s  ETA %.0f s  %d grasps ",
+                    bar.c_str(), p.done, p.total, 100 * frac, rate, eta, p.grasps);
+      std::fputs(line, stderr);
+      if (p.done == p.total) std::fputs("\n", stderr);
+      std::fflush(stderr);
+    } else if (p.elapsed - last_ >= 5.0 || p.done == p.total) {
+      last_ = p.elapsed;
+      spdlog::info("grasps: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps", p.done,
+                   p.total, 100 * frac, rate, eta, p.grasps);
+    }
+  }
+
+ private:
+  bool tty_;
+  double last_ = -1e9;
+};
+
+int RunGenerate(const GenerateArgs& a) {
+  const core::Scenario scenario = core::LoadScenario(a.scenario);
+  const core::ObjectSpec& object = PickObject(scenario, a.object);
+  a.params.Validate("grasps generate");
+  if (a.jobs < 1) throw core::InputError("--jobs", "", "must be >= 1");
+  grasp::GraspDatabase db(a.db, true);
+  sim::GenerateOptions options;
+  options.jobs = a.jobs;
+  options.batch = std::max(1, a.batch);
+  options.limit = a.limit;
+  auto printer = std::make_shared<ProgressPrinter>();
+  options.progress = [printer](const sim::GenerateProgress& p) { (*printer)(p); };
+  options.cancel = &g_interrupted;
+  g_interrupted = false;
+  std::signal(SIGINT, OnSigint);
+  const sim::GenerateReport r = sim::GenerateGrasps(db, object, a.params, options);
+  std::signal(SIGINT, SIG_DFL);
+  const std::optional<grasp::ObjectSummary> s = db.FindObject(object.name);
+  const double rate = r.seconds > 0 ? r.simulated / r.seconds : 0;
+  if (a.json) {
+    json out;
+    out["db"] = a.db;
+    out["object"] = object.name;
+    out["candidates"] = r.total;
+    out["resumed"] = r.resumed;
+    out["simulated"] = r.simulated;
+    out["grasps_this_run"] = r.grasps;
+    out["grasps"] = s ? s->grasps : 0;
+    out["force_closure"] = s ? s->force_closure : 0;
+    json reasons;
+    for (int k = 0; k < grasp::kNumCandidateOutcomes; ++k)
+      reasons[grasp::CandidateOutcomeName(grasp::CandidateOutcome(k))] = s ? s->outcome_counts[k] : 0;
+    out["outcomes"] = reasons;
+    out["seconds"] = r.seconds;
+    out["candidates_per_second"] = rate;
+    out["steps"] = r.steps;
+    out["complete"] = r.complete;
+    out["interrupted"] = r.cancelled;
+    out["db_bytes"] = db.FileBytes();
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << object.name << ": " << r.total << " candidates, " << r.resumed
+              << " done before, " << r.simulated << " simulated in " << r.seconds << " s ("
+              << rate << " /s with " << a.jobs << " jobs)\n";
+    if (s) {
+      std::cout << "stored grasps: " << s->grasps << ", force closure: " << s->force_closure;
+      for (int k = 1; k < grasp::kNumCandidateOutcomes; ++k)
+        std::cout << ", " << grasp::CandidateOutcomeName(grasp::CandidateOutcome(k)) << ": "
+                  << s->outcome_counts[k];
+      std::cout << "\n";
+    }
+  }
+  if (r.cancelled) {
+    spdlog::warn("interrupted: {} of {} candidates done; run the same command again to resume",
+                 r.resumed + r.simulated, r.total);
+    return 1;
+  }
+  return r.complete ? 0 : 1;
+}
+
+// ---------------------------------------------------------------------------------- list
+struct ListArgs {
+  std::string db;
+  bool json = false;
+};
+
+int RunList(const ListArgs& a) {
+  grasp::GraspDatabase db(a.db, false);
+  const auto objects = db.ListObjects();
+  if (a.json) {
+    json out = json::array();
+    for (const auto& o : objects) {
+      json j;
+      j["object"] = o.key.name;
+      j["size"] = Vec(o.key.size);
+      j["friction"] = o.key.friction;
+      j["mass"] = o.key.mass;
+      j["candidates"] = o.key.n_candidates;
+      j["candidates_done"] = o.candidates_done;
+      j["complete"] = o.complete;
+      j["grasps"] = o.grasps;
+      j["force_closure"] = o.force_closure;
+      json reasons;
+      for (int k = 0; k < grasp::kNumCandidateOutcomes; ++k)
+        reasons[grasp::CandidateOutcomeName(grasp::CandidateOutcome(k))] = o.outcome_counts[k];
+      j["outcomes"] = reasons;
+      j["hand_hash"] = o.key.hand_hash;
+      j["params"] = json::parse(o.key.params_json);
+      out.push_back(j);
+    }
+    std::cout << json{{"db", a.db}, {"objects", out}}.dump(2) << "\n";
+    return 0;
+  }
+  if (objects.empty()) std::cout << a.db << ": no objects\n";
+  for (const auto& o : objects) {
+    const double share = o.grasps > 0 ? 100.0 * o.force_closure / o.grasps : 0;
+    std::cout << o.key.name << "  size " << o.key.size.transpose() << "  " << o.candidates_done << "/"
+              << o.key.n_candidates << " candidates" << (o.complete ? "" : " (incomplete)") << ", "
+              << o.grasps << " grasps, " << o.force_closure << " force closure (" << share
+              << " %)\n";
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------- show
+struct ShowArgs {
+  std::string db;
+  int64_t id = 0;
+  bool json = false;
+};
+
+// The whole grasp; its top level is also a contacts.json document, so `wrenchgrasp gws
+// --contacts` reads this output as it is and recomputes the same GWS.
+json GraspJson(const grasp::GraspRecord& g) {
+  json doc = grasp::ContactsToJson(g.contacts);
+  for (size_t i = 0; i < g.contacts.contacts.size(); ++i) {
+    if (i < g.parts.size()) doc["contacts"][i]["part"] = g.parts[i];
+    if (i < g.normal_forces.size()) doc["contacts"][i]["normal_force"] = g.normal_forces[i];
+  }
+  doc["id"] = g.id;
+  doc["object"] = g.object;
+  doc["candidate"] = {{"index", g.candidate.index},
+                      {"face", grasp::FaceName(g.candidate.face)},
+                      {"u", g.candidate.u},
+                      {"v", g.candidate.v},
+                      {"roll_deg", g.candidate.roll * 180 / M_PI},
+                      {"preshape", g.candidate.preshape},
+                      {"standoff", g.candidate.standoff}};
+  doc["X_OE"] = Vec(core::Vector7FromPose(g.X_OE));
+  doc["q_pre"] = Vec(g.q_pre);
+  doc["q_gr"] = Vec(g.q_gr);
+  doc["q_gr_distal"] = Vec(g.q_gr_distal);
+  doc["force_closure"] = g.gws.force_closure;
+  doc["epsilon"] = g.gws.epsilon;
+  doc["volume"] = g.gws.volume;
+  doc["n_planes"] = g.gws.n_planes();
+  doc["rank"] = g.gws.rank;
+  doc["gws_torque_scale"] = g.gws.torque_scale;
+  return doc;
+}
+
+int RunShow(const ShowArgs& a) {
+  grasp::GraspDatabase db(a.db, false);
+  const std::optional<grasp::GraspRecord> g = db.LoadGrasp(a.id);
+  if (!g) throw core::InputError(a.db, "--id", "no grasp with id " + std::to_string(a.id));
+  if (a.json) {
+    std::cout << GraspJson(*g).dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "grasp " << g->id << " of " << g->object << ": candidate " << g->candidate.index
+            << " (face " << grasp::FaceName(g->candidate.face) << ", u " << g->candidate.u << ", v "
+            << g->candidate.v << ", roll " << g->candidate.roll * 180 / M_PI << " deg, preshape "
+            << g->candidate.preshape << ", standoff " << g->candidate.standoff << " m)\n"
+            << "X_OE [x y z qw qx qy qz]: " << core::Vector7FromPose(g->X_OE).transpose() << "\n"
+            << "q_pre: " << g->q_pre.transpose() << "\nq_gr: " << g->q_gr.transpose()
+            << "  distal: " << g->q_gr_distal.transpose() << "\n"
+            << "force closure: " << (g->gws.force_closure ? "yes" : "no") << ", epsilon "
+            << g->gws.epsilon << ", volume " << g->gws.volume << ", " << g->gws.n_planes()
+            << " planes\ncontacts (mu " << g->contacts.params.mu << ", "
+            << g->contacts.params.cone_edges << " cone edges):\n";
+  for (size_t i = 0; i < g->contacts.contacts.size(); ++i) {
+    const auto& c = g->contacts.contacts[i];
+    std::cout << "  " << (i < g->parts.size() ? g->parts[i] : "?") << "  p " << c.p.transpose()
+              << "  n " << c.n.transpose() << "  force "
+              << (i < g->normal_forces.size() ? g->normal_forces[i] : 0) << " N\n";
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------- evaluate
+struct EvaluateArgs {
+  std::string db, scenario, plot;
+  bool json = false;
+  int top = 20;
+  int width = 800, height = 600;
+};
+
+// The scenario's task wrench set W in O: gravity at each pose of T plus the user wrenches.
+grasp::WrenchMatrix TaskWrenches(const core::Scenario& s, const core::ObjectSpec& o) {
+  grasp::TaskWrenchSpec spec;
+  spec.poses_WO = core::TaskObjectPoses(o.X_WO, *s.task);
+  for (const core::TaskWrenchSpec& w : s.task->wrenches) {
+    if (w.gravity) {
+      spec.mass = o.mass;
+      continue;
+    }
+    grasp::UserWrench u;
+    u.w = w.wrench;
+    u.frame = w.frame == "object" ? grasp::WrenchFrame::kObject : grasp::WrenchFrame::kWorld;
+    spec.user.push_back(u);
+  }
+  return grasp::TaskWrenchSet(spec);
+}
+
+void WritePlot(const core::ObjectSpec& object, const std::vector<grasp::GraspRecord>& grasps,
+               const std::vector<double>& M, double m_best, const EvaluateArgs& a) {
+  std::vector<sim::PlotSphere> spheres;
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    const double r = m_best > 0 && std::isfinite(m_best) ? std::clamp(M[i] / m_best, 0.0, 1.0) : 0;
+    sim::PlotSphere s;
+    s.p_O = grasps[i].X_OE.translation();
+    // radius and colour by M / M_best: small blue (weak) to large red (best)
+    s.radius = 0.002 + 0.010 * r;
+    s.rgba << r, 0.2, 1 - r, 1;
+    spheres.push_back(s);
+  }
+  sim::ModelPtr model =
+      sim::ComposeGraspPlotModel(object, spheres, Eigen::Vector3d(1, -1.3, 0.9), a.width, a.height);
+  sim::DataPtr data(mj_makeData(model.get()));
+  mj_forward(model.get(), data.get());
+  render::SceneRenderer renderer(model.get(), a.width, a.height);
+  render::RenderOptions ro;
+  ro.overlay = "M / M_best: sphere size and colour (blue 0 .. red 1)";
+  render::WritePng(renderer.Render(data.get(), "plot_cam", ro), a.plot);
+}
+
+int RunEvaluate(const EvaluateArgs& a) {
+  const core::Scenario scenario = core::LoadScenario(a.scenario);
+  if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
+  const core::ObjectSpec& object = PickObject(scenario, scenario.task->object);
+  grasp::GraspDatabase db(a.db, false);
+  db.RequireObject(object.name, object.size, object.friction);
+  const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
+  const grasp::WrenchMatrix W = TaskWrenches(scenario, object);
+  grasp::GwsBatch batch;
+  for (const auto& g : grasps) batch.Add(g.gws);
+  const Eigen::VectorXd Mv = grasps.empty() ? Eigen::VectorXd() : batch.MinQuality(W);
+  const std::vector<double> M(Mv.data(), Mv.data() + Mv.size());
+  const grasp::Selection sel = grasp::SelectGrasps(M, scenario.planner.gamma);
+  std::vector<int> order(grasps.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return M[x] > M[y]; });
+  std::vector<bool> selected(grasps.size(), false);
+  for (int i : sel.indices) selected[i] = true;
+  if (!a.plot.empty()) WritePlot(object, grasps, M, sel.m_best, a);
+  if (a.json) {
+    json out;
+    out["db"] = a.db;
+    out["scenario"] = scenario.name;
+    out["object"] = object.name;
+    out["gamma"] = scenario.planner.gamma;
+    out["n_wrenches"] = W.cols();
+    json wj = json::array();
+    for (int j = 0; j < W.cols(); ++j) wj.push_back(Vec(W.col(j)));
+    out["wrenches"] = wj;
+    out["m_best"] = Number(sel.m_best);
+    out["status"] = sel.status.ok ? "ok" : sel.status.reason;
+    json best = json::array();
+    for (int i : sel.indices) best.push_back(grasps[i].id);
+    out["g_best"] = best;
+    json rows = json::array();
+    for (int i : order) {
+      const auto& g = grasps[i];
+      rows.push_back({{"id", g.id},
+                      {"M", Number(M[i])},
+                      {"selected", bool(selected[i])},
+                      {"force_closure", g.gws.force_closure},
+                      {"epsilon", g.gws.epsilon},
+                      {"volume", g.gws.volume},
+                      {"face", grasp::FaceName(g.candidate.face)},
+                      {"p_OE", Vec(g.X_OE.translation())}});
+    }
+    out["grasps"] = rows;
+    if (!a.plot.empty()) out["plot"] = a.plot;
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << object.name << ": " << grasps.size() << " grasps, " << W.cols()
+              << " task wrenches, M_best " << sel.m_best << ", |G_best| (gamma "
+              << scenario.planner.gamma << ") = " << sel.indices.size() << "\n";
+    if (!sel.status) std::cout << "selection: " << sel.status.reason << "\n";
+    const int n = std::min<int>(a.top, static_cast<int>(order.size()));
+    for (int k = 0; k < n; ++k) {
+      const auto& g = grasps[order[k]];
+      std::cout << (selected[order[k]] ? "* " : "  ") << "id " << g.id << "  M " << M[order[k]]
+                << "  fc " << g.gws.force_closure << "  eps " << g.gws.epsilon << "  face "
+                << grasp::FaceName(g.candidate.face) << "  p_OE " << g.X_OE.translation().transpose()
+                << "\n";
+    }
+    if (!a.plot.empty()) std::cout << "wrote " << a.plot << "\n";
+  }
+  return sel.status ? 0 : 1;
+}
+
+}  // namespace
+
+void RegisterGrasps(CLI::App& root, Registry& registry) {
+  CLI::App* grasps = root.add_subcommand(
+      "grasps", "The grasp database: generation by simulated finger closing, listing, evaluation.");
+  grasps->require_subcommand(1);
+
+  auto g = std::make_shared<GenerateArgs>();
+  CLI::App* gen = grasps->add_subcommand(
+      "generate",
+      "Simulate closing the hand at candidate poses around a scenario object (hand and object only)\n"
+      "and store the grasps. Resumes an interrupted run; refuses a database made for another object,\n"
+      "hand or parameters (exit 2). Ctrl-C stops after the next commit (exit 1, rerun to resume).");
+  gen->add_option("--scenario", g->scenario, "Scenario file (YAML)")->required();
+  gen->add_option("--object", g->object, "Object name (default: the task's object)");
+  gen->add_option("--db", g->db, "Grasp database (SQLite), created when missing")->required();
+  gen->add_option("--jobs", g->jobs, "Worker threads (default 1); the result does not depend on it");
+  gen->add_option("--spacing", g->params.spacing, "Approach ray grid spacing on each face [m] (0.03)");
+  gen->add_option("--rolls", g->params.rolls_deg, "Roll angles about the approach [deg] (0 45 90 135)");
+  gen->add_option("--standoffs", g->params.standoffs, "Standoffs [m] (0.04 0.06)");
+  gen->add_option("--close-velocity", g->params.close_velocity, "Finger closing velocity [rad/s] (2)");
+  gen->add_option("--close-current", g->params.close_current, "Finger current limit [A] (1.5)");
+  gen->add_option("--limit", g->limit, "Simulate at most this many candidates in this run");
+  gen->add_option("--batch", g->batch, "Candidates per transaction (32)");
+  gen->add_flag("--json", g->json, "Print a JSON summary on stdout");
+  registry.emplace_back(gen, [g] { return RunGenerate(*g); });
+
+  auto l = std::make_shared<ListArgs>();
+  CLI::App* list = grasps->add_subcommand("list", "One line per object: counts, force-closure share.");
+  list->add_option("--db", l->db, "Grasp database")->required();
+  list->add_flag("--json", l->json, "Print one JSON document");
+  registry.emplace_back(list, [l] { return RunList(*l); });
+
+  auto s = std::make_shared<ShowArgs>();
+  CLI::App* show = grasps->add_subcommand(
+      "show", "One grasp. With --json the document is also a contacts.json for `wrenchgrasp gws`.");
+  show->add_option("--db", s->db, "Grasp database")->required();
+  show->add_option("--id", s->id, "Grasp id (see evaluate/list)")->required();
+  show->add_flag("--json", s->json, "Print one JSON document");
+  registry.emplace_back(show, [s] { return RunShow(*s); });
+
+  auto e = std::make_shared<EvaluateArgs>();
+  CLI::App* eval = grasps->add_subcommand(
+      "evaluate",
+      "M = min over the scenario's task wrenches (gravity at each pose of T, user wrenches) of WQ\n"
+      "for each grasp, sorted, and G_best = {M >= gamma M_best}. --plot renders the paper's Fig. 5:\n"
+      "one sphere per grasp at the hand position, size and colour by M / M_best.");
+  eval->add_option("--db", e->db, "Grasp database")->required();
+  eval->add_option("--scenario", e->scenario, "Scenario file with a task")->required();
+  eval->add_option("--plot", e->plot, "Write the quality plot (PNG)");
+  eval->add_option("--top", e->top, "Rows printed in text mode (20)");
+  eval->add_flag("--json", e->json, "Print one JSON document");
+  registry.emplace_back(eval, [e] { return RunEvaluate(*e); });
+}
+
+}  // namespace wg::app
