@@ -1,0 +1,5 @@
+wg_test(cli_test SOURCES cli_test.cc LIBS wg_core LABELS app)
+if(TARGET cli_test)
+  target_compile_definitions(cli_test PRIVATE WG_BINARY="$<TARGET_FILE:wrenchgrasp>")
+  add_dependencies(cli_test wrenchgrasp)
+endif()
