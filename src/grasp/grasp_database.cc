@@ -183,7 +183,7 @@ const char* CandidateOutcomeName(CandidateOutcome outcome) {
 }
 
 std::string StableHash(const std::string& bytes) {
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = 14695981039346656037ull;
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 1099511628211ull;

@@ -6,3 +6,5 @@ wg_test(grasp_test
 wg_test(gws_cli_test SOURCES gws_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(gws_cli_test PRIVATE WG_BINARY="$<TARGET_FILE:wrenchgrasp>")
 add_dependencies(gws_cli_test wrenchgrasp)
+
+wg_test(grasp_database_test SOURCES grasp_database_test.cc LIBS wg_grasp SQLite::SQLite3 LABELS grasp)

@@ -1,0 +1,355 @@
+// The grasp database alone (no MuJoCo): record round trip, stored planes = recomputation, batch
+// idempotence, refusal of stale/foreign/corrupt files, and a SIGKILL in the middle of writing.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sqlite3.h>
+#include <thread>
+
+#include "core/error.h"
+#include "grasp/grasp_database.h"
+
+namespace wg::grasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempPath(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("wg_grasp_db_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  return p.string();
+}
+
+ObjectKey Key() {
+  ObjectKey k;
+  k.name = "box";
+  k.size << 0.06, 0.06, 0.2;
+  k.mass = 0.5;
+  k.friction = 0.8;
+  k.hand_hash = "hand-1";
+  k.params_json = R"({"spacing":0.03})";
+  k.params_hash = StableHash(k.params_json);
+  k.n_candidates = 100;
+  return k;
+}
+
+// A deterministic synthetic grasp for candidate i: three or four contacts on the box's faces.
+CandidateResult Synthetic(int i) {
+  CandidateResult r;
+  r.index = i;
+  if (i % 3 == 2) {
+    r.outcome = CandidateOutcome::kTooFewContacts;
+    return r;
+  }
+  r.outcome = CandidateOutcome::kGrasp;
+  GraspRecord g;
+  g.object = "box";
+  g.candidate.index = i;
+  g.candidate.face = i % 6;
+  g.candidate.u = 0.01 * (i % 5);
+  g.candidate.roll = 0.1 * i;
+  g.candidate.preshape = i % 3;
+  g.candidate.standoff = 0.04;
+  g.X_OE.linear() = Eigen::AngleAxisd(0.3 + i, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  g.X_OE.translation() << 0.1, 0.02 * i, -0.03;
+  g.q_pre << 0.5, 0.5, 0.5, 0.5;
+  g.q_gr << 0.5, 1.0 + 0.01 * i, 1.1, 1.2;
+  g.q_gr_distal << 0.3, 0.4, 0.5;
+  g.contacts.params.mu = 0.8;
+  g.contacts.r_max = 0.11;
+  const double z = -0.08 + 0.001 * i;
+  g.contacts.contacts = {{Eigen::Vector3d(0.03, 0.01, z), -Eigen::Vector3d::UnitX(), std::nullopt, {}},
+                         {Eigen::Vector3d(-0.03, 0.0, z), Eigen::Vector3d::UnitX(), std::nullopt, {}},
+                         {Eigen::Vector3d(0.0, 0.03, z + 0.02), -Eigen::Vector3d::UnitY(),
+                          Eigen::Vector3d::UnitX(), 0.5}};
+  if (i % 2 == 0)
+    g.contacts.contacts.push_back({Eigen::Vector3d(0, -0.03, z), Eigen::Vector3d::UnitY(), {}, {}});
+  for (size_t k = 0; k < g.contacts.contacts.size(); ++k) {
+    g.parts.push_back(k == 0 ? "palm" : "f" + std::to_string(k));
+    g.normal_forces.push_back(1.0 + k);
+  }
+  g.gws = BuildWrenchSpace(g.contacts);
+  r.grasp = g;
+  return r;
+}
+
+void ExpectSameGrasp(const GraspRecord& a, const GraspRecord& b) {
+  EXPECT_EQ(a.candidate.index, b.candidate.index);
+  EXPECT_EQ(a.candidate.face, b.candidate.face);
+  EXPECT_EQ(a.candidate.roll, b.candidate.roll);
+  EXPECT_EQ(a.candidate.preshape, b.candidate.preshape);
+  EXPECT_EQ(a.X_OE.matrix(), b.X_OE.matrix());
+  EXPECT_EQ(a.q_pre, b.q_pre);
+  EXPECT_EQ(a.q_gr, b.q_gr);
+  EXPECT_EQ(a.q_gr_distal, b.q_gr_distal);
+  ASSERT_EQ(a.contacts.contacts.size(), b.contacts.contacts.size());
+  EXPECT_EQ(a.contacts.params.mu, b.contacts.params.mu);
+  EXPECT_EQ(a.contacts.params.cone_edges, b.contacts.params.cone_edges);
+  EXPECT_EQ(a.contacts.r_max, b.contacts.r_max);
+  for (size_t k = 0; k < a.contacts.contacts.size(); ++k) {
+    EXPECT_EQ(a.contacts.contacts[k].p, b.contacts.contacts[k].p);
+    EXPECT_EQ(a.contacts.contacts[k].n, b.contacts.contacts[k].n);
+    EXPECT_EQ(a.contacts.contacts[k].t.has_value(), b.contacts.contacts[k].t.has_value());
+    EXPECT_EQ(a.contacts.contacts[k].mu, b.contacts.contacts[k].mu);
+  }
+  EXPECT_EQ(a.parts, b.parts);
+  EXPECT_EQ(a.normal_forces, b.normal_forces);
+  EXPECT_EQ(a.gws.force_closure, b.gws.force_closure);
+  EXPECT_EQ(a.gws.epsilon, b.gws.epsilon);
+  EXPECT_EQ(a.gws.volume, b.gws.volume);
+  EXPECT_EQ(a.gws.torque_scale, b.gws.torque_scale);
+  EXPECT_EQ(a.gws.normals, b.gws.normals);
+  EXPECT_EQ(a.gws.offsets, b.gws.offsets);
+}
+
+std::string Message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "(no core::InputError)";
+}
+
+TEST(GraspDatabase, RecordsRoundTripExactly) {
+  const std::string path = TempPath("roundtrip.sqlite");
+  std::vector<CandidateResult> batch;
+  for (int i = 0; i < 10; ++i) batch.push_back(Synthetic(i));
+  {
+    GraspDatabase db(path, true);
+    const int64_t id = db.EnsureObject(Key());
+    db.CommitBatch(id, batch);
+  }
+  GraspDatabase db(path, false);
+  const std::vector<GraspRecord> loaded = db.LoadGrasps("box");
+  std::vector<GraspRecord> want;
+  for (const auto& r : batch)
+    if (r.grasp) want.push_back(*r.grasp);
+  ASSERT_EQ(loaded.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    ExpectSameGrasp(loaded[i], want[i]);
+    EXPECT_EQ(loaded[i].id, int64_t(i + 1)) << "ids follow the commit order";
+    EXPECT_EQ(loaded[i].object, "box");
+  }
+  const auto one = db.LoadGrasp(3);
+  ASSERT_TRUE(one.has_value());
+  ExpectSameGrasp(*one, want[2]);
+  EXPECT_FALSE(db.LoadGrasp(999).has_value());
+  const auto summary = db.FindObject("box");
+  ASSERT_TRUE(summary.has_value());
+  EXPECT_EQ(summary->candidates_done, 10);
+  EXPECT_EQ(summary->grasps, static_cast<int>(want.size()));
+  EXPECT_EQ(summary->outcome_counts[static_cast<int>(CandidateOutcome::kTooFewContacts)], 3);
+}
+
+TEST(GraspDatabase, StoredPlanesEqualARecomputationFromTheStoredContacts) {
+  const std::string path = TempPath("planes.sqlite");
+  GraspDatabase db(path, true);
+  const int64_t id = db.EnsureObject(Key());
+  std::vector<CandidateResult> batch;
+  for (int i = 0; i < 12; ++i) batch.push_back(Synthetic(i));
+  db.CommitBatch(id, batch);
+  int force_closure = 0;
+  for (const GraspRecord& g : db.LoadGrasps("box")) {
+    const WrenchSpace again = BuildWrenchSpace(g.contacts);
+    ASSERT_TRUE(again.status.ok);
+    EXPECT_EQ(again.force_closure, g.gws.force_closure);
+    EXPECT_NEAR(again.epsilon, g.gws.epsilon, 1e-12);
+    EXPECT_NEAR(again.volume, g.gws.volume, 1e-12 * std::max(1.0, g.gws.volume));
+    ASSERT_EQ(again.n_planes(), g.gws.n_planes());
+    EXPECT_LT((again.normals - g.gws.normals).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((again.offsets - g.gws.offsets).cwiseAbs().maxCoeff(), 1e-12);
+    force_closure += g.gws.force_closure;
+  }
+  EXPECT_GT(force_closure, 0) << "the synthetic set must exercise force-closure hulls";
+}
+
+TEST(GraspDatabase, ABatchWrittenTwiceAddsNothing) {
+  const std::string path = TempPath("twice.sqlite");
+  GraspDatabase db(path, true);
+  const int64_t id = db.EnsureObject(Key());
+  std::vector<CandidateResult> batch = {Synthetic(0), Synthetic(1), Synthetic(2)};
+  db.CommitBatch(id, batch);
+  db.CommitBatch(id, batch);
+  db.CommitBatch(id, {Synthetic(1), Synthetic(3)});
+  EXPECT_EQ(db.LoadGrasps("box").size(), 3u);  // 0, 1, 3 (2 has too few contacts)
+  EXPECT_EQ(db.DoneCandidates(id), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(db.EnsureObject(Key()), id) << "the same key finds the same object";
+}
+
+TEST(GraspDatabase, AStaleSetIsRefusedNamingTheFileAndTheMismatch) {
+  const std::string path = TempPath("stale.sqlite");
+  GraspDatabase db(path, true);
+  db.EnsureObject(Key());
+  ObjectKey k = Key();
+  k.size.z() = 0.25;
+  std::string m = Message([&] { db.EnsureObject(k); });
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("size"), std::string::npos) << m;
+  k = Key();
+  k.hand_hash = "hand-2";
+  m = Message([&] { db.EnsureObject(k); });
+  EXPECT_NE(m.find("hand model"), std::string::npos) << m;
+  k = Key();
+  k.params_json = R"({"spacing":0.05})";
+  k.params_hash = StableHash(k.params_json);
+  m = Message([&] { db.EnsureObject(k); });
+  EXPECT_NE(m.find("generator parameters"), std::string::npos) << m;
+  k = Key();
+  k.friction = 0.5;
+  m = Message([&] { db.EnsureObject(k); });
+  EXPECT_NE(m.find("friction"), std::string::npos) << m;
+  // the mass is not part of generation (no gravity): another mass uses the same set
+  k = Key();
+  k.mass = 2.0;
+  EXPECT_NO_THROW(db.EnsureObject(k));
+  // evaluation against a scenario object
+  EXPECT_NO_THROW(db.RequireObject("box", Key().size, 0.8));
+  m = Message([&] { db.RequireObject("box", Eigen::Vector3d(0.05, 0.06, 0.2), 0.8); });
+  EXPECT_NE(m.find("stale"), std::string::npos) << m;
+  m = Message([&] { db.RequireObject("cup", Key().size, 0.8); });
+  EXPECT_NE(m.find("cup"), std::string::npos) << m;
+  // another object name is another entry
+  k = Key();
+  k.name = "box2";
+  EXPECT_NO_THROW(db.EnsureObject(k));
+  EXPECT_EQ(db.ListObjects().size(), 2u);
+}
+
+TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
+  // missing, without create
+  const std::string missing = TempPath("missing.sqlite");
+  std::string m = Message([&] { GraspDatabase db(missing, false); });
+  EXPECT_NE(m.find(missing), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(missing)) << "a read must not create the file";
+  // not SQLite at all
+  const std::string garbage = TempPath("garbage.sqlite");
+  {
+    std::ofstream out(garbage, std::ios::binary);
+    for (int i = 0; i < 5000; ++i) out << "not a database " << i << "\n";
+  }
+  m = Message([&] { GraspDatabase db(garbage, false); });
+  EXPECT_NE(m.find(garbage), std::string::npos) << m;
+  m = Message([&] { GraspDatabase db(garbage, true); });
+  EXPECT_NE(m.find("SQLite"), std::string::npos) << m;
+  // an SQLite file of someone else
+  const std::string foreign = TempPath("foreign.sqlite");
+  {
+    sqlite3* db = nullptr;
+    sqlite3_open(foreign.c_str(), &db);
+    sqlite3_exec(db, "CREATE TABLE t(x); INSERT INTO t VALUES (1);", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+  }
+  m = Message([&] { GraspDatabase db(foreign, true); });
+  EXPECT_NE(m.find("not a wrenchgrasp grasp database"), std::string::npos) << m;
+  // a wrenchgrasp file of another schema version
+  const std::string old = TempPath("old.sqlite");
+  {
+    GraspDatabase db(old, true);
+  }
+  {
+    sqlite3* db = nullptr;
+    sqlite3_open(old.c_str(), &db);
+    sqlite3_exec(db, "PRAGMA user_version=99", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+  }
+  m = Message([&] { GraspDatabase db(old, false); });
+  EXPECT_NE(m.find("schema version 99"), std::string::npos) << m;
+  // a valid file whose pages were overwritten in the middle
+  const std::string damaged = TempPath("damaged.sqlite");
+  {
+    GraspDatabase db(damaged, true);
+    const int64_t id = db.EnsureObject(Key());
+    std::vector<CandidateResult> batch;
+    for (int i = 0; i < 30; ++i) batch.push_back(Synthetic(i));
+    db.CommitBatch(id, batch);
+  }
+  {
+    std::fstream f(damaged, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(4096 + 100);
+    const std::string junk(3 * 4096, '\x5a');
+    f.write(junk.data(), std::streamsize(junk.size()));
+  }
+  m = Message([&] {
+    GraspDatabase db(damaged, false);
+    db.LoadGrasps("box");
+  });
+  EXPECT_NE(m.find(damaged), std::string::npos) << m;
+}
+
+// A child writes batches in candidate order until it is SIGKILLed; the file stays valid, the
+// grasps are exactly those of the candidates marked done, and finishing the writes gives the set
+// of an uninterrupted run.
+TEST(GraspDatabase, SigkillWhileWritingLeavesAValidResumableFile) {
+  constexpr int kTotal = 400, kBatch = 5;
+  const std::string path = TempPath("killed.sqlite");
+  {
+    GraspDatabase db(path, true);
+    db.EnsureObject(Key());
+  }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    GraspDatabase db(path, true);
+    const int64_t id = db.EnsureObject(Key());
+    for (int i = 0; i < kTotal; i += kBatch) {
+      std::vector<CandidateResult> batch;
+      for (int k = i; k < i + kBatch; ++k) batch.push_back(Synthetic(k));
+      db.CommitBatch(id, batch);
+    }
+    _exit(0);
+  }
+  // kill once a part has been written, at a moment unrelated to the child's transactions
+  int done = 0;
+  for (int tries = 0; tries < 2000 && done < 60; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    try {
+      GraspDatabase reader(path, false);
+      done = static_cast<int>(reader.DoneCandidates(1).size());
+    } catch (const std::exception&) {
+    }
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_GT(done, 0) << "the child wrote nothing";
+
+  GraspDatabase db(path, false);
+  const int64_t id = db.EnsureObject(Key());
+  const std::vector<int> marked = db.DoneCandidates(id);
+  ASSERT_GE(marked.size(), size_t(done));
+  for (size_t i = 0; i < marked.size(); ++i) ASSERT_EQ(marked[i], int(i)) << "done = a prefix";
+  const std::vector<GraspRecord> partial = db.LoadGrasps("box");
+  int expected = 0;
+  for (int i : marked) expected += Synthetic(i).grasp.has_value();
+  EXPECT_EQ(int(partial.size()), expected) << "a grasp row for every done grasp, no more";
+  // resume: write what is not done
+  std::vector<CandidateResult> rest;
+  for (int i = static_cast<int>(marked.size()); i < kTotal; ++i) rest.push_back(Synthetic(i));
+  db.CommitBatch(id, rest);
+  const std::vector<GraspRecord> all = db.LoadGrasps("box");
+  std::vector<GraspRecord> want;
+  for (int i = 0; i < kTotal; ++i)
+    if (auto r = Synthetic(i); r.grasp) want.push_back(*r.grasp);
+  ASSERT_EQ(all.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(all[i].id, int64_t(i + 1));
+    ExpectSameGrasp(all[i], want[i]);
+  }
+}
+
+TEST(GraspDatabase, StableHashIsFnv1a) {
+  EXPECT_EQ(StableHash(""), "cbf29ce484222325");
+  EXPECT_EQ(StableHash("a"), "af63dc4c8601ec8c");
+  EXPECT_NE(StableHash("spacing 0.03"), StableHash("spacing 0.05"));
+}
+
+}  // namespace
+}  // namespace wg::grasp
