@@ -222,6 +222,7 @@ GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
     out.ik_cost = s->cost;
     out.q_grasp = s->q;
     out.q_pregrasp = q_pre;
+    out.q_task = task.q;
     core::MoveGripperAction preshape;
     preshape.q = grasp.q_pre;
     preshape.qdot.setConstant(options_.preshape_velocity);
@@ -308,18 +309,24 @@ GraspCandidate TopGrasp(const CollisionWorld& world, int object, const TopGraspO
   g.X_OE.translation() =
       sign * Eigen::Vector3d::Unit(up) * (o.size(up) / 2 + options.palm_surface + options.gap);
   g.q_pre << 0, options.preshape, options.preshape, options.preshape;
-  g.q_gr = g.q_pre;
-  const core::Pose X_WE = o.X_WO * g.X_OE;
+  g.q_gr = ClosingContact(world, object, g.X_OE, g.q_pre);
+  return g;
+}
+
+HandConfig ClosingContact(const CollisionWorld& world, int object, const core::Pose& X_OE,
+                          const HandConfig& q_pre) {
+  const core::Pose X_WE = world.objects().at(object).X_WO * X_OE;
+  HandConfig q_gr = q_pre;
   for (int f = 1; f < 4; ++f) {
-    double q = options.preshape;
-    HandConfig h = g.q_pre;
+    HandConfig h = q_pre;
+    double q = q_pre(f);
     for (; q <= kProximalMax; q += 0.01) {
       h(f) = q;
       if (world.CheckHand(X_WE, h, object, ObjectModel::kExact).collision) break;
     }
-    g.q_gr(f) = std::min(q, kProximalMax);
+    q_gr(f) = std::min(q, kProximalMax);
   }
-  return g;
+  return q_gr;
 }
 
 }  // namespace wg::planning

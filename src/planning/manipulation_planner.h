@@ -102,6 +102,7 @@ struct GraspOutcome {
   int candidates_tried = 0;  // collision-free IK configurations verified
   core::Vector7 q_grasp = core::Vector7::Zero();
   core::Vector7 q_pregrasp = core::Vector7::Zero();
+  std::vector<core::Vector7> q_task;  // configuration at every sample of the task path (step 5)
   core::Plan plan;  // empty unless status.ok
   StepTimes time;
 };
@@ -148,5 +149,12 @@ struct TopGraspOptions {
   int id = 0;
 };
 GraspCandidate TopGrasp(const CollisionWorld& world, int object, const TopGraspOptions& options = {});
+
+// The fingers' contact configuration for a hand pose X_OE on an object: each finger (F1..F3)
+// closes alone from q_pre in 0.01 rad steps until the hand first touches the exact object, or stops
+// at the proximal limit; spread stays at q_pre's.
+// Precondition: 0 <= object < world.objects().size(), else std::out_of_range.
+HandConfig ClosingContact(const CollisionWorld& world, int object, const core::Pose& X_OE,
+                          const HandConfig& q_pre);
 
 }  // namespace wg::planning
