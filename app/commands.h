@@ -19,5 +19,7 @@ void RegisterRender(CLI::App& root, Registry& registry);
 void RegisterIk(CLI::App& root, Registry& registry);
 void RegisterGws(CLI::App& root, Registry& registry);
 void RegisterPlan(CLI::App& root, Registry& registry);
+void RegisterPerceive(CLI::App& root, Registry& registry);
+void RegisterGrasps(CLI::App& root, Registry& registry);
 
 }  // namespace wg::app

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   wg::app::RegisterIk(root, registry);
   wg::app::RegisterGws(root, registry);
   wg::app::RegisterPlan(root, registry);
+  wg::app::RegisterPerceive(root, registry);
+  wg::app::RegisterGrasps(root, registry);
 
   try {
     root.parse(argc, argv);
