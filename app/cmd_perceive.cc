@@ -58,20 +58,23 @@ void DrawImage(const render::CameraFrame& frame, const perception::EnvironmentMo
   auto draw_quad = [&](const perception::TagDetection& d, const cv::Scalar& colour) {
     for (int i = 0; i < 4; ++i)
       cv::line(bgr, pt(d.corners[i]), pt(d.corners[(i + 1) % 4]), colour, 1, cv::LINE_AA);
-    cv::putText(bgr, std::to_string(d.id), pt(d.center) + cv::Point2d(-6, 4), cv::FONT_HERSHEY_SIMPLEX,
-                0.45, colour, 1, cv::LINE_AA);
+    cv::putText(bgr, std::to_string(d.id), pt(d.center) + cv::Point2d(-6, 4),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
   };
   for (const auto& m : frame.scan.markers) draw_quad(m.detection, cv::Scalar(0, 220, 255));
   for (const auto& d : frame.scan.unknown) draw_quad(d, cv::Scalar(128, 128, 128));
   for (const auto& o : env.objects) {
     if (!o.localised()) continue;
     Eigen::Vector2d origin;
-    if (!perception::ProjectWorldPoint(frame.intrinsics, frame.X_WC, o.X_WO.translation(), &origin)) continue;
-    const cv::Scalar colours[3] = {cv::Scalar(0, 0, 255), cv::Scalar(0, 200, 0), cv::Scalar(255, 0, 0)};
+    if (!perception::ProjectWorldPoint(frame.intrinsics, frame.X_WC, o.X_WO.translation(), &origin))
+      continue;
+    const cv::Scalar colours[3] = {cv::Scalar(0, 0, 255), cv::Scalar(0, 200, 0),
+                                   cv::Scalar(255, 0, 0)};
     for (int a = 0; a < 3; ++a) {
       Eigen::Vector2d tip;
       if (perception::ProjectWorldPoint(frame.intrinsics, frame.X_WC,
-                                        o.X_WO * Eigen::Vector3d(0.05 * Eigen::Vector3d::Unit(a)), &tip))
+                                        o.X_WO * Eigen::Vector3d(0.05 * Eigen::Vector3d::Unit(a)),
+                                        &tip))
         cv::arrowedLine(bgr, pt(origin), pt(tip), colours[a], 2, cv::LINE_AA, 0, 0.15);
     }
     cv::putText(bgr, o.name, pt(origin) + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5,
@@ -97,9 +100,14 @@ int RunPerceive(const PerceiveOptions& o) {
   nlohmann::json doc;
   doc["scenario"] = scenario.name;
   const core::CameraIntrinsics& k = frame.intrinsics;
-  doc["camera"] = {{"name", receptor.camera()}, {"width", k.width},   {"height", k.height},
-                   {"fx", k.fx},                {"fy", k.fy},         {"cx", k.cx},
-                   {"cy", k.cy},                {"X_WC", PoseJson(frame.X_WC)}};
+  doc["camera"] = {{"name", receptor.camera()},
+                   {"width", k.width},
+                   {"height", k.height},
+                   {"fx", k.fx},
+                   {"fy", k.fy},
+                   {"cx", k.cx},
+                   {"cy", k.cy},
+                   {"X_WC", PoseJson(frame.X_WC)}};
   doc["noise"] = {{"sigma", config.noise_sigma}, {"seed", config.seed}};
   doc["markers"] = nlohmann::json::array();
   for (const auto& m : frame.scan.markers) {
@@ -128,7 +136,8 @@ int RunPerceive(const PerceiveOptions& o) {
   bool all_localised = true;
   for (const auto& est : env.objects) {
     const core::Pose X_WO_true = sim.ObjectPose(est.name);
-    nlohmann::json j = {{"name", est.name}, {"localised", est.localised()}, {"true_X_WO", PoseJson(X_WO_true)}};
+    nlohmann::json j = {
+        {"name", est.name}, {"localised", est.localised()}, {"true_X_WO", PoseJson(X_WO_true)}};
     if (est.localised()) {
       const core::PoseError e = core::ComparePoses(est.X_WO, X_WO_true);
       j["X_WO"] = PoseJson(est.X_WO);
@@ -155,8 +164,9 @@ int RunPerceive(const PerceiveOptions& o) {
   if (o.json) {
     std::cout << doc.dump(2) << "\n";
   } else {
-    std::printf("camera %s %dx%d, fx %.1f, render %.1f ms, detection %.1f ms\n", receptor.camera().c_str(),
-                k.width, k.height, k.fx, frame.render_ms, frame.detect_ms);
+    std::printf("camera %s %dx%d, fx %.1f, render %.1f ms, detection %.1f ms\n",
+                receptor.camera().c_str(), k.width, k.height, k.fx, frame.render_ms,
+                frame.detect_ms);
     for (const auto& m : doc["markers"]) {
       std::printf("marker %3d: margin %5.1f, view %5.1f deg", m["id"].get<int>(),
                   m["decision_margin"].get<double>(), m["viewing_angle_deg"].get<double>());
@@ -194,10 +204,12 @@ void RegisterPerceive(CLI::App& root, Registry& registry) {
       "B_env); compare with the true poses. Exit 1 when an object is not localised.");
   sub->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   sub->add_flag("--json", o->json, "Print one JSON document on stdout");
-  sub->add_option("--image", o->image, "Write the camera image with detections and object frames (PNG)");
+  sub->add_option("--image", o->image,
+                  "Write the camera image with detections and object frames (PNG)");
   sub->add_option("--noise", o->noise, "Gaussian pixel noise sigma [grey levels] (default 0)");
   sub->add_option("--seed", o->seed, "Noise seed (default: the scenario's seed)");
-  sub->add_option("--decimate", o->decimate, "libapriltag quad_decimate (default 1: full resolution)");
+  sub->add_option("--decimate", o->decimate,
+                  "libapriltag quad_decimate (default 1: full resolution)");
   registry.emplace_back(sub, [o] { return RunPerceive(*o); });
 }
 

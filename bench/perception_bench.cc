@@ -1,5 +1,5 @@
-// Perception benchmark: (1) localisation error of B_env over a sweep of the default cuboid's yaw and
-// distance from the camera, printed as a table before (2) the timings per 640x480 frame of the
+// Perception benchmark: (1) localisation error of B_env over a sweep of the default cuboid's yaw
+// and distance from the camera, printed as a table before (2) the timings per 640x480 frame of the
 // render, the detection (+ pose estimation) at quad_decimate 1 and 2, and both together.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -50,8 +50,8 @@ void LocalisationSweep(double noise) {
   dir.z() = 0;
   dir.normalize();
   std::printf("localisation sweep, noise sigma %.1f: 24 yaws per distance\n", noise);
-  std::printf("%8s %6s %10s %10s %10s %10s %8s\n", "dist[m]", "loc", "mean[mm]", "max[mm]", "mean[deg]",
-              "max[deg]", "markers");
+  std::printf("%8s %6s %10s %10s %10s %10s %8s\n", "dist[m]", "loc", "mean[mm]", "max[mm]",
+              "mean[deg]", "max[deg]", "markers");
   for (double s : {-0.25, -0.15, -0.05, 0.05, 0.12}) {
     int localised = 0, n = 0, used = 0;
     double sum_p = 0, max_p = 0, sum_r = 0, max_r = 0, dist = 0;
@@ -76,8 +76,8 @@ void LocalisationSweep(double noise) {
       max_r = std::max(max_r, err.rotation);
     }
     const int d = std::max(localised, 1);
-    std::printf("%8.3f %3d/%2d %10.3f %10.3f %10.3f %10.3f %8.2f\n", dist, localised, n, sum_p / d * 1e3,
-                max_p * 1e3, sum_r / d / kDeg, max_r / kDeg, double(used) / d);
+    std::printf("%8.3f %3d/%2d %10.3f %10.3f %10.3f %10.3f %8.2f\n", dist, localised, n,
+                sum_p / d * 1e3, max_p * 1e3, sum_r / d / kDeg, max_r / kDeg, double(used) / d);
   }
   SetObjectPose(f.sim, f.scenario.objects[0].X_WO);
 }
@@ -85,7 +85,8 @@ void LocalisationSweep(double noise) {
 void BM_Render(benchmark::State& state) {
   Fixture& f = Shared();
   render::SceneRenderer renderer(f.sim.model(), f.scenario.camera.width, f.scenario.camera.height);
-  for (auto _ : state) benchmark::DoNotOptimize(renderer.Render(f.sim.data(), f.scenario.camera.name));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(renderer.Render(f.sim.data(), f.scenario.camera.name));
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 
@@ -114,7 +115,8 @@ void BM_SenseAndLocalise(benchmark::State& state) {
   double render_ms = 0, detect_ms = 0;
   for (auto _ : state) {
     const render::CameraFrame frame = receptor.Sense(f.sim.data());
-    benchmark::DoNotOptimize(perception::EstimateEnvironment(f.scenario.objects, frame.scan.markers));
+    benchmark::DoNotOptimize(
+        perception::EstimateEnvironment(f.scenario.objects, frame.scan.markers));
     render_ms += frame.render_ms;
     detect_ms += frame.detect_ms;
   }

@@ -25,9 +25,10 @@ core::Pose CameraPose(const mjModel* m, const mjData* d, int camera_id) {
   return X_WC;
 }
 
-core::CameraIntrinsics MujocoCameraIntrinsics(const mjModel* m, int camera_id, int width, int height,
-                                              double principal_point_shift) {
-  core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(width, height, m->cam_fovy[camera_id]);
+core::CameraIntrinsics MujocoCameraIntrinsics(const mjModel* m, int camera_id, int width,
+                                              int height, double principal_point_shift) {
+  core::CameraIntrinsics k =
+      core::CameraIntrinsics::FromFovy(width, height, m->cam_fovy[camera_id]);
   k.cx += principal_point_shift;
   k.cy += principal_point_shift;
   return k;
@@ -42,7 +43,8 @@ CameraReceptor::CameraReceptor(const mjModel* m, const core::Scenario& scenario,
       detector_(config.detector) {
   camera_id_ = mj_name2id(m, mjOBJ_CAMERA, camera_.c_str());
   if (camera_id_ < 0)
-    throw core::InputError(scenario.file, "camera.name", "the model has no camera named " + camera_);
+    throw core::InputError(scenario.file, "camera.name",
+                           "the model has no camera named " + camera_);
   const int w = scenario.camera.width, h = scenario.camera.height;
   if (w <= 0 || h <= 0 || w > m->vis.global.offwidth || h > m->vis.global.offheight)
     throw core::InputError(scenario.file, "camera",

@@ -1,6 +1,6 @@
 // The virtual receptor r_cam: renders the scenario's fixed camera offscreen, detects the tag36h11
-// markers and outputs <marker id, X_WM> with their detection quality. It lives in render/ because it
-// reads MuJoCo's camera pose and renders; the algorithms are in perception/ (no MuJoCo there).
+// markers and outputs <marker id, X_WM> with their detection quality. It lives in render/ because
+// it reads MuJoCo's camera pose and renders; the algorithms are in perception/ (no MuJoCo there).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -34,12 +34,12 @@ struct CameraReceptorConfig {
 
 // One sensed frame.
 struct CameraFrame {
-  core::Image image;                    // RGB, top row first, with the noise added
-  core::CameraIntrinsics intrinsics;    // optical convention
+  core::Image image;                         // RGB, top row first, with the noise added
+  core::CameraIntrinsics intrinsics;         // optical convention
   core::Pose X_WC = core::Pose::Identity();  // MuJoCo camera frame (x right, y up, looks along -z)
-  perception::MarkerScan scan;          // markers with a known id and their poses, unknown tags
-  double render_ms = 0;                 // offscreen render and read-back
-  double detect_ms = 0;                 // gray conversion, detection and pose estimation
+  perception::MarkerScan scan;  // markers with a known id and their poses, unknown tags
+  double render_ms = 0;         // offscreen render and read-back
+  double detect_ms = 0;         // gray conversion, detection and pose estimation
 };
 
 // Pose of MuJoCo camera `camera_id` in the world from mjData (cam_xpos, cam_xmat); the kinematics
@@ -47,8 +47,8 @@ struct CameraFrame {
 core::Pose CameraPose(const mjModel* m, const mjData* d, int camera_id);
 
 // Intrinsics of MuJoCo camera `camera_id` at width x height (square pixels from fovy).
-core::CameraIntrinsics MujocoCameraIntrinsics(const mjModel* m, int camera_id, int width, int height,
-                                              double principal_point_shift);
+core::CameraIntrinsics MujocoCameraIntrinsics(const mjModel* m, int camera_id, int width,
+                                              int height, double principal_point_shift);
 
 class CameraReceptor {
  public:
@@ -56,7 +56,8 @@ class CameraReceptor {
   // scenario's marker sets. `m` must outlive the receptor. Throws core::InputError (naming the
   // scenario file and "camera") when the model has no such camera or the image exceeds the model's
   // offscreen buffer; std::invalid_argument for a bad detector config.
-  CameraReceptor(const mjModel* m, const core::Scenario& scenario, const CameraReceptorConfig& config = {});
+  CameraReceptor(const mjModel* m, const core::Scenario& scenario,
+                 const CameraReceptorConfig& config = {});
 
   // Renders the current state of `d` and detects markers. Deterministic for a given config, state
   // and frame index.

@@ -42,7 +42,8 @@ double MarkerWeight(double viewing_angle) {
   return c > 0 ? c * c : 0.0;
 }
 
-core::Pose WeightedMeanPose(const std::vector<core::Pose>& poses, const std::vector<double>& weights) {
+core::Pose WeightedMeanPose(const std::vector<core::Pose>& poses,
+                            const std::vector<double>& weights) {
   if (poses.empty() || poses.size() != weights.size())
     throw std::invalid_argument("WeightedMeanPose: need one weight per pose, at least one pose");
   double total = 0;
@@ -72,12 +73,18 @@ core::Pose WeightedMeanPose(const std::vector<core::Pose>& poses, const std::vec
 
 const char* ToString(MarkerVerdict verdict) {
   switch (verdict) {
-    case MarkerVerdict::kUsed: return "used";
-    case MarkerVerdict::kGrazing: return "grazing";
-    case MarkerVerdict::kLowMargin: return "low_margin";
-    case MarkerVerdict::kHamming: return "hamming";
-    case MarkerVerdict::kBadFit: return "bad_fit";
-    case MarkerVerdict::kOutlier: return "outlier";
+    case MarkerVerdict::kUsed:
+      return "used";
+    case MarkerVerdict::kGrazing:
+      return "grazing";
+    case MarkerVerdict::kLowMargin:
+      return "low_margin";
+    case MarkerVerdict::kHamming:
+      return "hamming";
+    case MarkerVerdict::kBadFit:
+      return "bad_fit";
+    case MarkerVerdict::kOutlier:
+      return "outlier";
   }
   return "unknown";
 }
@@ -113,13 +120,16 @@ ObjectEstimate LocaliseObject(const core::ObjectSpec& object,
     const double angle_deg = obs.viewing_angle / kDeg;
     if (obs.hamming > config.max_hamming) {
       use.verdict = MarkerVerdict::kHamming;
-      use.reason = std::to_string(obs.hamming) + " corrected bits > " + std::to_string(config.max_hamming);
+      use.reason =
+          std::to_string(obs.hamming) + " corrected bits > " + std::to_string(config.max_hamming);
     } else if (obs.decision_margin < config.min_decision_margin) {
       use.verdict = MarkerVerdict::kLowMargin;
-      use.reason = "decision margin " + Fmt(obs.decision_margin) + " < " + Fmt(config.min_decision_margin);
+      use.reason =
+          "decision margin " + Fmt(obs.decision_margin) + " < " + Fmt(config.min_decision_margin);
     } else if (angle_deg > config.max_viewing_angle_deg) {
       use.verdict = MarkerVerdict::kGrazing;
-      use.reason = "viewing angle " + Fmt(angle_deg) + " deg > " + Fmt(config.max_viewing_angle_deg) + " deg";
+      use.reason = "viewing angle " + Fmt(angle_deg) + " deg > " +
+                   Fmt(config.max_viewing_angle_deg) + " deg";
     } else if (obs.reprojection_error > config.max_reprojection_px) {
       use.verdict = MarkerVerdict::kBadFit;
       use.reason = "corner reprojection error " + Fmt(obs.reprojection_error, 2) + " px > " +
@@ -191,7 +201,8 @@ ObjectEstimate LocaliseObject(const core::ObjectSpec& object,
   for (int i : inliers) {
     est.markers[i].verdict = MarkerVerdict::kUsed;
     est.markers[i].reason.clear();
-    if (est.markers[i].weight <= 0) est.markers[i].weight = MarkerWeight(est.markers[i].viewing_angle);
+    if (est.markers[i].weight <= 0)
+      est.markers[i].weight = MarkerWeight(est.markers[i].viewing_angle);
   }
   est.X_WO = MeanOf(est.markers, inliers);
   est.status = core::Status::Ok();

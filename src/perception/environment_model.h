@@ -17,12 +17,12 @@ namespace wg::perception {
 // 15 deg); the grazing limit where libapriltag's pose error on our renders leaves the millimetre
 // range (toolchain.md: 0.1-2 mm within ~35 deg, 15-22 mm at 76-82 deg).
 struct FusionConfig {
-  double max_viewing_angle_deg = 65;   // markers seen more obliquely are rejected ("grazing")
-  double min_decision_margin = 20;     // lower margins are rejected (libapriltag's units)
-  int max_hamming = 0;                 // corrected bits accepted
-  double max_reprojection_px = 2.0;    // a worse corner fit means a bad quad or the wrong pose branch
-  double outlier_position = 0.04;      // [m] from the consensus pose
-  double outlier_rotation_deg = 15;    // [deg] from the consensus pose
+  double max_viewing_angle_deg = 65;  // markers seen more obliquely are rejected ("grazing")
+  double min_decision_margin = 20;    // lower margins are rejected (libapriltag's units)
+  int max_hamming = 0;                // corrected bits accepted
+  double max_reprojection_px = 2.0;  // a worse corner fit means a bad quad or the wrong pose branch
+  double outlier_position = 0.04;    // [m] from the consensus pose
+  double outlier_rotation_deg = 15;  // [deg] from the consensus pose
 };
 
 // Weight of a marker in the fusion, from its viewing angle theta [rad]: cos^2(theta). The tag's
@@ -36,7 +36,8 @@ double MarkerWeight(double viewing_angle);
 // minimising the weighted sum of squared chordal distances of the quaternions.
 // Preconditions: poses non-empty, weights of the same size, each >= 0 and their sum > 0
 // (violations throw std::invalid_argument).
-core::Pose WeightedMeanPose(const std::vector<core::Pose>& poses, const std::vector<double>& weights);
+core::Pose WeightedMeanPose(const std::vector<core::Pose>& poses,
+                            const std::vector<double>& weights);
 
 // Why a marker of an object did or did not take part in its pose.
 enum class MarkerVerdict { kUsed, kGrazing, kLowMargin, kHamming, kBadFit, kOutlier };
@@ -45,9 +46,9 @@ const char* ToString(MarkerVerdict verdict);
 struct MarkerUse {
   int id = -1;
   MarkerVerdict verdict = MarkerVerdict::kUsed;
-  std::string reason;         // human-readable, with the measured value and the limit
-  double weight = 0;          // fusion weight (0 when not used)
-  double viewing_angle = 0;   // [rad]
+  std::string reason;        // human-readable, with the measured value and the limit
+  double weight = 0;         // fusion weight (0 when not used)
+  double viewing_angle = 0;  // [rad]
   core::Pose X_WO = core::Pose::Identity();  // this marker's object-pose estimate X_WM X_OM^-1
 };
 

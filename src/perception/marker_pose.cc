@@ -142,8 +142,9 @@ MarkerScan EstimateMarkerPoses(const std::vector<TagDetection>& detections, cons
     }
     scan.markers.push_back(EstimateMarkerPose(d, it->second, k, X_WC));
   }
-  std::stable_sort(scan.markers.begin(), scan.markers.end(),
-                   [](const MarkerObservation& a, const MarkerObservation& b) { return a.id < b.id; });
+  std::stable_sort(
+      scan.markers.begin(), scan.markers.end(),
+      [](const MarkerObservation& a, const MarkerObservation& b) { return a.id < b.id; });
   return scan;
 }
 

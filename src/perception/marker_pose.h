@@ -46,14 +46,15 @@ double ViewingAngle(const core::Pose& X_WM, const Eigen::Vector3d& p_WC);
 // One marker seen by the camera: <marker id, X_WM> plus the quality of the estimate.
 struct MarkerObservation {
   int id = -1;
-  double size = 0;              // black-square edge [m] used for the pose
+  double size = 0;  // black-square edge [m] used for the pose
   core::Pose X_WM = core::Pose::Identity();
   core::Pose X_KA = core::Pose::Identity();  // libapriltag's raw output, for diagnostics
   int hamming = 0;
   double decision_margin = 0;
   double viewing_angle = 0;       // [rad], see ViewingAngle, from the estimated X_WM
   double object_space_error = 0;  // estimate_tag_pose's object-space error [m^2]
-  double reprojection_error = 0;  // RMS distance [px] of the 4 reprojected corners to the detected ones
+  double reprojection_error =
+      0;  // RMS distance [px] of the 4 reprojected corners to the detected ones
   TagDetection detection;
 };
 

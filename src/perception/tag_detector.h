@@ -1,4 +1,5 @@
-// tag36h11 detection with libapriltag on core::Image (the first half of the virtual receptor r_cam).
+// tag36h11 detection with libapriltag on core::Image (the first half of the virtual receptor
+// r_cam).
 #pragma once
 
 #include <Eigen/Core>
@@ -32,8 +33,8 @@ struct DetectorConfig {
 // [u, u + 1) x [v, v + 1), so its centre is at (u + 0.5, v + 0.5) (pinned by perception_test).
 struct TagDetection {
   int id = -1;
-  int hamming = 0;              // bits corrected
-  double decision_margin = 0;   // libapriltag's decoding margin (higher = cleaner)
+  int hamming = 0;             // bits corrected
+  double decision_margin = 0;  // libapriltag's decoding margin (higher = cleaner)
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   // The black square's corners in libapriltag's order: tag-frame (-1,+1), (+1,+1), (+1,-1), (-1,-1)
   // with the tag frame x right and y down as printed, i.e. bottom-left, bottom-right, top-right,

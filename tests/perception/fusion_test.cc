@@ -20,8 +20,12 @@ core::Pose MakeX(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   X.translation() = p;
   return X;
 }
-Eigen::Matrix3d Rz(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).matrix(); }
-Eigen::Matrix3d Rx(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).matrix(); }
+Eigen::Matrix3d Rz(double deg) {
+  return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).matrix();
+}
+Eigen::Matrix3d Rx(double deg) {
+  return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).matrix();
+}
 
 TEST(FrameConversion, OpticalAndTagFramesAreHalfTurnsAboutX) {
   const core::Pose X_CK = MujocoCameraFromOptical();
@@ -53,9 +57,12 @@ TEST(FrameConversion, RoundTripOfArbitraryPoses) {
   std::normal_distribution<double> n;
   for (int i = 0; i < 100; ++i) {
     const Eigen::Quaterniond qc(n(rng), n(rng), n(rng), n(rng)), qm(n(rng), n(rng), n(rng), n(rng));
-    const core::Pose X_WC = MakeX(Eigen::Vector3d(n(rng), n(rng), n(rng)), qc.normalized().matrix());
-    const core::Pose X_WM = MakeX(Eigen::Vector3d(n(rng), n(rng), n(rng)), qm.normalized().matrix());
-    const core::Pose X_KA = (X_WC * MujocoCameraFromOptical()).inverse() * X_WM * AprilTagFromMarker().inverse();
+    const core::Pose X_WC =
+        MakeX(Eigen::Vector3d(n(rng), n(rng), n(rng)), qc.normalized().matrix());
+    const core::Pose X_WM =
+        MakeX(Eigen::Vector3d(n(rng), n(rng), n(rng)), qm.normalized().matrix());
+    const core::Pose X_KA =
+        (X_WC * MujocoCameraFromOptical()).inverse() * X_WM * AprilTagFromMarker().inverse();
     EXPECT_TRUE(WorldFromAprilTagPose(X_WC, X_KA).isApprox(X_WM, 1e-12));
   }
 }
@@ -93,7 +100,8 @@ TEST(WeightedMeanPose, ProperRotationAverage) {
   const core::Pose cd = WeightedMeanPose({c, d}, {1, 1});
   EXPECT_NEAR(core::RotationDistance(cd.linear(), Rz(180)), 0, 1e-9);
   // an element-wise matrix mean of +-90 deg would be singular; this stays a proper rotation
-  const core::Pose e = WeightedMeanPose({MakeX({0, 0, 0}, Rz(90)), MakeX({0, 0, 0}, Rz(-90))}, {1, 2});
+  const core::Pose e =
+      WeightedMeanPose({MakeX({0, 0, 0}, Rz(90)), MakeX({0, 0, 0}, Rz(-90))}, {1, 2});
   EXPECT_NEAR(e.linear().determinant(), 1, 1e-12);
   EXPECT_TRUE((e.linear() * e.linear().transpose()).isIdentity(1e-12));
   // opposite rotations (180 deg apart): the formula above gives the heavier one
@@ -132,8 +140,10 @@ class FusionTest : public ::testing::Test {
     X_WO_ = MakeX(Eigen::Vector3d(0.6, 0, 0.85), Rz(-20));
   }
 
-  // An observation of marker `id` whose object-pose estimate is the truth moved by dp, turned by dR.
-  MarkerObservation Observe(int id, double view_deg, const Eigen::Vector3d& dp = Eigen::Vector3d::Zero(),
+  // An observation of marker `id` whose object-pose estimate is the truth moved by dp, turned by
+  // dR.
+  MarkerObservation Observe(int id, double view_deg,
+                            const Eigen::Vector3d& dp = Eigen::Vector3d::Zero(),
                             const Eigen::Matrix3d& dR = Eigen::Matrix3d::Identity()) const {
     MarkerObservation o;
     o.id = id;
@@ -168,10 +178,10 @@ TEST_F(FusionTest, WeightsFavourTheMarkerFacingTheCamera) {
 }
 
 TEST_F(FusionTest, OutliersBeyondTheBoundsAreRejected) {
-  const ObjectEstimate e = LocaliseObject(
-      box_, {Observe(0, 10), Observe(1, 30, Eigen::Vector3d(0.001, 0, 0)),
-             Observe(2, 20, Eigen::Vector3d(0, 0.05, 0)),                 // 50 mm off
-             Observe(3, 25, Eigen::Vector3d::Zero(), Rx(20))});           // 20 deg off
+  const ObjectEstimate e =
+      LocaliseObject(box_, {Observe(0, 10), Observe(1, 30, Eigen::Vector3d(0.001, 0, 0)),
+                            Observe(2, 20, Eigen::Vector3d(0, 0.05, 0)),        // 50 mm off
+                            Observe(3, 25, Eigen::Vector3d::Zero(), Rx(20))});  // 20 deg off
   ASSERT_TRUE(e.localised());
   EXPECT_EQ(e.UsedIds(), (std::vector<int>{0, 1}));
   for (const auto& m : e.markers)
@@ -182,8 +192,8 @@ TEST_F(FusionTest, OutliersBeyondTheBoundsAreRejected) {
     }
   EXPECT_LT(core::ComparePoses(e.X_WO, X_WO_).position, 0.001);
   // within the bounds (30 mm, 10 deg): kept
-  const ObjectEstimate k = LocaliseObject(
-      box_, {Observe(0, 10), Observe(2, 20, Eigen::Vector3d(0, 0.03, 0), Rx(10))});
+  const ObjectEstimate k =
+      LocaliseObject(box_, {Observe(0, 10), Observe(2, 20, Eigen::Vector3d(0, 0.03, 0), Rx(10))});
   EXPECT_EQ(k.UsedIds(), (std::vector<int>{0, 2}));
 }
 

@@ -20,8 +20,8 @@ namespace wg {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kPosTol = 0.005;        // issue 7: 5 mm
-constexpr double kRotTol = 2.0 * kDeg;   // issue 7: 2 deg
+constexpr double kPosTol = 0.005;       // issue 7: 5 mm
+constexpr double kRotTol = 2.0 * kDeg;  // issue 7: 2 deg
 
 core::Scenario DefaultScenario() { return core::LoadScenario("scenes/lift_up.yaml"); }
 
@@ -83,7 +83,8 @@ TEST(PerceptionRender, FrameConventionsPinned) {
   const core::Pose X_WC = receptor.CameraPose(sim.data());
   const core::ObjectSpec& plate = *sim.scenario().FindObject("plate");
   // the default box stands on the camera's axis: move it out of the way
-  SetObjectPose(sim, "box", core::MakePose(Eigen::Vector3d(0, 2.5, 0.2), Eigen::Quaterniond::Identity()));
+  SetObjectPose(sim, "box",
+                core::MakePose(Eigen::Vector3d(0, 2.5, 0.2), Eigen::Quaterniond::Identity()));
 
   // oblique views: a fronto-parallel single tag leaves its tilt weakly constrained (measured
   // 0.6-0.8 deg), which is the estimator's limit, not a convention error
@@ -96,7 +97,8 @@ TEST(PerceptionRender, FrameConventionsPinned) {
   for (const View& v : views) {
     // marker facing the camera (z_M = z_C), turned about its normal, then tilted about an axis
     // in the image plane
-    const Eigen::Vector3d axis(std::cos(v.tilt_axis_deg * kDeg), std::sin(v.tilt_axis_deg * kDeg), 0);
+    const Eigen::Vector3d axis(std::cos(v.tilt_axis_deg * kDeg), std::sin(v.tilt_axis_deg * kDeg),
+                               0);
     core::Pose X_WM = core::Pose::Identity();
     X_WM.linear() = X_WC.linear() * Eigen::AngleAxisd(v.tilt_deg * kDeg, axis) *
                     Eigen::AngleAxisd(v.spin_deg * kDeg, Eigen::Vector3d::UnitZ());
@@ -106,13 +108,15 @@ TEST(PerceptionRender, FrameConventionsPinned) {
     const perception::MarkerObservation* obs = FindMarker(frame, 11);
     ASSERT_NE(obs, nullptr) << "spin " << v.spin_deg << " tilt " << v.tilt_deg;
     const core::PoseError e = core::ComparePoses(obs->X_WM, TrueMarkerPose(sim, plate, 11));
-    std::printf("frame: spin %6.1f tilt %5.1f d %.2f: %.3f mm %.3f deg (margin %.0f, reproj %.2f px)\n",
-                v.spin_deg, v.tilt_deg, v.distance, e.position * 1e3, e.rotation / kDeg,
-                obs->decision_margin, obs->reprojection_error);
+    std::printf(
+        "frame: spin %6.1f tilt %5.1f d %.2f: %.3f mm %.3f deg (margin %.0f, reproj %.2f px)\n",
+        v.spin_deg, v.tilt_deg, v.distance, e.position * 1e3, e.rotation / kDeg,
+        obs->decision_margin, obs->reprojection_error);
     EXPECT_LT(e.position, 0.001) << "spin " << v.spin_deg << " tilt " << v.tilt_deg;
     EXPECT_LT(e.rotation, 0.5 * kDeg) << "spin " << v.spin_deg << " tilt " << v.tilt_deg;
     EXPECT_NEAR(obs->viewing_angle,
-                perception::ViewingAngle(TrueMarkerPose(sim, plate, 11), X_WC.translation()), 1.0 * kDeg);
+                perception::ViewingAngle(TrueMarkerPose(sim, plate, 11), X_WC.translation()),
+                1.0 * kDeg);
     worst_p = std::max(worst_p, e.position);
     worst_r = std::max(worst_r, e.rotation);
   }
@@ -130,7 +134,8 @@ TEST(PerceptionRender, PrincipalPointConventionPinned) {
   render::CameraReceptor receptor(sim.model(), s);
   const core::Pose X_WC = receptor.CameraPose(sim.data());
   const core::ObjectSpec& plate = *sim.scenario().FindObject("plate");
-  SetObjectPose(sim, "box", core::MakePose(Eigen::Vector3d(0, 2.5, 0.2), Eigen::Quaterniond::Identity()));
+  SetObjectPose(sim, "box",
+                core::MakePose(Eigen::Vector3d(0, 2.5, 0.2), Eigen::Quaterniond::Identity()));
   const int cam = mj_name2id(sim.model(), mjOBJ_CAMERA, s.camera.name.c_str());
   const double configured = render::CameraReceptorConfig().principal_point_shift;
   const double shifts[] = {configured, configured == 0.0 ? -0.5 : 0.0};
@@ -139,19 +144,21 @@ TEST(PerceptionRender, PrincipalPointConventionPinned) {
   for (double x : {-0.12, 0.0, 0.12})
     for (double y : {-0.08, 0.08}) {
       core::Pose X_WM = core::Pose::Identity();
-      X_WM.linear() = X_WC.linear() * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()) *
+      X_WM.linear() = X_WC.linear() *
+                      Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()) *
                       Eigen::AngleAxisd(0.3 + x, Eigen::Vector3d::UnitZ());
       X_WM.translation() = X_WC * Eigen::Vector3d(x, y, -0.7);
       SetObjectPose(sim, "plate", X_WM * plate.markers[0].X_OM.inverse());
       const render::CameraFrame frame = receptor.Sense(sim.data());
       const perception::MarkerObservation* obs = FindMarker(frame, 11);
       ASSERT_NE(obs, nullptr);
-      const core::Pose X_WA = TrueMarkerPose(sim, plate, 11) * perception::AprilTagFromMarker().inverse();
+      const core::Pose X_WA =
+          TrueMarkerPose(sim, plate, 11) * perception::AprilTagFromMarker().inverse();
       const double h = 0.03;
       const Eigen::Vector3d corners_A[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
       for (int i = 0; i < 2; ++i) {
-        const core::CameraIntrinsics k =
-            render::MujocoCameraIntrinsics(sim.model(), cam, s.camera.width, s.camera.height, shifts[i]);
+        const core::CameraIntrinsics k = render::MujocoCameraIntrinsics(
+            sim.model(), cam, s.camera.width, s.camera.height, shifts[i]);
         for (int c = 0; c < 4; ++c) {
           Eigen::Vector2d px;
           ASSERT_TRUE(perception::ProjectWorldPoint(k, X_WC, X_WA * corners_A[c], &px));
@@ -162,9 +169,10 @@ TEST(PerceptionRender, PrincipalPointConventionPinned) {
     }
   bias[0] /= n;
   bias[1] /= n;
-  std::printf("principal point: mean corner residual with shift %.1f: (%.3f, %.3f) px, with %.1f: "
-              "(%.3f, %.3f) px\n", shifts[0], bias[0].x(), bias[0].y(), shifts[1], bias[1].x(),
-              bias[1].y());
+  std::printf(
+      "principal point: mean corner residual with shift %.1f: (%.3f, %.3f) px, with %.1f: "
+      "(%.3f, %.3f) px\n",
+      shifts[0], bias[0].x(), bias[0].y(), shifts[1], bias[1].x(), bias[1].y());
   EXPECT_LT(bias[0].norm(), 0.3);  // measured 0.25: a small bias of the aliased (no MSAA) render
   EXPECT_LT(bias[0].norm(), bias[1].norm());
 }
@@ -177,7 +185,8 @@ struct Outcome {
 };
 
 Outcome Localise(sim::Simulation& sim, render::CameraReceptor& receptor, const std::string& object,
-                 perception::EnvironmentModel* env_out = nullptr, render::CameraFrame* frame_out = nullptr) {
+                 perception::EnvironmentModel* env_out = nullptr,
+                 render::CameraFrame* frame_out = nullptr) {
   const render::CameraFrame frame = receptor.Sense(sim.data());
   const perception::EnvironmentModel env =
       perception::EstimateEnvironment(sim.scenario().objects, frame.scan.markers);
@@ -210,8 +219,8 @@ TEST(PerceptionRender, DefaultScenarioLocalised) {
   }
   for (const auto& m : frame.scan.markers) {
     const core::PoseError e = core::ComparePoses(m.X_WM, TrueMarkerPose(sim, s.objects[0], m.id));
-    std::printf("  marker %d: %.3f mm %.3f deg, view %.1f deg, margin %.0f\n", m.id, e.position * 1e3,
-                e.rotation / kDeg, m.viewing_angle / kDeg, m.decision_margin);
+    std::printf("  marker %d: %.3f mm %.3f deg, view %.1f deg, margin %.0f\n", m.id,
+                e.position * 1e3, e.rotation / kDeg, m.viewing_angle / kDeg, m.decision_margin);
   }
 }
 
@@ -267,11 +276,13 @@ TEST(PerceptionRender, SeededPosesOnTheTable) {
     const Outcome out = Localise(sim, receptor, "box", &env, &frame);
     double best = M_PI;
     for (const auto& m : box.markers)
-      if (m.face != "-z") best = std::min(best, perception::ViewingAngle(s.objects[0].X_WO * m.X_OM,
-                                                                       X_WC.translation()));
+      if (m.face != "-z")
+        best = std::min(best,
+                        perception::ViewingAngle(s.objects[0].X_WO * m.X_OM, X_WC.translation()));
     const double yaw = core::RpyFromRotation(s.objects[0].X_WO.linear()).z() / kDeg;
     std::printf("pose yaw %7.1f at (%.2f, %.2f): best view %.1f deg: ", yaw,
-                s.objects[0].X_WO.translation().x(), s.objects[0].X_WO.translation().y(), best / kDeg);
+                s.objects[0].X_WO.translation().x(), s.objects[0].X_WO.translation().y(),
+                best / kDeg);
     if (out.localised) {
       std::printf("%.3f mm %.3f deg, used", out.error.position * 1e3, out.error.rotation / kDeg);
       for (int id : env.Find("box")->UsedIds()) std::printf(" %d", id);
@@ -314,7 +325,8 @@ TEST(PerceptionRender, HiddenMarkerAndUnseenObject) {
   const perception::ObjectEstimate* hidden = env.Find("hidden_box");
   ASSERT_NE(hidden, nullptr);
   EXPECT_FALSE(hidden->localised());
-  EXPECT_NE(hidden->status.reason.find("not localised"), std::string::npos) << hidden->status.reason;
+  EXPECT_NE(hidden->status.reason.find("not localised"), std::string::npos)
+      << hidden->status.reason;
   EXPECT_TRUE(hidden->UsedIds().empty());
 }
 
@@ -336,7 +348,8 @@ TEST(PerceptionRender, GrazingMarkerNotUsed) {
     render::CameraFrame frame;
     Localise(sim, receptor, "box", &env, &frame);
     for (const auto& obs : frame.scan.markers) {
-      const double truth = perception::ViewingAngle(TrueMarkerPose(sim, box, obs.id), X_WC.translation());
+      const double truth =
+          perception::ViewingAngle(TrueMarkerPose(sim, box, obs.id), X_WC.translation());
       if (truth < (config.max_viewing_angle_deg + 3) * kDeg || truth > 85 * kDeg) continue;
       const perception::MarkerUse* use = FindUse(*env.Find("box"), obs.id);
       ASSERT_NE(use, nullptr);

@@ -30,7 +30,8 @@ std::vector<std::uint8_t> TagCells(int id) {
 
 // Renders tag `id` (black square edge `tag_size`) at pose X_KA in the optical frame with 4 x 4
 // supersampling; pixel (u, v) covers [u, u + 1) x [v, v + 1) of the intrinsics' coordinates.
-core::Image RenderTag(int id, double tag_size, const core::Pose& X_KA, const core::CameraIntrinsics& k) {
+core::Image RenderTag(int id, double tag_size, const core::Pose& X_KA,
+                      const core::CameraIntrinsics& k) {
   const std::vector<std::uint8_t> cells = TagCells(id);
   const double cell = tag_size / 8.0;
   const Eigen::Matrix3d R = X_KA.linear();
@@ -45,7 +46,8 @@ core::Image RenderTag(int id, double tag_size, const core::Pose& X_KA, const cor
           const Eigen::Vector3d d((x - k.cx) / k.fx, (y - k.cy) / k.fy, 1);
           const Eigen::Vector3d p_A = R.transpose() * (n.dot(t) / n.dot(d) * d - t);
           // frame A: x right and y down as printed, so columns follow x and rows follow y
-          const int c = int(std::floor(p_A.x() / cell + 5)), r = int(std::floor(p_A.y() / cell + 5));
+          const int c = int(std::floor(p_A.x() / cell + 5)),
+                    r = int(std::floor(p_A.y() / cell + 5));
           sum += (c >= 0 && c < 10 && r >= 0 && r < 10) ? cells[r * 10 + c] : 150;
         }
       image.Row(v)[u] = std::uint8_t((sum + 8) / 16);
@@ -70,8 +72,10 @@ TEST(SyntheticTag, PoseAndCornerConvention) {
   // principal point at w/2, h/2: the image centre in pixel-edge coordinates (measured: with the
   // pixel-centre convention, libapriltag's corners came out shifted by +0.5 px in x and y)
   TagDetector detector;
-  const Case cases[] = {{3, 0.045, 25, 5, 10, 0, 0, 0.6},       {17, 0.045, 20, -10, 37, 0.05, -0.03, 0.7},
-                        {0, 0.06, -30, 15, 160, -0.1, 0.05, 0.9}, {586, 0.045, 10, 35, -80, 0.08, 0.06, 0.8}};
+  const Case cases[] = {{3, 0.045, 25, 5, 10, 0, 0, 0.6},
+                        {17, 0.045, 20, -10, 37, 0.05, -0.03, 0.7},
+                        {0, 0.06, -30, 15, 160, -0.1, 0.05, 0.9},
+                        {586, 0.045, 10, 35, -80, 0.08, 0.06, 0.8}};
   for (const Case& c : cases) {
     const core::Pose X_KA = MakeX(Eigen::Vector3d(c.x, c.y, c.z),
                                   (Eigen::AngleAxisd(c.roll * kDeg, Eigen::Vector3d::UnitX()) *
@@ -92,10 +96,12 @@ TEST(SyntheticTag, PoseAndCornerConvention) {
       bias += (dets[0].corners[i] - truth) / 4;
     }
     EXPECT_LT(bias.norm(), 0.15) << "corner bias " << bias.transpose();
-    const MarkerObservation obs = EstimateMarkerPose(dets[0], c.tag_size, k, core::Pose::Identity());
+    const MarkerObservation obs =
+        EstimateMarkerPose(dets[0], c.tag_size, k, core::Pose::Identity());
     const core::PoseError e = core::ComparePoses(obs.X_KA, X_KA);
-    std::printf("synthetic id %3d: %.3f mm %.3f deg, corner bias (%.3f, %.3f) px, reproj %.3f px\n", c.id,
-                e.position * 1e3, e.rotation / kDeg, bias.x(), bias.y(), obs.reprojection_error);
+    std::printf("synthetic id %3d: %.3f mm %.3f deg, corner bias (%.3f, %.3f) px, reproj %.3f px\n",
+                c.id, e.position * 1e3, e.rotation / kDeg, bias.x(), bias.y(),
+                obs.reprojection_error);
     // a 0.045 m tag spans 35-50 px here: the pose is good to ~1-2 mm and ~1 deg; a wrong frame or
     // corner order would be off by 90 or 180 deg
     EXPECT_LT(e.position, 0.003);
