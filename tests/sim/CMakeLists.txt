@@ -2,3 +2,8 @@ wg_test(sim_model_test SOURCES model_agreement_test.cc LIBS wg_sim wg_robot LABE
 wg_test(sim_hold_test SOURCES hold_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_hand_test SOURCES hand_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_execution_test SOURCES execution_test.cc LIBS wg_sim wg_agent LABELS sim)
+wg_test(sim_render_test SOURCES render_test.cc LIBS wg_render wg_sim apriltag::apriltag LABELS sim)
+wg_test(module_boundary_test SOURCES module_boundary_test.cc LIBS wg_core)
+wg_test(sim_grasp_generator_test SOURCES grasp_generator_test.cc LIBS wg_sim LABELS sim)
+target_compile_definitions(sim_grasp_generator_test PRIVATE WG_BINARY="$<TARGET_FILE:wrenchgrasp>")
+add_dependencies(sim_grasp_generator_test wrenchgrasp)

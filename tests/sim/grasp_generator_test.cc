@@ -1,0 +1,410 @@
+// Grasp generation by simulated finger closing (issue 5), on a coarse candidate grid so the suite
+// stays fast: 0.06 m rays, rolls 0/90 deg, the three preshapes, standoff 0.04 m (84 candidates).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+#include "core/error.h"
+#include "grasp/quality.h"
+#include "grasp/task_wrenches.h"
+#include "sim/grasp_generator.h"
+
+namespace wg::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+core::ObjectSpec Box() {
+  core::ObjectSpec o;
+  o.name = "box";
+  o.size << 0.06, 0.06, 0.20;
+  o.mass = 0.5;
+  o.friction = 0.8;
+  return o;
+}
+
+GeneratorParams Coarse() {
+  GeneratorParams p;
+  p.spacing = 0.06;
+  p.rolls_deg = {0, 90};
+  p.standoffs = {0.04};
+  return p;
+}
+
+std::string TempPath(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("wg_grasp_gen_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  return p.string();
+}
+
+void ExpectSameSet(const std::vector<grasp::GraspRecord>& a, const std::vector<grasp::GraspRecord>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE("grasp " + std::to_string(i));
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].candidate.index, b[i].candidate.index);
+    EXPECT_EQ(a[i].X_OE.matrix(), b[i].X_OE.matrix());
+    EXPECT_EQ(a[i].q_gr, b[i].q_gr);
+    EXPECT_EQ(a[i].q_gr_distal, b[i].q_gr_distal);
+    ASSERT_EQ(a[i].contacts.contacts.size(), b[i].contacts.contacts.size());
+    for (size_t k = 0; k < a[i].contacts.contacts.size(); ++k) {
+      EXPECT_EQ(a[i].contacts.contacts[k].p, b[i].contacts.contacts[k].p);
+      EXPECT_EQ(a[i].contacts.contacts[k].n, b[i].contacts.contacts[k].n);
+    }
+    EXPECT_EQ(a[i].gws.offsets, b[i].gws.offsets);
+    EXPECT_EQ(a[i].gws.force_closure, b[i].gws.force_closure);
+  }
+}
+
+// One reference run (jobs 1) shared by the tests below.
+class GraspGeneration : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ref_path_ = TempPath("reference.sqlite");
+    grasp::GraspDatabase db(ref_path_, true);
+    GenerateOptions options;
+    options.jobs = 1;
+    report_ = GenerateGrasps(db, Box(), Coarse(), options);
+    ref_ = db.LoadGrasps("box");
+  }
+  static std::string ref_path_;
+  static GenerateReport report_;
+  static std::vector<grasp::GraspRecord> ref_;
+};
+std::string GraspGeneration::ref_path_;
+GenerateReport GraspGeneration::report_;
+std::vector<grasp::GraspRecord> GraspGeneration::ref_;
+
+TEST_F(GraspGeneration, CandidatesAreCountedAndMostGiveGrasps) {
+  EXPECT_EQ(report_.total, 84);  // (3 + 3 + 3 + 3 + 1 + 1) rays x 2 rolls x 3 preshapes
+  EXPECT_TRUE(report_.complete);
+  EXPECT_EQ(report_.simulated, 84);
+  int outcomes = 0;
+  for (int c : report_.outcome_counts) outcomes += c;
+  EXPECT_EQ(outcomes, 84);
+  EXPECT_EQ(report_.grasps, static_cast<int>(ref_.size()));
+  EXPECT_GT(ref_.size(), 84u / 2);
+  EXPECT_GT(report_.force_closure, 0);
+  EXPECT_EQ(report_.outcome_counts[static_cast<int>(grasp::CandidateOutcome::kSimulationError)], 0);
+  std::printf("84 candidates: %d grasps, %d force closure, %.1f candidates/s on one thread\n",
+              report_.grasps, report_.force_closure, report_.simulated / report_.seconds);
+  for (const auto& g : ref_) {
+    // at least two distinct hand parts, contacts on the box surface with unit inward normals
+    std::vector<std::string> parts = g.parts;
+    std::sort(parts.begin(), parts.end());
+    EXPECT_GE(std::unique(parts.begin(), parts.end()) - parts.begin(), 2);
+    for (const auto& c : g.contacts.contacts) {
+      const Eigen::Vector3d d = (c.p.cwiseAbs() - 0.5 * Box().size);
+      EXPECT_LT(d.maxCoeff(), 1e-3) << "contact off the box surface: " << c.p.transpose();
+      EXPECT_GT(d.maxCoeff(), -1e-3) << "contact inside the box: " << c.p.transpose();
+      EXPECT_NEAR(c.n.norm(), 1.0, 1e-9);
+      EXPECT_LT(c.n.dot(c.p), 0) << "normal must point into the box";
+    }
+    EXPECT_EQ(g.q_pre, Coarse().preshapes[g.candidate.preshape]);
+    for (int k = 1; k < 4; ++k) EXPECT_GE(g.q_gr(k), g.q_pre(k) - 1e-3) << "fingers close";
+  }
+}
+
+TEST_F(GraspGeneration, ResimulatingAStoredGraspReproducesItsContactsAndConfiguration) {
+  ASSERT_GE(ref_.size(), 6u);
+  GraspGenerator fresh(Box(), Coarse());  // a new model; candidates in another order
+  for (size_t i = ref_.size() - 1; i + 6 > ref_.size(); --i) {
+    const grasp::GraspRecord& g = ref_[i];
+    const grasp::CandidateResult r = fresh.Simulate(g.candidate);
+    ASSERT_TRUE(r.grasp.has_value());
+    EXPECT_LT((r.grasp->q_gr - g.q_gr).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((r.grasp->X_OE.matrix() - g.X_OE.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    ASSERT_EQ(r.grasp->contacts.contacts.size(), g.contacts.contacts.size());
+    for (size_t k = 0; k < g.contacts.contacts.size(); ++k) {
+      EXPECT_LT((r.grasp->contacts.contacts[k].p - g.contacts.contacts[k].p).norm(), 1e-9);
+      EXPECT_LT((r.grasp->contacts.contacts[k].n - g.contacts.contacts[k].n).norm(), 1e-9);
+    }
+  }
+  // and statically: the hand placed at a stored X_OE and q_gr (fingers not broken away) touches
+  // the object where the stored contacts are
+  int checked = 0;
+  for (const auto& g : ref_) {
+    if ((g.q_gr_distal - g.q_gr.tail<3>() / 3.0).cwiseAbs().maxCoeff() > 0.01) continue;
+    HandSimulation& hs = fresh.simulation();
+    hs.PlaceHand(g.X_OE, g.q_gr);
+    const std::vector<HandObjectContact> now = hs.Contacts();
+    for (const auto& c : g.contacts.contacts) {
+      double nearest = 1e9;
+      for (const auto& h : now) nearest = std::min(nearest, (h.p_O - c.p).norm());
+      EXPECT_LT(nearest, 0.01) << "grasp " << g.id << " contact " << c.p.transpose();
+    }
+    if (++checked == 5) break;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST_F(GraspGeneration, StoredPlanesEqualARecomputationFromTheStoredContacts) {
+  for (const auto& g : ref_) {
+    const grasp::WrenchSpace again = grasp::BuildWrenchSpace(g.contacts);
+    EXPECT_EQ(again.force_closure, g.gws.force_closure) << g.id;
+    EXPECT_NEAR(again.epsilon, g.gws.epsilon, 1e-12) << g.id;
+    ASSERT_EQ(again.n_planes(), g.gws.n_planes()) << g.id;
+    EXPECT_LT((again.normals - g.gws.normals).cwiseAbs().maxCoeff(), 1e-12) << g.id;
+    EXPECT_LT((again.offsets - g.gws.offsets).cwiseAbs().maxCoeff(), 1e-12) << g.id;
+  }
+}
+
+TEST_F(GraspGeneration, TheDatabaseIsTheSameForOneAndTwoJobs) {
+  const std::string path = TempPath("jobs2.sqlite");
+  grasp::GraspDatabase db(path, true);
+  GenerateOptions options;
+  options.jobs = 2;
+  options.batch = 7;
+  const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
+  EXPECT_EQ(r.outcome_counts, report_.outcome_counts);
+  ExpectSameSet(db.LoadGrasps("box"), ref_);
+  EXPECT_EQ(db.DoneCandidates(1), grasp::GraspDatabase(ref_path_, false).DoneCandidates(1));
+}
+
+TEST_F(GraspGeneration, KilledMidRunAndResumedGivesExactlyTheUninterruptedSet) {
+  const std::string path = TempPath("killed.sqlite");
+  { grasp::GraspDatabase db(path, true); }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      grasp::GraspDatabase db(path, true);
+      GenerateOptions options;
+      options.batch = 3;
+      GenerateGrasps(db, Box(), Coarse(), options);
+    } catch (...) {
+      _exit(3);
+    }
+    _exit(0);
+  }
+  int done = 0;
+  for (int tries = 0; tries < 3000 && done < 20; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    try {
+      grasp::GraspDatabase reader(path, false);
+      if (auto o = reader.FindObject("box")) done = o->candidates_done;
+    } catch (const std::exception&) {
+    }
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the child finished before it was killed";
+  ASSERT_GT(done, 0);
+  grasp::GraspDatabase db(path, false);
+  const auto partial = db.FindObject("box");
+  ASSERT_TRUE(partial.has_value());
+  EXPECT_FALSE(partial->complete);
+  EXPECT_LT(partial->candidates_done, 84);
+  // resume with another job count
+  GenerateOptions options;
+  options.jobs = 2;
+  const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
+  EXPECT_EQ(r.resumed, partial->candidates_done);
+  EXPECT_EQ(r.resumed + r.simulated, 84);
+  EXPECT_TRUE(r.complete);
+  ExpectSameSet(db.LoadGrasps("box"), ref_);
+}
+
+TEST_F(GraspGeneration, ALimitedRunThenACancelledRunResume) {
+  const std::string path = TempPath("limited.sqlite");
+  grasp::GraspDatabase db(path, true);
+  GenerateOptions options;
+  options.limit = 10;
+  GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
+  EXPECT_EQ(r.simulated, 10);
+  EXPECT_FALSE(r.complete);
+  std::atomic<bool> cancel{false};
+  options.limit = -1;
+  options.batch = 2;
+  options.cancel = &cancel;
+  int calls = 0;
+  options.progress = [&](const GenerateProgress& p) {
+    EXPECT_EQ(p.total, 84);
+    if (++calls == 3) cancel = true;  // like a SIGINT during the run
+  };
+  r = GenerateGrasps(db, Box(), Coarse(), options);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_EQ(r.resumed, 10);
+  options.cancel = nullptr;
+  options.progress = nullptr;
+  r = GenerateGrasps(db, Box(), Coarse(), options);
+  EXPECT_TRUE(r.complete);
+  ExpectSameSet(db.LoadGrasps("box"), ref_);
+  // the B_gengr entry point loads the complete set without simulating
+  const auto loaded = LoadOrGenerateGraspSet(path, Box(), Coarse(), {});
+  EXPECT_EQ(loaded.size(), ref_.size());
+}
+
+TEST_F(GraspGeneration, AStoredSetMadeWithOtherParametersIsRefused) {
+  grasp::GraspDatabase db(ref_path_, false);
+  GeneratorParams other = Coarse();
+  other.standoffs = {0.06};
+  try {
+    GenerateGrasps(db, Box(), other, {});
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(ref_path_), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("generator parameters"), std::string::npos) << e.what();
+  }
+}
+
+// Spearman rank correlation (average ranks for ties).
+double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  auto ranks = [](const std::vector<double>& v) {
+    std::vector<int> idx(v.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::sort(idx.begin(), idx.end(), [&](int a, int b) { return v[a] < v[b]; });
+    std::vector<double> r(v.size());
+    for (size_t i = 0; i < idx.size();) {
+      size_t j = i;
+      while (j + 1 < idx.size() && std::abs(v[idx[j + 1]] - v[idx[i]]) < 1e-12) ++j;
+      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j);
+      i = j + 1;
+    }
+    return r;
+  };
+  const auto rx = ranks(x), ry = ranks(y);
+  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / rx.size();
+  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / ry.size();
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < rx.size(); ++i) {
+    sxy += (rx[i] - mx) * (ry[i] - my);
+    sxx += (rx[i] - mx) * (rx[i] - mx);
+    syy += (ry[i] - my) * (ry[i] - my);
+  }
+  return sxy / std::sqrt(sxx * syy);
+}
+
+std::vector<double> TaskM(const std::vector<grasp::GraspRecord>& grasps,
+                          const std::vector<core::TaskPoseSpec>& poses) {
+  core::TaskSpec task;
+  task.object = "box";
+  task.poses = poses;
+  grasp::TaskWrenchSpec spec;
+  spec.mass = Box().mass;
+  // the lift_up scenario's initial pose (yaw -20 deg)
+  const core::Pose X_WO0 = core::MakePose(
+      Eigen::Vector3d(0.6, 0, 0.85), Eigen::Quaterniond(Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitZ())));
+  spec.poses_WO = core::TaskObjectPoses(X_WO0, task);
+  const grasp::WrenchMatrix W = grasp::TaskWrenchSet(spec);
+  grasp::GwsBatch batch;
+  for (const auto& g : grasps) batch.Add(g.gws);
+  const Eigen::VectorXd M = batch.MinQuality(W);
+  return std::vector<double>(M.data(), M.data() + M.size());
+}
+
+// The paper's Fig. 5 result on the 0.06 x 0.06 x 0.20 m cuboid.
+TEST_F(GraspGeneration, PaperResultLiftUpScoresMostGraspsHighAndRotationFavoursTheCentre) {
+  std::vector<grasp::GraspRecord> fc;
+  for (const auto& g : ref_)
+    if (g.gws.force_closure) fc.push_back(g);
+  ASSERT_GE(fc.size(), 15u);
+  core::TaskPoseSpec up, rotated;
+  up.translate << 0, 0, 0.10;
+  rotated.translate << 0, 0, 0.10;
+  rotated.axis = Eigen::Vector3d::UnitX();
+  rotated.angle_deg = 90;
+  const std::vector<double> m_up = TaskM(fc, {up});
+  const std::vector<double> m_rot = TaskM(fc, {up, rotated});
+  const double best_up = *std::max_element(m_up.begin(), m_up.end());
+  int high = 0;
+  for (double m : m_up) high += m >= 0.5 * best_up;
+  // distance of the grasp centre (the contacts' centroid) from the centre of mass
+  std::vector<double> dist;
+  for (const auto& g : fc) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& ct : g.contacts.contacts) c += ct.p;
+    dist.push_back((c / g.contacts.contacts.size()).norm());
+  }
+  const double rho_rot = Spearman(dist, m_rot);
+  const double rho_up = Spearman(dist, m_up);
+  std::printf("force-closure grasps: %zu; lift-up: %d with M >= 0.5 M_best; Spearman(distance, M): "
+              "lift-up %.3f, lift + 90 deg rotation %.3f\n",
+              fc.size(), high, rho_up, rho_rot);
+  // "most force-closure grasps score high" under lift-up: more than 60 % reach half of M_best
+  EXPECT_GT(high, 0.6 * fc.size());
+  // with the rotation, M falls as the grasp centre leaves the com: rank correlation below -0.3
+  EXPECT_LT(rho_rot, -0.3);
+  EXPECT_LT(rho_rot, rho_up);
+}
+
+// ---------------------------------------------------------------------------------- CLI
+int RunCli(const std::string& args, std::string* out = nullptr, bool merge_stderr = true) {
+  const std::string cmd = std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof(buf), p)) text.append(buf, n);
+  const int status = pclose(p);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST_F(GraspGeneration, CliRefusesStaleAndCorruptDatabasesWithExitCode2) {
+  std::string out;
+  // stale: the CLI's default generator parameters differ from the coarse ones stored
+  const std::string copy = TempPath("cli_stale.sqlite");
+  fs::copy_file(ref_path_, copy);
+  EXPECT_EQ(RunCli("grasps generate --scenario scenes/lift_up.yaml --db " + copy, &out), 2) << out;
+  EXPECT_NE(out.find(copy), std::string::npos) << out;
+  EXPECT_NE(out.find("generator parameters"), std::string::npos) << out;
+  // stale for evaluation: the scenario's box is another size
+  std::ifstream in("scenes/lift_up.yaml");
+  std::stringstream yaml;
+  yaml << in.rdbuf();
+  std::string text = yaml.str();
+  text.replace(text.find("[0.06, 0.06, 0.20]"), 18, "[0.06, 0.06, 0.25]");
+  text.replace(text.find("workcell: workcell.xml"), 22,
+               std::string("workcell: ") + WG_SOURCE_DIR + "/scenes/workcell.xml");
+  const std::string scenario = TempPath("longer_box.yaml");
+  std::ofstream(scenario) << text;
+  EXPECT_EQ(RunCli("grasps evaluate --db " + copy + " --scenario " + scenario, &out), 2) << out;
+  EXPECT_NE(out.find("stale"), std::string::npos) << out;
+  // corrupt and missing files
+  const std::string garbage = TempPath("cli_garbage.sqlite");
+  std::ofstream(garbage) << std::string(10000, 'x');
+  EXPECT_EQ(RunCli("grasps list --db " + garbage, &out), 2) << out;
+  EXPECT_NE(out.find(garbage), std::string::npos) << out;
+  EXPECT_EQ(RunCli("grasps show --db " + TempPath("none.sqlite") + " --id 1", &out), 2) << out;
+  // the valid file works
+  EXPECT_EQ(RunCli("grasps list --db " + copy, &out), 0) << out;
+  EXPECT_EQ(RunCli("grasps evaluate --db " + copy + " --scenario scenes/lift_up.yaml --top 3", &out), 0)
+      << out;
+}
+
+TEST_F(GraspGeneration, CliShowJsonIsAContactsFileThatGwsRecomputesTheSame) {
+  const grasp::GraspRecord* g = nullptr;
+  for (const auto& r : ref_)
+    if (r.gws.force_closure) g = &r;
+  ASSERT_NE(g, nullptr);
+  std::string out;
+  ASSERT_EQ(RunCli("grasps show --db " + ref_path_ + " --id " + std::to_string(g->id) + " --json", &out, false),
+            0)
+      << out;
+  const std::string file = TempPath("grasp.json");
+  std::ofstream(file) << out;
+  ASSERT_EQ(RunCli("gws --contacts " + file + " --json", &out, false), 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["force_closure"].get<bool>(), g->gws.force_closure);
+  EXPECT_NEAR(j["epsilon"].get<double>(), g->gws.epsilon, 1e-12);
+  EXPECT_NEAR(j["volume"].get<double>(), g->gws.volume, 1e-12 * std::max(1.0, g->gws.volume));
+  EXPECT_EQ(j["n_planes"].get<int>(), g->gws.n_planes());
+  EXPECT_NEAR(j["torque_scale"].get<double>(), g->gws.torque_scale, 1e-15);
+}
+
+}  // namespace
+}  // namespace wg::sim
