@@ -27,6 +27,17 @@ std::string TempPath(const std::string& name) {
   return p.string();
 }
 
+// Removes this process's temp folder after the last test.
+class TempCleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("wg_grasp_db_test_" + std::to_string(getpid())), ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kCleanUp =
+    ::testing::AddGlobalTestEnvironment(new TempCleanUp);
+
 ObjectKey Key() {
   ObjectKey k;
   k.name = "box";

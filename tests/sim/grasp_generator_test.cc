@@ -12,6 +12,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -69,38 +70,63 @@ void ExpectSameSet(const std::vector<grasp::GraspRecord>& a, const std::vector<g
   }
 }
 
-// One reference run (jobs 1) shared by the tests below.
+// One reference run (jobs 1) shared by the tests below. ctest runs each test in its own process,
+// so the reference database is cached in the temp folder under a name that changes with the
+// generator parameters, the hand model and this test binary (rebuilt code = new reference).
 class GraspGeneration : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ref_path_ = TempPath("reference.sqlite");
+    const grasp::ObjectKey key = MakeObjectKey(Box(), Coarse());
+    std::error_code ec;
+    const auto stamp = fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count();
+    ref_path_ = (fs::temp_directory_path() /
+                 ("wg_grasp_gen_ref_" + grasp::StableHash(key.params_hash + key.hand_hash +
+                                                          std::to_string(stamp)) +
+                  ".sqlite"))
+                    .string();
+    // references of earlier builds are stale
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("wg_grasp_gen_ref_", 0) == 0 &&
+          name.rfind(fs::path(ref_path_).filename().string(), 0) != 0)
+        fs::remove(e.path(), ec);
+    }
     grasp::GraspDatabase db(ref_path_, true);
     GenerateOptions options;
     options.jobs = 1;
-    report_ = GenerateGrasps(db, Box(), Coarse(), options);
+    const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
+    if (r.simulated > 0) report_ = r;
+    summary_ = *db.FindObject("box");
     ref_ = db.LoadGrasps("box");
   }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("wg_grasp_gen_test_" + std::to_string(getpid())), ec);
+  }
   static std::string ref_path_;
-  static GenerateReport report_;
+  static std::optional<GenerateReport> report_;  // set when this process generated the reference
+  static grasp::ObjectSummary summary_;
   static std::vector<grasp::GraspRecord> ref_;
 };
 std::string GraspGeneration::ref_path_;
-GenerateReport GraspGeneration::report_;
+std::optional<GenerateReport> GraspGeneration::report_;
+grasp::ObjectSummary GraspGeneration::summary_;
 std::vector<grasp::GraspRecord> GraspGeneration::ref_;
 
 TEST_F(GraspGeneration, CandidatesAreCountedAndMostGiveGrasps) {
-  EXPECT_EQ(report_.total, 84);  // (3 + 3 + 3 + 3 + 1 + 1) rays x 2 rolls x 3 preshapes
-  EXPECT_TRUE(report_.complete);
-  EXPECT_EQ(report_.simulated, 84);
+  EXPECT_EQ(summary_.key.n_candidates, 84);  // (3 + 3 + 3 + 3 + 1 + 1) rays x 2 rolls x 3 preshapes
+  EXPECT_TRUE(summary_.complete);
+  EXPECT_EQ(summary_.candidates_done, 84);
   int outcomes = 0;
-  for (int c : report_.outcome_counts) outcomes += c;
+  for (int c : summary_.outcome_counts) outcomes += c;
   EXPECT_EQ(outcomes, 84);
-  EXPECT_EQ(report_.grasps, static_cast<int>(ref_.size()));
+  EXPECT_EQ(summary_.grasps, static_cast<int>(ref_.size()));
   EXPECT_GT(ref_.size(), 84u / 2);
-  EXPECT_GT(report_.force_closure, 0);
-  EXPECT_EQ(report_.outcome_counts[static_cast<int>(grasp::CandidateOutcome::kSimulationError)], 0);
-  std::printf("84 candidates: %d grasps, %d force closure, %.1f candidates/s on one thread\n",
-              report_.grasps, report_.force_closure, report_.simulated / report_.seconds);
+  EXPECT_GT(summary_.force_closure, 0);
+  EXPECT_EQ(summary_.outcome_counts[static_cast<int>(grasp::CandidateOutcome::kSimulationError)], 0);
+  if (report_)
+    std::printf("84 candidates: %d grasps, %d force closure, %.1f candidates/s on one thread\n",
+                report_->grasps, report_->force_closure, report_->simulated / report_->seconds);
   for (const auto& g : ref_) {
     // at least two distinct hand parts, contacts on the box surface with unit inward normals
     std::vector<std::string> parts = g.parts;
@@ -133,22 +159,25 @@ TEST_F(GraspGeneration, ResimulatingAStoredGraspReproducesItsContactsAndConfigur
       EXPECT_LT((r.grasp->contacts.contacts[k].n - g.contacts.contacts[k].n).norm(), 1e-9);
     }
   }
-  // and statically: the hand placed at a stored X_OE and q_gr (fingers not broken away) touches
-  // the object where the stored contacts are
-  int checked = 0;
-  for (const auto& g : ref_) {
-    if ((g.q_gr_distal - g.q_gr.tail<3>() / 3.0).cwiseAbs().maxCoeff() > 0.01) continue;
-    HandSimulation& hs = fresh.simulation();
+  // and statically: the hand placed at a stored X_OE and q_gr (with the stored distal angles, as
+  // the fingers broke away) touches the object where the stored contacts are
+  HandSimulation& hs = fresh.simulation();
+  const mjModel* m = hs.model();
+  for (size_t i = 0; i < ref_.size(); i += 7) {
+    const grasp::GraspRecord& g = ref_[i];
     hs.PlaceHand(g.X_OE, g.q_gr);
+    for (int k = 0; k < 3; ++k) {
+      const std::string j = "hand_f" + std::to_string(k + 1) + "_distal_joint";
+      hs.data()->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, j.c_str())]] = g.q_gr_distal(k);
+    }
+    mj_forward(m, hs.data());
     const std::vector<HandObjectContact> now = hs.Contacts();
     for (const auto& c : g.contacts.contacts) {
       double nearest = 1e9;
       for (const auto& h : now) nearest = std::min(nearest, (h.p_O - c.p).norm());
       EXPECT_LT(nearest, 0.01) << "grasp " << g.id << " contact " << c.p.transpose();
     }
-    if (++checked == 5) break;
   }
-  EXPECT_GT(checked, 0);
 }
 
 TEST_F(GraspGeneration, StoredPlanesEqualARecomputationFromTheStoredContacts) {
@@ -169,7 +198,7 @@ TEST_F(GraspGeneration, TheDatabaseIsTheSameForOneAndTwoJobs) {
   options.jobs = 2;
   options.batch = 7;
   const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
-  EXPECT_EQ(r.outcome_counts, report_.outcome_counts);
+  EXPECT_EQ(r.outcome_counts, summary_.outcome_counts);
   ExpectSameSet(db.LoadGrasps("box"), ref_);
   EXPECT_EQ(db.DoneCandidates(1), grasp::GraspDatabase(ref_path_, false).DoneCandidates(1));
 }
