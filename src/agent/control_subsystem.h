@@ -1,0 +1,104 @@
+// The control subsystem c_V of the agent a_V (paper IV, Fig. 1-3): its internal memory, its buffers
+// to the virtual effectors e_man, e_gr and the virtual receptor r_cam, and the FSM of behaviours
+//   B_env -> B_gengr -> B_plan -> B_tkex -> B_grver -> success,
+// any error status -> failure (recording the behaviour, the reason and the simulated time).
+// A behaviour is a transition function plus a terminal condition tested after each step (the
+// paper's "+" subscript). Time runs in lockstep with the physics: Step() is called once per 1 ms
+// control step; computation inside a behaviour (perception, grasp evaluation, planning) takes no
+// simulated time.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/gripper_effector.h"
+#include "agent/manipulator_effector.h"
+#include "agent/plan_executor.h"
+#include "agent/services.h"
+#include "core/scenario.h"
+#include "grasp/wrench_space.h"
+
+namespace wg::agent {
+
+enum class Behaviour { kEnv, kGenGrasps, kPlan, kTaskExecution, kGraspVerification, kSuccess, kFailure };
+// "B_env", "B_gengr", "B_plan", "B_tkex", "B_grver", "success", "failure"
+const char* BehaviourName(Behaviour b);
+
+struct BehaviourRecord {
+  Behaviour behaviour;
+  double t_start = 0, t_end = 0;  // simulated [s]
+  double wall_seconds = 0;        // wall clock spent in its transition functions
+  std::string status;             // "ok" or "error"
+  std::string reason;
+};
+
+// The internal memory c_c_V.
+struct Memory {
+  perception::EnvironmentModel environment;
+  std::vector<grasp::GraspRecord> G;       // the grasp set
+  bool grasps_generated = false;
+  grasp::WrenchMatrix W;                   // task wrench set, object frame
+  std::vector<double> M;                   // G_ev: M of every grasp of G
+  std::vector<int> G_best;                 // indices into G, best first
+  double M_best = 0;
+  planning::ManipulationResult planning;   // per-grasp outcomes of the manipulation planner
+  core::Plan P;
+  int chosen = -1;                         // index into G of the executed grasp
+  std::optional<TactileVector> alpha;      // tactile snapshot taken by Grasp
+  double alpha_time = -1;
+  std::optional<TactileVector> beta;       // at the end of the plan
+  double tactile_distance = -1;            // ||alpha - beta||
+};
+
+struct ControlConfig {
+  perception::FusionConfig fusion;
+};
+
+class ControlSubsystem {
+ public:
+  // References must outlive the subsystem.
+  ControlSubsystem(const core::Scenario& scenario, MarkerReceptor& r_cam, GraspSource& grasps,
+                   TaskPlanner& planner, ManipulatorEffector& e_man, GripperEffector& e_gr,
+                   ControlConfig config = {});
+
+  // One control step at simulated time t_now (before the physics step).
+  void Step(double t_now);
+  bool finished() const { return state_ == Behaviour::kSuccess || state_ == Behaviour::kFailure; }
+  bool succeeded() const { return state_ == Behaviour::kSuccess; }
+  Behaviour state() const { return state_; }
+  const Memory& memory() const { return memory_; }
+  const std::vector<BehaviourRecord>& history() const { return history_; }
+  // The behaviour that failed and why (when state() == kFailure).
+  const BehaviourRecord* failure() const;
+  const PlanExecutor& executor() const { return executor_; }
+  // Called with (done, total) while a missing grasp set is generated.
+  void SetProgress(std::function<void(int, int)> progress) { progress_ = std::move(progress); }
+
+ private:
+  // transition functions; each returns true when its terminal condition holds
+  bool EnvironmentModelBehaviour();
+  bool GraspGenerationBehaviour();
+  bool PlanningBehaviour();
+  bool TaskExecutionBehaviour(double t_now);
+  bool GraspVerificationBehaviour();
+  void Enter(Behaviour b, double t_now);
+  void Fail(const std::string& reason, double t_now);
+
+  const core::Scenario& scenario_;
+  MarkerReceptor& r_cam_;
+  GraspSource& grasps_;
+  TaskPlanner& planner_;
+  ManipulatorEffector& e_man_;
+  GripperEffector& e_gr_;
+  PlanExecutor executor_;
+  ControlConfig config_;
+  Memory memory_;
+  Behaviour state_ = Behaviour::kEnv;
+  std::vector<BehaviourRecord> history_;
+  bool started_ = false, plan_started_ = false;
+  std::string pending_error_;
+  std::function<void(int, int)> progress_;
+};
+
+}  // namespace wg::agent

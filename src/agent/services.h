@@ -1,0 +1,52 @@
+// What the control subsystem c_V needs from outside the agent, as interfaces so that the FSM is
+// tested with fakes and wired to the simulator, the grasp database and the planner in the app:
+// - the virtual receptor r_cam's output buffer: marker observations <mi, X_WM>;
+// - the grasp set G of an object (read from the database; generated first when missing);
+// - the manipulation task planner (paper IV-C steps 1-5) over G_best in the environment model.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "grasp/grasp_database.h"
+#include "perception/environment_model.h"
+#include "perception/marker_pose.h"
+#include "planning/manipulation_planner.h"
+
+namespace wg::agent {
+
+// Virtual receptor r_cam: one camera frame's markers, <mi, X_WM> with detection quality.
+class MarkerReceptor {
+ public:
+  virtual ~MarkerReceptor() = default;
+  virtual std::vector<perception::MarkerObservation> Sense() = 0;
+};
+
+struct GraspSet {
+  core::Status status;  // fails with a reason (no database, generation impossible, ...)
+  std::vector<grasp::GraspRecord> grasps;
+  bool generated = false;  // the set was generated during this call
+};
+
+class GraspSource {
+ public:
+  virtual ~GraspSource() = default;
+  // The grasp set of an object; `progress(done, total)` may be called while generating.
+  virtual GraspSet Load(const core::ObjectSpec& object,
+                        const std::function<void(int, int)>& progress) = 0;
+};
+
+// The manipulation planner: `grasps` are G_best in order of M, with the object pose and the other
+// objects taken from the environment model; q_now and hand_now from the effectors' buffers.
+class TaskPlanner {
+ public:
+  virtual ~TaskPlanner() = default;
+  virtual planning::ManipulationResult Plan(const perception::EnvironmentModel& environment,
+                                            const std::vector<planning::GraspCandidate>& grasps,
+                                            const core::Vector7& q_now,
+                                            const Eigen::Vector4d& hand_now) = 0;
+};
+
+}  // namespace wg::agent

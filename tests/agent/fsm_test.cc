@@ -1,0 +1,264 @@
+// The control subsystem's FSM against fake effectors, receptor, grasp source and planner: every
+// transition and every error path, without MuJoCo.
+#include <gtest/gtest.h>
+
+#include "agent/control_subsystem.h"
+#include "core/plan.h"
+#include "fakes.h"
+#include "grasp/wrench_space.h"
+
+namespace wg::agent {
+namespace {
+
+constexpr double kDt = 0.001;
+
+core::Scenario MakeScenario() {
+  core::Scenario s;
+  s.name = "fsm";
+  core::ObjectSpec box;
+  box.name = "box";
+  box.size << 0.06, 0.06, 0.2;
+  box.mass = 0.5;
+  box.X_WO.translation() << 0.6, 0, 0.85;
+  core::MarkerSpec m;
+  m.id = 7;
+  m.size = 0.045;
+  m.X_OM = core::MarkerPoseOnFace("+x", box.size, "", "");
+  box.markers = {m};
+  s.objects = {box};
+  core::TaskSpec task;
+  task.object = "box";
+  task.poses = {{Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::UnitX(), 0, 0}};
+  task.wrenches = {{true, core::Wrench::Zero(), "world"}};
+  s.task = task;
+  s.verify_d_max = 1.0;
+  return s;
+}
+
+class FakeReceptor : public MarkerReceptor {
+ public:
+  explicit FakeReceptor(const core::Scenario& s) : s_(s) {}
+  std::vector<perception::MarkerObservation> Sense() override {
+    ++calls;
+    if (!visible) return {};
+    perception::MarkerObservation o;
+    o.id = 7;
+    o.size = 0.045;
+    o.X_WM = s_.objects[0].X_WO * s_.objects[0].markers[0].X_OM;
+    o.decision_margin = 80;
+    o.viewing_angle = 0.3;
+    o.reprojection_error = 0.2;
+    return {o};
+  }
+  bool visible = true;
+  int calls = 0;
+
+ private:
+  const core::Scenario& s_;
+};
+
+// Two grasps: a three-finger force-closure grasp and a one-contact grasp that resists nothing
+// but a push (M = 0 under gravity pulling away from it).
+grasp::GraspRecord Record(int id, std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts) {
+  grasp::GraspRecord g;
+  g.id = id;
+  g.object = "box";
+  grasp::ContactSet set;
+  set.params.mu = 0.8;
+  for (auto& [p, n] : contacts) set.contacts.push_back({p, n, std::nullopt, std::nullopt});
+  g.contacts = set;
+  g.gws = grasp::BuildWrenchSpace(set);
+  g.q_gr << 0, 1.2, 1.2, 1.2;
+  return g;
+}
+
+class FakeGrasps : public GraspSource {
+ public:
+  GraspSet Load(const core::ObjectSpec&, const std::function<void(int, int)>& progress) override {
+    if (fail) return {core::Status::Fail("database refused"), {}, false};
+    progress(1, 1);
+    GraspSet set;
+    set.grasps.push_back(Record(1, {{{0, 0, 0.1}, {0, 0, -1}}}));  // pushes down on top: useless against gravity
+    if (only_useless) return set;
+    set.grasps.push_back(Record(2, {{{0.03, 0, 0}, {-1, 0, 0}}, {{-0.03, 0.01, 0}, {1, 0, 0}}, {{-0.03, -0.01, 0}, {1, 0, 0}}}));
+    return set;
+  }
+  bool fail = false;
+  bool only_useless = false;
+};
+
+class FakePlanner : public TaskPlanner {
+ public:
+  planning::ManipulationResult Plan(const perception::EnvironmentModel& env,
+                                    const std::vector<planning::GraspCandidate>& grasps, const core::Vector7&,
+                                    const Eigen::Vector4d&) override {
+    seen_grasps = grasps;
+    seen_pose = env.Find("box")->X_WO;
+    planning::ManipulationResult r;
+    if (fail) {
+      r.status = core::Status::Fail("grasp 2: grasp_ik: no IK solution");
+      return r;
+    }
+    r.best = 0;
+    r.plan = core::ParsePlan(
+        "actions:\n  - MoveGripper: {q: [0, 1.5, 1.5, 1.5], qdot: [2, 2, 2, 2]}\n  - Grasp: {}\n"
+        "  - MoveJoint: {s_q: [{q: [0.1, 0, 0, 0, 0, 0, 0], t: 0.3}]}\n",
+        "fake");
+    return r;
+  }
+  bool fail = false;
+  std::vector<planning::GraspCandidate> seen_grasps;
+  core::Pose seen_pose;
+};
+
+struct Rig {
+  core::Scenario scenario = MakeScenario();
+  testing::FakeArm arm;
+  testing::FakeHand hand;
+  FakeReceptor r_cam{scenario};
+  FakeGrasps grasps;
+  FakePlanner planner;
+  ManipulatorEffector e_man{arm};
+  GripperEffector e_gr{hand};
+  std::unique_ptr<ControlSubsystem> c;
+  double t = 0;
+  Rig() { hand.obstacle_ << 1.0, 1.0, 1.0; }
+  void Run(double max_time = 10) {
+    c = std::make_unique<ControlSubsystem>(scenario, r_cam, grasps, planner, e_man, e_gr);
+    while (!c->finished() && t < max_time) {
+      c->Step(t);
+      arm.Advance(kDt);
+      hand.Advance(kDt);
+      t += kDt;
+    }
+  }
+  std::vector<std::string> Sequence() const {
+    std::vector<std::string> seq;
+    for (const auto& r : c->history()) seq.push_back(BehaviourName(r.behaviour));
+    return seq;
+  }
+};
+
+TEST(Fsm, SuccessRunsEveryBehaviourInOrder) {
+  Rig rig;
+  rig.Run();
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason : "");
+  EXPECT_EQ(rig.Sequence(), (std::vector<std::string>{"B_env", "B_gengr", "B_plan", "B_tkex", "B_grver"}));
+  for (const auto& r : rig.c->history()) {
+    EXPECT_EQ(r.status, "ok");
+    EXPECT_GE(r.t_end, r.t_start);
+  }
+  // B_env, B_gengr and B_plan take no simulated time; B_tkex does
+  EXPECT_EQ(rig.c->history()[0].t_end, rig.c->history()[0].t_start);
+  EXPECT_EQ(rig.c->history()[2].t_end, 0.0);
+  EXPECT_EQ(rig.c->history()[3].t_start, 0.0);
+  EXPECT_GT(rig.c->history()[3].t_end, 0.3);
+  const Memory& m = rig.c->memory();
+  // G_ev: the one-contact grasp cannot hold the weight; G_best holds the three-finger grasp only
+  ASSERT_EQ(m.M.size(), 2u);
+  EXPECT_EQ(m.M[0], 0.0);
+  EXPECT_GT(m.M[1], 0.0);
+  EXPECT_EQ(m.G_best, std::vector<int>{1});
+  ASSERT_EQ(rig.planner.seen_grasps.size(), 1u);
+  EXPECT_EQ(rig.planner.seen_grasps[0].id, 2);
+  // the planner saw the perceived pose; verification compared alpha and beta
+  EXPECT_LT(core::ComparePoses(rig.planner.seen_pose, rig.scenario.objects[0].X_WO).position, 1e-9);
+  ASSERT_TRUE(m.alpha && m.beta);
+  EXPECT_LT(m.tactile_distance, rig.scenario.verify_d_max);
+  EXPECT_EQ(m.chosen, 1);
+}
+
+TEST(Fsm, NoMarkerSeenFailsInBenv) {
+  Rig rig;
+  rig.r_cam.visible = false;
+  rig.Run();
+  ASSERT_EQ(rig.c->state(), Behaviour::kFailure);
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kEnv);
+  EXPECT_NE(rig.c->failure()->reason.find("not localised"), std::string::npos) << rig.c->failure()->reason;
+  EXPECT_EQ(rig.Sequence().size(), 1u);
+}
+
+TEST(Fsm, MissingGraspSetFailsInBgengr) {
+  Rig rig;
+  rig.grasps.fail = true;
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kGenGrasps);
+  EXPECT_NE(rig.c->failure()->reason.find("database refused"), std::string::npos);
+}
+
+TEST(Fsm, PlannerFindingNoPlanFailsInBplan) {
+  Rig rig;
+  rig.planner.fail = true;
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_NE(rig.c->failure()->reason.find("no plan for any of the 1 grasps of G_best"), std::string::npos)
+      << rig.c->failure()->reason;
+  EXPECT_NE(rig.c->failure()->reason.find("no IK solution"), std::string::npos);
+}
+
+TEST(Fsm, NoGraspResistingTheTaskFailsSelectionInBplan) {
+  Rig rig;
+  rig.grasps.only_useless = true;  // a finger pushing down on the top cannot hold the weight
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_NE(rig.c->failure()->reason.find("task-oriented selection"), std::string::npos) << rig.c->failure()->reason;
+  EXPECT_TRUE(rig.planner.seen_grasps.empty());  // the planner is never asked
+}
+
+TEST(Fsm, FingerWithoutContactFailsInBtkex) {
+  Rig rig;
+  rig.hand.obstacle_ << 1.0, 10.0, 1.0;  // F2 closes in the air
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kTaskExecution);
+  EXPECT_NE(rig.c->failure()->reason.find("action 1 (Grasp): finger F2 has no contact"), std::string::npos)
+      << rig.c->failure()->reason;
+  EXPECT_GT(rig.c->failure()->t_end, 0.0);  // failed at the simulated time of the Grasp
+}
+
+// A hand whose pads lose pressure after the Grasp (the object slipped): verification fails.
+class SlippingHand : public testing::FakeHand {
+ public:
+  HandReading Read() const override {
+    HandReading r = FakeHand::Read();
+    if (slipped) r.tactile.setZero();
+    return r;
+  }
+  bool slipped = false;
+};
+
+TEST(Fsm, ChangedTactileReadingFailsInBgrver) {
+  Rig rig;
+  SlippingHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;
+  GripperEffector e_gr(hand);
+  ControlSubsystem c(rig.scenario, rig.r_cam, rig.grasps, rig.planner, rig.e_man, e_gr);
+  double t = 0;
+  while (!c.finished() && t < 10) {
+    c.Step(t);
+    if (c.memory().alpha) hand.slipped = true;  // after the Grasp action
+    rig.arm.Advance(kDt);
+    hand.Advance(kDt);
+    t += kDt;
+  }
+  ASSERT_NE(c.failure(), nullptr);
+  EXPECT_EQ(c.failure()->behaviour, Behaviour::kGraspVerification);
+  EXPECT_NE(c.failure()->reason.find("||alpha - beta||"), std::string::npos) << c.failure()->reason;
+  EXPECT_GT(c.memory().tactile_distance, 1.0);
+}
+
+TEST(Fsm, ScenarioWithoutTaskFailsAtOnce) {
+  Rig rig;
+  rig.scenario.task.reset();
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->reason, "the scenario has no task");
+  EXPECT_EQ(rig.r_cam.calls, 0);
+}
+
+}  // namespace
+}  // namespace wg::agent
