@@ -48,7 +48,8 @@ const core::ObjectSpec& PickObject(const core::Scenario& s, const std::string& n
   std::string want = name;
   if (want.empty()) want = s.task ? s.task->object : (s.objects.empty() ? "" : s.objects[0].name);
   const core::ObjectSpec* o = s.FindObject(want);
-  if (!o) throw core::InputError(s.file, "--object", "the scenario has no object named '" + want + "'");
+  if (!o)
+    throw core::InputError(s.file, "--object", "the scenario has no object named '" + want + "'");
   return *o;
 }
 
@@ -83,8 +84,8 @@ class ProgressPrinter {
       std::fflush(stderr);
     } else if (p.elapsed - last_ >= 5.0 || p.done == p.total) {
       last_ = p.elapsed;
-      spdlog::info("grasps: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps", p.done,
-                   p.total, 100 * frac, rate, eta, p.grasps);
+      spdlog::info("grasps: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps",
+                   p.done, p.total, 100 * frac, rate, eta, p.grasps);
     }
   }
 
@@ -124,7 +125,8 @@ int RunGenerate(const GenerateArgs& a) {
     out["force_closure"] = s ? s->force_closure : 0;
     json reasons;
     for (int k = 0; k < grasp::kNumCandidateOutcomes; ++k)
-      reasons[grasp::CandidateOutcomeName(grasp::CandidateOutcome(k))] = s ? s->outcome_counts[k] : 0;
+      reasons[grasp::CandidateOutcomeName(grasp::CandidateOutcome(k))] =
+          s ? s->outcome_counts[k] : 0;
     out["outcomes"] = reasons;
     out["seconds"] = r.seconds;
     out["candidates_per_second"] = rate;
@@ -134,9 +136,9 @@ int RunGenerate(const GenerateArgs& a) {
     out["db_bytes"] = db.FileBytes();
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << object.name << ": " << r.total << " candidates, " << r.resumed
-              << " done before, " << r.simulated << " simulated in " << r.seconds << " s ("
-              << rate << " /s with " << a.jobs << " jobs)\n";
+    std::cout << object.name << ": " << r.total << " candidates, " << r.resumed << " done before, "
+              << r.simulated << " simulated in " << r.seconds << " s (" << rate << " /s with "
+              << a.jobs << " jobs)\n";
     if (s) {
       std::cout << "stored grasps: " << s->grasps << ", force closure: " << s->force_closure;
       for (int k = 1; k < grasp::kNumCandidateOutcomes; ++k)
@@ -189,9 +191,9 @@ int RunList(const ListArgs& a) {
   if (objects.empty()) std::cout << a.db << ": no objects\n";
   for (const auto& o : objects) {
     const double share = o.grasps > 0 ? 100.0 * o.force_closure / o.grasps : 0;
-    std::cout << o.key.name << "  size " << o.key.size.transpose() << "  " << o.candidates_done << "/"
-              << o.key.n_candidates << " candidates" << (o.complete ? "" : " (incomplete)") << ", "
-              << o.grasps << " grasps, " << o.force_closure << " force closure (" << share
+    std::cout << o.key.name << "  size " << o.key.size.transpose() << "  " << o.candidates_done
+              << "/" << o.key.n_candidates << " candidates" << (o.complete ? "" : " (incomplete)")
+              << ", " << o.grasps << " grasps, " << o.force_closure << " force closure (" << share
               << " %)\n";
   }
   return 0;
@@ -368,8 +370,8 @@ int RunEvaluate(const EvaluateArgs& a) {
       const auto& g = grasps[order[k]];
       std::cout << (selected[order[k]] ? "* " : "  ") << "id " << g.id << "  M " << M[order[k]]
                 << "  fc " << g.gws.force_closure << "  eps " << g.gws.epsilon << "  face "
-                << grasp::FaceName(g.candidate.face) << "  p_OE " << g.X_OE.translation().transpose()
-                << "\n";
+                << grasp::FaceName(g.candidate.face) << "  p_OE "
+                << g.X_OE.translation().transpose() << "\n";
     }
     if (!a.plot.empty()) std::cout << "wrote " << a.plot << "\n";
   }
@@ -386,17 +388,23 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   auto g = std::make_shared<GenerateArgs>();
   CLI::App* gen = grasps->add_subcommand(
       "generate",
-      "Simulate closing the hand at candidate poses around a scenario object (hand and object only)\n"
-      "and store the grasps. Resumes an interrupted run; refuses a database made for another object,\n"
+      "Simulate closing the hand at candidate poses around a scenario object (hand and object "
+      "only)\n"
+      "and store the grasps. Resumes an interrupted run; refuses a database made for another "
+      "object,\n"
       "hand or parameters (exit 2). Ctrl-C stops after the next commit (exit 1, rerun to resume).");
   gen->add_option("--scenario", g->scenario, "Scenario file (YAML)")->required();
   gen->add_option("--object", g->object, "Object name (default: the task's object)");
   gen->add_option("--db", g->db, "Grasp database (SQLite), created when missing")->required();
-  gen->add_option("--jobs", g->jobs, "Worker threads (default 1); the result does not depend on it");
-  gen->add_option("--spacing", g->params.spacing, "Approach ray grid spacing on each face [m] (0.03)");
-  gen->add_option("--rolls", g->params.rolls_deg, "Roll angles about the approach [deg] (0 45 90 135)");
+  gen->add_option("--jobs", g->jobs,
+                  "Worker threads (default 1); the result does not depend on it");
+  gen->add_option("--spacing", g->params.spacing,
+                  "Approach ray grid spacing on each face [m] (0.03)");
+  gen->add_option("--rolls", g->params.rolls_deg,
+                  "Roll angles about the approach [deg] (0 45 90 135)");
   gen->add_option("--standoffs", g->params.standoffs, "Standoffs [m] (0.04 0.06)");
-  gen->add_option("--close-velocity", g->params.close_velocity, "Finger closing velocity [rad/s] (2)");
+  gen->add_option("--close-velocity", g->params.close_velocity,
+                  "Finger closing velocity [rad/s] (2)");
   gen->add_option("--close-current", g->params.close_current, "Finger current limit [A] (1.5)");
   gen->add_option("--limit", g->limit, "Simulate at most this many candidates in this run");
   gen->add_option("--batch", g->batch, "Candidates per transaction (32)");
@@ -404,7 +412,8 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   registry.emplace_back(gen, [g] { return RunGenerate(*g); });
 
   auto l = std::make_shared<ListArgs>();
-  CLI::App* list = grasps->add_subcommand("list", "One line per object: counts, force-closure share.");
+  CLI::App* list =
+      grasps->add_subcommand("list", "One line per object: counts, force-closure share.");
   list->add_option("--db", l->db, "Grasp database")->required();
   list->add_flag("--json", l->json, "Print one JSON document");
   registry.emplace_back(list, [l] { return RunList(*l); });
@@ -421,7 +430,8 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   CLI::App* eval = grasps->add_subcommand(
       "evaluate",
       "M = min over the scenario's task wrenches (gravity at each pose of T, user wrenches) of WQ\n"
-      "for each grasp, sorted, and G_best = {M >= gamma M_best}. --plot renders the paper's Fig. 5:\n"
+      "for each grasp, sorted, and G_best = {M >= gamma M_best}. --plot renders the paper's Fig. "
+      "5:\n"
       "one sphere per grasp at the hand position, size and colour by M / M_best.");
   eval->add_option("--db", e->db, "Grasp database")->required();
   eval->add_option("--scenario", e->scenario, "Scenario file with a task")->required();

@@ -173,11 +173,16 @@ const char* FaceName(int face) {
 
 const char* CandidateOutcomeName(CandidateOutcome outcome) {
   switch (outcome) {
-    case CandidateOutcome::kGrasp: return "grasp";
-    case CandidateOutcome::kStartCollision: return "start_collision";
-    case CandidateOutcome::kNoTouch: return "no_touch";
-    case CandidateOutcome::kTooFewContacts: return "too_few_contacts";
-    case CandidateOutcome::kSimulationError: return "simulation_error";
+    case CandidateOutcome::kGrasp:
+      return "grasp";
+    case CandidateOutcome::kStartCollision:
+      return "start_collision";
+    case CandidateOutcome::kNoTouch:
+      return "no_touch";
+    case CandidateOutcome::kTooFewContacts:
+      return "too_few_contacts";
+    case CandidateOutcome::kSimulationError:
+      return "simulation_error";
   }
   return "?";
 }
@@ -296,22 +301,23 @@ void GraspDatabase::VerifySchema() {
       const int code = sqlite3_errcode(db_);
       const std::string msg = sqlite3_errmsg(db_);
       if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT)
-        throw core::InputError(path_, "", "not a grasp database: not a valid SQLite file (" + msg +
-                                              ")");
+        throw core::InputError(path_, "",
+                               "not a grasp database: not a valid SQLite file (" + msg + ")");
       throw core::InputError(path_, "", "cannot read the grasp database: " + msg);
     }
     return v;
   };
   const int64_t app = pragma("PRAGMA application_id");
   if (app != kApplicationId)
-    throw core::InputError(path_, "", "not a wrenchgrasp grasp database (SQLite application_id " +
-                                          std::to_string(app) + ")");
+    throw core::InputError(
+        path_, "",
+        "not a wrenchgrasp grasp database (SQLite application_id " + std::to_string(app) + ")");
   const int64_t version = pragma("PRAGMA user_version");
   if (version != kGraspDbSchemaVersion)
-    throw core::InputError(path_, "", "grasp database schema version " + std::to_string(version) +
-                                          ", this program reads version " +
-                                          std::to_string(kGraspDbSchemaVersion) +
-                                          ": regenerate it");
+    throw core::InputError(path_, "",
+                           "grasp database schema version " + std::to_string(version) +
+                               ", this program reads version " +
+                               std::to_string(kGraspDbSchemaVersion) + ": regenerate it");
   // a damaged page shows here rather than halfway through a command
   sqlite3_stmt* st = nullptr;
   int rc = sqlite3_prepare_v2(db_, "PRAGMA quick_check", -1, &st, nullptr);
@@ -392,7 +398,8 @@ std::vector<ObjectSummary> GraspDatabase::ListObjects() const {
     out.push_back(o);
   }
   for (ObjectSummary& o : out) {
-    Statement c(db_, "SELECT outcome, count(*) FROM candidates WHERE object_id = ? GROUP BY outcome");
+    Statement c(db_,
+                "SELECT outcome, count(*) FROM candidates WHERE object_id = ? GROUP BY outcome");
     c.Bind(1, o.id);
     while (c.Step()) {
       const int k = static_cast<int>(c.Int(0));
@@ -429,8 +436,8 @@ ObjectSummary GraspDatabase::RequireObject(const std::string& name, const Eigen:
   if ((o->key.size - size).cwiseAbs().maxCoeff() > 1e-12)
     diff.push_back("size " + FormatVector(o->key.size) + " (scenario: " + FormatVector(size) + ")");
   if (std::abs(o->key.friction - friction) > 1e-12)
-    diff.push_back("friction " + std::to_string(o->key.friction) + " (scenario: " +
-                   std::to_string(friction) + ")");
+    diff.push_back("friction " + std::to_string(o->key.friction) +
+                   " (scenario: " + std::to_string(friction) + ")");
   if (!diff.empty()) {
     std::string msg = "stale grasp set: made for another object, ";
     for (size_t i = 0; i < diff.size(); ++i) msg += (i ? "; " : "") + diff[i];
@@ -451,11 +458,12 @@ void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateRe
   Exec("BEGIN IMMEDIATE");
   try {
     Statement done(db_, "INSERT OR IGNORE INTO candidates(object_id, idx, outcome) VALUES (?,?,?)");
-    Statement grasp(db_,
-                    "INSERT INTO grasps(object_id, candidate, face, u, v, roll, preshape, standoff, "
-                    "x_oe, q_pre, q_gr, q_gr_distal, force_closure, epsilon, volume, torque_scale, "
-                    "rank, n_primitives, reason, n_planes, planes, contacts) "
-                    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement grasp(
+        db_,
+        "INSERT INTO grasps(object_id, candidate, face, u, v, roll, preshape, standoff, "
+        "x_oe, q_pre, q_gr, q_gr_distal, force_closure, epsilon, volume, torque_scale, "
+        "rank, n_primitives, reason, n_planes, planes, contacts) "
+        "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     for (const CandidateResult& r : batch) {
       done.Reset();
       done.Bind(1, object_id);

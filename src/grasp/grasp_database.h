@@ -42,12 +42,12 @@ const char* FaceName(int face);
 
 // One candidate hand pose of the generator (sim/grasp_generator.h enumerates them).
 struct GraspCandidate {
-  int index = 0;      // position in the generator's deterministic enumeration
-  int face = 0;       // 0..5, see FaceName
-  double u = 0;       // approach ray origin on the face, along the face's first axis [m]
-  double v = 0;       // ... and its second axis [m]
-  double roll = 0;    // rotation of the hand about the approach axis [rad]
-  int preshape = 0;   // index into the generator's preshapes
+  int index = 0;        // position in the generator's deterministic enumeration
+  int face = 0;         // 0..5, see FaceName
+  double u = 0;         // approach ray origin on the face, along the face's first axis [m]
+  double v = 0;         // ... and its second axis [m]
+  double roll = 0;      // rotation of the hand about the approach axis [rad]
+  int preshape = 0;     // index into the generator's preshapes
   double standoff = 0;  // back-off from the first touch before closing [m]
 };
 
@@ -67,22 +67,22 @@ struct GraspRecord {
   int64_t id = 0;  // database id (1, 2, ... in candidate order); 0 before it is stored
   std::string object;
   GraspCandidate candidate;
-  core::Pose X_OE = core::Pose::Identity();  // actual hand pose at the end of closing, in O
+  core::Pose X_OE = core::Pose::Identity();         // actual hand pose at the end of closing, in O
   Eigen::Vector4d q_pre = Eigen::Vector4d::Zero();  // preshape: spread, F1, F2, F3 proximal [rad]
   Eigen::Vector4d q_gr = Eigen::Vector4d::Zero();   // configuration at stall, same order
   Eigen::Vector3d q_gr_distal = Eigen::Vector3d::Zero();  // distal joints at stall (breakaway)
-  ContactSet contacts;                    // in O about the com, exactly what the GWS was built from
-  std::vector<std::string> parts;         // per contact: "palm", "f1", "f2" or "f3"
-  std::vector<double> normal_forces;      // per contact, at stall [N]
-  WrenchSpace gws;                        // planes, force closure, epsilon, volume (L1)
+  ContactSet contacts;                // in O about the com, exactly what the GWS was built from
+  std::vector<std::string> parts;     // per contact: "palm", "f1", "f2" or "f3"
+  std::vector<double> normal_forces;  // per contact, at stall [N]
+  WrenchSpace gws;                    // planes, force closure, epsilon, volume (L1)
 };
 
 // What a grasp set was made for: a stored set is used only when all of it matches.
 struct ObjectKey {
   std::string name;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // full edge lengths [m]
-  double mass = 0;      // informational: generation has no gravity, so mass is not checked
-  double friction = 0;  // checked: it is in every contact's cone
+  double mass = 0;          // informational: generation has no gravity, so mass is not checked
+  double friction = 0;      // checked: it is in every contact's cone
   std::string hand_hash;    // hash of the hand model and controller constants
   std::string params_hash;  // hash of params_json
   std::string params_json;  // the generator parameters, canonical JSON

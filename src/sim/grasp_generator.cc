@@ -27,11 +27,13 @@ constexpr double kSweepStart = 0.16;
 Eigen::Vector3d Axis(int i) { return Eigen::Vector3d::Unit(i); }
 
 struct Face {
-  int axis;              // 0, 1, 2
-  double sign;           // +1 / -1
-  int a1, a2;            // axes of the face's first and second directions
+  int axis;     // 0, 1, 2
+  double sign;  // +1 / -1
+  int a1, a2;   // axes of the face's first and second directions
 };
-Face FaceOf(int face) { return {face / 2, face % 2 == 0 ? 1.0 : -1.0, (face / 2 + 1) % 3, (face / 2 + 2) % 3}; }
+Face FaceOf(int face) {
+  return {face / 2, face % 2 == 0 ? 1.0 : -1.0, (face / 2 + 1) % 3, (face / 2 + 2) % 3};
+}
 
 // Centred grid of max(1, floor(edge / spacing)) points spaced `spacing` apart.
 std::vector<double> GridPoints(double edge, double spacing) {
@@ -214,7 +216,8 @@ double GraspGenerator::FirstTouchGap(const grasp::GraspCandidate& c, bool* start
   const mjModel* m = sim_->model();
   mjData* d = sim_->data();
   free_qpos_ = m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, "hand_free")];
-  sweep_p0_ = Eigen::Vector3d(d->qpos[free_qpos_], d->qpos[free_qpos_ + 1], d->qpos[free_qpos_ + 2]);
+  sweep_p0_ =
+      Eigen::Vector3d(d->qpos[free_qpos_], d->qpos[free_qpos_ + 1], d->qpos[free_qpos_ + 2]);
   sweep_z_ = CandidatePose(object_, c, 0).linear().col(2);
   auto touches = [&](double gap) {
     ShiftHand(kSweepStart - gap);
@@ -343,8 +346,8 @@ grasp::CandidateResult GraspGenerator::Simulate(const grasp::GraspCandidate& c) 
       for (Merged& mg : merged)
         if (mg.part == part && (mg.first - hc.p_O).norm() < params_.merge_distance) into = &mg;
       if (!into) {
-        merged.push_back({part, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), hc.p_O, 0,
-                          hc.friction});
+        merged.push_back(
+            {part, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), hc.p_O, 0, hc.friction});
         into = &merged.back();
       }
       into->p_sum += hc.normal_force * hc.p_O;
@@ -410,7 +413,8 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   GenerateReport report;
   report.total = static_cast<int>(candidates.size());
   report.resumed = report.total - static_cast<int>(todo.size());
-  if (options.limit >= 0 && static_cast<int>(todo.size()) > options.limit) todo.resize(options.limit);
+  if (options.limit >= 0 && static_cast<int>(todo.size()) > options.limit)
+    todo.resize(options.limit);
 
   // workers take candidates in order from a shared counter; the calling thread commits results
   // strictly in candidate order, so ids and the set of done candidates never depend on timing
@@ -418,7 +422,8 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   std::vector<std::unique_ptr<GraspGenerator>> generators;
   if (!todo.empty()) {
     generators.push_back(std::make_unique<GraspGenerator>(object, params));
-    for (int w = 1; w < jobs; ++w) generators.push_back(std::make_unique<GraspGenerator>(*generators[0]));
+    for (int w = 1; w < jobs; ++w)
+      generators.push_back(std::make_unique<GraspGenerator>(*generators[0]));
   }
   std::mutex mu;
   std::condition_variable cv;
@@ -528,7 +533,8 @@ std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(const std::string& db_pat
   return db.LoadGrasps(object.name);
 }
 
-ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object, const std::vector<PlotSphere>& spheres,
+ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object,
+                               const std::vector<PlotSphere>& spheres,
                                const Eigen::Vector3d& view_dir, int width, int height) {
   double reach = 0.5 * object.size.norm();
   for (const PlotSphere& s : spheres) reach = std::max(reach, s.p_O.norm() + s.radius);
@@ -550,8 +556,8 @@ ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object, const std::vector
       << "\" rgba=\"" << Fmt(Eigen::VectorXd(object.rgba)) << "\"/>\n";
   for (const PlotSphere& s : spheres)
     xml << "    <geom type=\"sphere\" contype=\"0\" conaffinity=\"0\" size=\"" << Fmt(s.radius)
-        << "\" pos=\"" << Fmt(Eigen::VectorXd(s.p_O)) << "\" rgba=\"" << Fmt(Eigen::VectorXd(s.rgba))
-        << "\"/>\n";
+        << "\" pos=\"" << Fmt(Eigen::VectorXd(s.p_O)) << "\" rgba=\""
+        << Fmt(Eigen::VectorXd(s.rgba)) << "\"/>\n";
   xml << "    <camera name=\"plot_cam\" fovy=\"" << fovy << "\" pos=\""
       << Fmt(Eigen::VectorXd(-distance * f)) << "\" xyaxes=\"" << Fmt(Eigen::VectorXd(x)) << " "
       << Fmt(Eigen::VectorXd(y)) << "\"/>\n"

@@ -51,16 +51,16 @@ struct GeneratorParams {
                                             Eigen::Vector4d(0, 0.5, 0.5, 0.5),
                                             Eigen::Vector4d(M_PI / 2, 0, 0, 0)};
   std::vector<double> standoffs = {0.04, 0.06};  // [m] (prior_art.md)
-  double start_clearance = 0.01;  // [m] start this far before the first touch
-  double sweep_step = 0.004;      // [m] kinematic sweep step (below the 19 mm finger thickness)
-  double approach_speed = 0.5;    // [m/s]
-  double backoff_speed = 2.0;     // [m/s]
-  double settle_time = 0.01;      // [s] after the back-off, before closing
-  double close_velocity = 2.0;    // [rad/s] finger motor velocity limit while closing
-  double close_current = 1.5;     // [A] finger motor current limit while closing
-  double stall_speed = 0.05;      // [rad/s] every finger joint slower than this ...
-  double stall_time = 0.03;       // [s] ... for this long ends the closing
-  double close_timeout = 2.0;     // [s]
+  double start_clearance = 0.01;                 // [m] start this far before the first touch
+  double sweep_step = 0.004;        // [m] kinematic sweep step (below the 19 mm finger thickness)
+  double approach_speed = 0.5;      // [m/s]
+  double backoff_speed = 2.0;       // [m/s]
+  double settle_time = 0.01;        // [s] after the back-off, before closing
+  double close_velocity = 2.0;      // [rad/s] finger motor velocity limit while closing
+  double close_current = 1.5;       // [A] finger motor current limit while closing
+  double stall_speed = 0.05;        // [rad/s] every finger joint slower than this ...
+  double stall_time = 0.03;         // [s] ... for this long ends the closing
+  double close_timeout = 2.0;       // [s]
   double min_contact_force = 0.01;  // [N] lighter contacts are not counted
   double merge_distance = 0.005;    // [m] contacts of one part closer than this are merged
   int cone_edges = 8;
@@ -111,20 +111,20 @@ class GraspGenerator {
 };
 
 struct GenerateProgress {
-  int total = 0;      // candidates of the object
-  int done = 0;       // simulated, including those of earlier runs
-  int resumed = 0;    // done by earlier runs
-  int grasps = 0;     // stored so far in this run
+  int total = 0;       // candidates of the object
+  int done = 0;        // simulated, including those of earlier runs
+  int resumed = 0;     // done by earlier runs
+  int grasps = 0;      // stored so far in this run
   double elapsed = 0;  // [s] in this run
 };
 using ProgressFn = std::function<void(const GenerateProgress&)>;
 
 struct GenerateOptions {
-  int jobs = 1;           // worker threads, each with its own model copy
-  int batch = 32;         // candidates per transaction (also committed every 0.5 s)
-  ProgressFn progress;    // called from the calling thread after each commit
+  int jobs = 1;         // worker threads, each with its own model copy
+  int batch = 32;       // candidates per transaction (also committed every 0.5 s)
+  ProgressFn progress;  // called from the calling thread after each commit
   const std::atomic<bool>* cancel = nullptr;  // set to stop after the next commit
-  int limit = -1;         // simulate at most this many candidates in this run (< 0: all)
+  int limit = -1;  // simulate at most this many candidates in this run (< 0: all)
 };
 
 struct GenerateReport {
@@ -157,7 +157,8 @@ struct PlotSphere {
   double radius = 0.005;
   Eigen::Vector4d rgba{1, 0, 0, 1};
 };
-ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object, const std::vector<PlotSphere>& spheres,
+ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object,
+                               const std::vector<PlotSphere>& spheres,
                                const Eigen::Vector3d& view_dir, int width, int height);
 
 }  // namespace wg::sim

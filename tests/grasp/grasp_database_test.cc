@@ -1,18 +1,19 @@
 // The grasp database alone (no MuJoCo): record round trip, stored planes = recomputation, batch
 // idempotence, refusal of stale/foreign/corrupt files, and a SIGKILL in the middle of writing.
+#include "grasp/grasp_database.h"
+
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sqlite3.h>
 #include <thread>
 
 #include "core/error.h"
-#include "grasp/grasp_database.h"
 
 namespace wg::grasp {
 namespace {
@@ -32,7 +33,8 @@ class TempCleanUp : public ::testing::Environment {
  public:
   void TearDown() override {
     std::error_code ec;
-    fs::remove_all(fs::temp_directory_path() / ("wg_grasp_db_test_" + std::to_string(getpid())), ec);
+    fs::remove_all(fs::temp_directory_path() / ("wg_grasp_db_test_" + std::to_string(getpid())),
+                   ec);
   }
 };
 [[maybe_unused]] ::testing::Environment* const kCleanUp =
@@ -68,7 +70,8 @@ CandidateResult Synthetic(int i) {
   g.candidate.roll = 0.1 * i;
   g.candidate.preshape = i % 3;
   g.candidate.standoff = 0.04;
-  g.X_OE.linear() = Eigen::AngleAxisd(0.3 + i, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  g.X_OE.linear() =
+      Eigen::AngleAxisd(0.3 + i, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   g.X_OE.translation() << 0.1, 0.02 * i, -0.03;
   g.q_pre << 0.5, 0.5, 0.5, 0.5;
   g.q_gr << 0.5, 1.0 + 0.01 * i, 1.1, 1.2;
@@ -76,10 +79,11 @@ CandidateResult Synthetic(int i) {
   g.contacts.params.mu = 0.8;
   g.contacts.r_max = 0.11;
   const double z = -0.08 + 0.001 * i;
-  g.contacts.contacts = {{Eigen::Vector3d(0.03, 0.01, z), -Eigen::Vector3d::UnitX(), std::nullopt, {}},
-                         {Eigen::Vector3d(-0.03, 0.0, z), Eigen::Vector3d::UnitX(), std::nullopt, {}},
-                         {Eigen::Vector3d(0.0, 0.03, z + 0.02), -Eigen::Vector3d::UnitY(),
-                          Eigen::Vector3d::UnitX(), 0.5}};
+  g.contacts.contacts = {
+      {Eigen::Vector3d(0.03, 0.01, z), -Eigen::Vector3d::UnitX(), std::nullopt, {}},
+      {Eigen::Vector3d(-0.03, 0.0, z), Eigen::Vector3d::UnitX(), std::nullopt, {}},
+      {Eigen::Vector3d(0.0, 0.03, z + 0.02), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
+       0.5}};
   if (i % 2 == 0)
     g.contacts.contacts.push_back({Eigen::Vector3d(0, -0.03, z), Eigen::Vector3d::UnitY(), {}, {}});
   for (size_t k = 0; k < g.contacts.contacts.size(); ++k) {
@@ -262,9 +266,7 @@ TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
   EXPECT_NE(m.find("not a wrenchgrasp grasp database"), std::string::npos) << m;
   // a wrenchgrasp file of another schema version
   const std::string old = TempPath("old.sqlite");
-  {
-    GraspDatabase db(old, true);
-  }
+  { GraspDatabase db(old, true); }
   {
     sqlite3* db = nullptr;
     sqlite3_open(old.c_str(), &db);

@@ -1,5 +1,7 @@
 // Grasp generation by simulated finger closing (issue 5), on a coarse candidate grid so the suite
 // stays fast: 0.06 m rays, rolls 0/90 deg, the three preshapes, standoff 0.04 m (84 candidates).
+#include "sim/grasp_generator.h"
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -19,7 +21,6 @@
 #include "core/error.h"
 #include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
-#include "sim/grasp_generator.h"
 
 namespace wg::sim {
 namespace {
@@ -44,14 +45,16 @@ GeneratorParams Coarse() {
 }
 
 std::string TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("wg_grasp_gen_test_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("wg_grasp_gen_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
   return p.string();
 }
 
-void ExpectSameSet(const std::vector<grasp::GraspRecord>& a, const std::vector<grasp::GraspRecord>& b) {
+void ExpectSameSet(const std::vector<grasp::GraspRecord>& a,
+                   const std::vector<grasp::GraspRecord>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
     SCOPED_TRACE("grasp " + std::to_string(i));
@@ -79,11 +82,11 @@ class GraspGeneration : public ::testing::Test {
     const grasp::ObjectKey key = MakeObjectKey(Box(), Coarse());
     std::error_code ec;
     const auto stamp = fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count();
-    ref_path_ = (fs::temp_directory_path() /
-                 ("wg_grasp_gen_ref_" + grasp::StableHash(key.params_hash + key.hand_hash +
-                                                          std::to_string(stamp)) +
-                  ".sqlite"))
-                    .string();
+    ref_path_ =
+        (fs::temp_directory_path() /
+         ("wg_grasp_gen_ref_" +
+          grasp::StableHash(key.params_hash + key.hand_hash + std::to_string(stamp)) + ".sqlite"))
+            .string();
     // references of earlier builds are stale
     for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
       const std::string name = e.path().filename().string();
@@ -101,7 +104,8 @@ class GraspGeneration : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     std::error_code ec;
-    fs::remove_all(fs::temp_directory_path() / ("wg_grasp_gen_test_" + std::to_string(getpid())), ec);
+    fs::remove_all(fs::temp_directory_path() / ("wg_grasp_gen_test_" + std::to_string(getpid())),
+                   ec);
   }
   static std::string ref_path_;
   static std::optional<GenerateReport> report_;  // set when this process generated the reference
@@ -123,7 +127,8 @@ TEST_F(GraspGeneration, CandidatesAreCountedAndMostGiveGrasps) {
   EXPECT_EQ(summary_.grasps, static_cast<int>(ref_.size()));
   EXPECT_GT(ref_.size(), 84u / 2);
   EXPECT_GT(summary_.force_closure, 0);
-  EXPECT_EQ(summary_.outcome_counts[static_cast<int>(grasp::CandidateOutcome::kSimulationError)], 0);
+  EXPECT_EQ(summary_.outcome_counts[static_cast<int>(grasp::CandidateOutcome::kSimulationError)],
+            0);
   if (report_)
     std::printf("84 candidates: %d grasps, %d force closure, %.1f candidates/s on one thread\n",
                 report_->grasps, report_->force_closure, report_->simulated / report_->seconds);
@@ -327,7 +332,8 @@ std::vector<double> TaskM(const std::vector<grasp::GraspRecord>& grasps,
   spec.mass = Box().mass;
   // the lift_up scenario's initial pose (yaw -20 deg)
   const core::Pose X_WO0 = core::MakePose(
-      Eigen::Vector3d(0.6, 0, 0.85), Eigen::Quaterniond(Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitZ())));
+      Eigen::Vector3d(0.6, 0, 0.85),
+      Eigen::Quaterniond(Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitZ())));
   spec.poses_WO = core::TaskObjectPoses(X_WO0, task);
   const grasp::WrenchMatrix W = grasp::TaskWrenchSet(spec);
   grasp::GwsBatch batch;
@@ -361,9 +367,10 @@ TEST_F(GraspGeneration, PaperResultLiftUpScoresMostGraspsHighAndRotationFavoursT
   }
   const double rho_rot = Spearman(dist, m_rot);
   const double rho_up = Spearman(dist, m_up);
-  std::printf("force-closure grasps: %zu; lift-up: %d with M >= 0.5 M_best; Spearman(distance, M): "
-              "lift-up %.3f, lift + 90 deg rotation %.3f\n",
-              fc.size(), high, rho_up, rho_rot);
+  std::printf(
+      "force-closure grasps: %zu; lift-up: %d with M >= 0.5 M_best; Spearman(distance, M): "
+      "lift-up %.3f, lift + 90 deg rotation %.3f\n",
+      fc.size(), high, rho_up, rho_rot);
   // "most force-closure grasps score high" under lift-up: more than 60 % reach half of M_best
   EXPECT_GT(high, 0.6 * fc.size());
   // with the rotation, M falls as the grasp centre leaves the com: rank correlation below -0.3
@@ -373,7 +380,8 @@ TEST_F(GraspGeneration, PaperResultLiftUpScoresMostGraspsHighAndRotationFavoursT
 
 // ---------------------------------------------------------------------------------- CLI
 int RunCli(const std::string& args, std::string* out = nullptr, bool merge_stderr = true) {
-  const std::string cmd = std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string cmd =
+      std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* p = popen(cmd.c_str(), "r");
   std::string text;
   char buf[4096];
@@ -411,7 +419,8 @@ TEST_F(GraspGeneration, CliRefusesStaleAndCorruptDatabasesWithExitCode2) {
   EXPECT_EQ(RunCli("grasps show --db " + TempPath("none.sqlite") + " --id 1", &out), 2) << out;
   // the valid file works
   EXPECT_EQ(RunCli("grasps list --db " + copy, &out), 0) << out;
-  EXPECT_EQ(RunCli("grasps evaluate --db " + copy + " --scenario scenes/lift_up.yaml --top 3", &out), 0)
+  EXPECT_EQ(
+      RunCli("grasps evaluate --db " + copy + " --scenario scenes/lift_up.yaml --top 3", &out), 0)
       << out;
 }
 
@@ -421,7 +430,8 @@ TEST_F(GraspGeneration, CliShowJsonIsAContactsFileThatGwsRecomputesTheSame) {
     if (r.gws.force_closure) g = &r;
   ASSERT_NE(g, nullptr);
   std::string out;
-  ASSERT_EQ(RunCli("grasps show --db " + ref_path_ + " --id " + std::to_string(g->id) + " --json", &out, false),
+  ASSERT_EQ(RunCli("grasps show --db " + ref_path_ + " --id " + std::to_string(g->id) + " --json",
+                   &out, false),
             0)
       << out;
   const std::string file = TempPath("grasp.json");
