@@ -14,6 +14,7 @@ namespace wg::app {
 using Action = std::function<int()>;
 using Registry = std::vector<std::pair<CLI::App*, Action>>;
 
+void RegisterRun(CLI::App& root, Registry& registry);
 void RegisterSim(CLI::App& root, Registry& registry);
 void RegisterRender(CLI::App& root, Registry& registry);
 void RegisterIk(CLI::App& root, Registry& registry);

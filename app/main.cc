@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   root.add_flag("-v,--verbose", verbose, "Debug logging on stderr");
 
   wg::app::Registry registry;
+  wg::app::RegisterRun(root, registry);
   wg::app::RegisterSim(root, registry);
   wg::app::RegisterRender(root, registry);
   wg::app::RegisterIk(root, registry);

@@ -100,7 +100,20 @@ bool ControlSubsystem::PlanningBehaviour() {
   for (const auto& g : memory_.G) spaces.push_back(g.gws);
   const Eigen::VectorXd M = grasp::GwsBatch(spaces).MinQuality(memory_.W);
   memory_.M.assign(M.data(), M.data() + M.size());
-  const grasp::Selection selection = grasp::SelectGrasps(memory_.M, scenario_.planner.gamma);
+  // grasps whose hand would be inside the static workcell (a palm under the object, in the table)
+  // cannot be executed whatever the arm does; they keep their M in G_ev but take no part in the
+  // selection, so that they cannot set M_best (an extension of the paper, whose planner discards
+  // them only after the selection, at step 1)
+  std::vector<planning::GraspCandidate> all;
+  for (size_t i = 0; i < memory_.G.size(); ++i) {
+    const grasp::GraspRecord& g = memory_.G[i];
+    all.push_back({int(g.id), g.X_OE, g.q_pre, g.q_gr, memory_.M[i]});
+  }
+  memory_.feasible = planner_.CheckGrasps(memory_.environment, object.name, all);
+  std::vector<double> M_selectable = memory_.M;
+  for (size_t i = 0; i < M_selectable.size(); ++i)
+    if (!memory_.feasible[i].ok) M_selectable[i] = 0;
+  const grasp::Selection selection = grasp::SelectGrasps(M_selectable, scenario_.planner.gamma);
   memory_.M_best = selection.m_best;
   if (!selection.status.ok) {
     pending_error_ = "task-oriented selection: " + selection.status.reason;
@@ -109,10 +122,7 @@ bool ControlSubsystem::PlanningBehaviour() {
   memory_.G_best = selection.indices;
   // stage 2: the manipulation plan for each grasp of G_best; the lowest IK cost wins
   std::vector<planning::GraspCandidate> candidates;
-  for (int i : memory_.G_best) {
-    const grasp::GraspRecord& g = memory_.G[i];
-    candidates.push_back({int(g.id), g.X_OE, g.q_pre, g.q_gr, memory_.M[i]});
-  }
+  for (int i : memory_.G_best) candidates.push_back(all[i]);
   memory_.planning = planner_.Plan(memory_.environment, candidates, e_man_.reading().q, e_gr_.reading().q);
   if (!memory_.planning.status.ok || memory_.planning.best < 0) {
     pending_error_ = "no plan for any of the " + std::to_string(candidates.size()) +

@@ -40,6 +40,7 @@ struct Memory {
   bool grasps_generated = false;
   grasp::WrenchMatrix W;                   // task wrench set, object frame
   std::vector<double> M;                   // G_ev: M of every grasp of G
+  std::vector<core::Status> feasible;      // hand clear of the static workcell at the grasp
   std::vector<int> G_best;                 // indices into G, best first
   double M_best = 0;
   planning::ManipulationResult planning;   // per-grasp outcomes of the manipulation planner

@@ -304,6 +304,23 @@ CollisionVerdict CollisionWorld::CheckHand(const core::Pose& X_WE, const HandCon
   return v;
 }
 
+CollisionVerdict CollisionWorld::CheckHandInWorkcell(const core::Pose& X_WE, const HandConfig& hand_q) const {
+  const std::vector<core::Pose> X_HL = arm_.hand_tree()->LinkPoses(HandDofs(hand_q));
+  const core::Pose X_WH = X_WE * arm_.X_FE().inverse();
+  CollisionVerdict v;
+  for (const RobotBody& b : robot_) {
+    if (!b.hand) continue;
+    for (const Body& s : statics_) {
+      if (!Collide(b.body, X_WH * X_HL[b.link], s, core::Pose::Identity())) continue;
+      v.collision = true;
+      v.body_a = b.body.name;
+      v.body_b = s.name;
+      return v;
+    }
+  }
+  return v;
+}
+
 CollisionVerdict CollisionWorld::Check(const core::Vector7& q, const HandConfig& hand_q,
                                        const CheckOptions& options) const {
   const std::vector<core::Pose> X = RobotBodyPoses(q, hand_q);

@@ -104,6 +104,9 @@ class CollisionWorld {
   CollisionVerdict CheckHand(const core::Pose& X_WE, const HandConfig& hand_q, int object,
                              ObjectModel model = ObjectModel::kExact) const;
 
+  // The hand alone, placed with E at X_WE, against the static workcell: a grasp whose hand would be
+  // inside the table at the object's pose cannot be executed, whatever the arm does.
+  CollisionVerdict CheckHandInWorkcell(const core::Pose& X_WE, const HandConfig& hand_q) const;
   const std::vector<MovableObject>& objects() const { return objects_; }
   int FindObject(const std::string& name) const;  // -1 when absent
   // Moves an object (perception updates). Not to be called while queries run.

@@ -1,0 +1,92 @@
+#include "app/run_services.h"
+
+#include <filesystem>
+#include <functional>
+#include <sstream>
+
+#include "core/error.h"
+#include "planning/manipulation_planner.h"
+
+namespace wg::app {
+
+std::vector<perception::MarkerObservation> SimMarkerReceptor::Sense() {
+  last_ = receptor_.Sense(sim_.data());
+  return last_.scan.markers;
+}
+
+std::string DatabaseGraspSource::DatabasePath(const core::ObjectSpec& object) const {
+  const grasp::ObjectKey key = sim::MakeObjectKey(object, params_);
+  std::ostringstream id;
+  id << key.name << key.size.transpose() << " " << key.friction << " " << key.hand_hash << " " << key.params_hash;
+  const size_t h = std::hash<std::string>{}(id.str());
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016zx", h);
+  return (std::filesystem::path(directory_) / (object.name + "-" + std::string(hex).substr(0, 12) + ".sqlite")).string();
+}
+
+agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
+                                          const std::function<void(int, int)>& progress) {
+  agent::GraspSet set;
+  const std::string path = DatabasePath(object);
+  std::filesystem::create_directories(directory_);
+  const bool existed = std::filesystem::exists(path);
+  sim::GenerateOptions options;
+  options.jobs = jobs_;
+  options.progress = [&](const sim::GenerateProgress& p) {
+    if (progress_) progress_(p);
+    progress(p.done, p.total);
+  };
+  set.grasps = sim::LoadOrGenerateGraspSet(path, object, params_, options);
+  set.generated = !existed;
+  return set;
+}
+
+EnvironmentTaskPlanner::EnvironmentTaskPlanner(const core::Scenario& scenario, unsigned seed)
+    : scenario_(scenario),
+      ik_(arm_, [&] {
+        planning::LwrIkOptions o;
+        o.free_joint = scenario.planner.free_joint;
+        o.free_increment = scenario.planner.free_joint_increment;
+        return o;
+      }()),
+      world_(planning::CollisionWorld::FromScenario(arm_, scenario)),
+      seed_(seed) {}
+
+void EnvironmentTaskPlanner::UpdateWorld(const perception::EnvironmentModel& environment) {
+  // the environment model: every localised object at its perceived pose
+  for (size_t i = 0; i < scenario_.objects.size(); ++i) {
+    const perception::ObjectEstimate* e = environment.Find(scenario_.objects[i].name);
+    if (e && e->localised()) world_.SetObjectPose(int(i), e->X_WO);
+  }
+}
+
+std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(const perception::EnvironmentModel& environment,
+                                                              const std::string& object,
+                                                              const std::vector<planning::GraspCandidate>& grasps) {
+  UpdateWorld(environment);
+  const core::Pose X_WO = world_.objects().at(world_.FindObject(object)).X_WO;
+  std::vector<core::Status> out;
+  for (const auto& g : grasps) {
+    const core::Pose X_WE = X_WO * g.X_OE;
+    planning::CollisionVerdict v = world_.CheckHandInWorkcell(X_WE, g.q_pre);
+    if (!v.collision) v = world_.CheckHandInWorkcell(X_WE, g.q_gr);
+    out.push_back(v.collision ? core::Status::Fail("hand in the workcell at the grasp: " + v.Describe())
+                              : core::Status::Ok());
+  }
+  return out;
+}
+
+planning::ManipulationResult EnvironmentTaskPlanner::Plan(const perception::EnvironmentModel& environment,
+                                                          const std::vector<planning::GraspCandidate>& grasps,
+                                                          const core::Vector7& q_now, const Eigen::Vector4d& hand_now) {
+  UpdateWorld(environment);
+  planning::ManipulationProblem problem = planning::ProblemFromScenario(scenario_, world_, grasps);
+  problem.q_start = q_now;
+  problem.hand_start = hand_now;
+  planning::ManipulationOptions options;
+  options.seed = seed_;
+  const planning::ManipulationPlanner planner(world_, ik_, options);
+  return planner.Plan(problem);
+}
+
+}  // namespace wg::app
