@@ -115,6 +115,17 @@ bool ControlSubsystem::PlanningBehaviour() {
     if (!memory_.feasible[i].ok) M_selectable[i] = 0;
   const grasp::Selection selection = grasp::SelectGrasps(M_selectable, scenario_.planner.gamma);
   memory_.M_best = selection.m_best;
+  int n_feasible = 0;
+  std::string first_reason;
+  for (const auto& f : memory_.feasible) {
+    n_feasible += f.ok;
+    if (!f.ok && first_reason.empty()) first_reason = f.reason;
+  }
+  if (n_feasible == 0) {
+    pending_error_ = "none of the " + std::to_string(memory_.G.size()) +
+                     " grasps can be executed here (e.g. " + first_reason + ")";
+    return false;
+  }
   if (!selection.status.ok) {
     pending_error_ = "task-oriented selection: " + selection.status.reason;
     return false;

@@ -234,7 +234,18 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     if (s.planner.inflate < 0) p.Fail("inflate", "must not be negative");
   }
   if (f.Has("verify")) s.verify_d_max = f.Sub("verify").Positive("d_max", s.verify_d_max);
-  if (f.Has("expect")) s.expect_outcome = f.Sub("expect").Get<std::string>("outcome", "");
+  if (f.Has("expect")) {
+    const Fields e = f.Sub("expect");
+    ExpectSpec x;
+    x.outcome = e.Get<std::string>("outcome");
+    if (x.outcome != "success" && x.outcome != "failure") e.Fail("outcome", "must be success or failure");
+    x.failed_behaviour = e.Get<std::string>("failed_behaviour", "");
+    if (e.Has("held")) x.held = e.Get<bool>("held");
+    x.grasp_face = e.Get<std::string>("grasp_face", "");
+    x.grasp_face_not = e.Get<std::string>("grasp_face_not", "");
+    if (e.Has("max_grasp_com_distance")) x.max_grasp_com_distance = e.Positive("max_grasp_com_distance");
+    s.expect = x;
+  }
   return s;
 }
 

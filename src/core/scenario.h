@@ -70,6 +70,16 @@ struct CameraSpec {
   int height = 480;
 };
 
+// What a scenario test expects of `wrenchgrasp run` (the scenario's expect: block).
+struct ExpectSpec {
+  std::string outcome;           // "success" or "failure"
+  std::string failed_behaviour;  // e.g. "B_plan"; empty: any
+  std::optional<bool> held;      // the physics verdict
+  std::string grasp_face;        // the chosen grasp approaches this face ("+z": a top grasp)
+  std::string grasp_face_not;    // ... or any face but this one
+  std::optional<double> max_grasp_com_distance;  // [m] contact centre to the centre of mass
+};
+
 struct Scenario {
   std::string file;      // where it was loaded from
   std::string name;
@@ -81,7 +91,7 @@ struct Scenario {
   std::optional<TaskSpec> task;
   PlannerSpec planner;
   double verify_d_max = 1.0;
-  std::string expect_outcome;  // empty when the scenario has no expect: block
+  std::optional<ExpectSpec> expect;  // absent when the scenario has no expect: block
 
   const ObjectSpec* FindObject(const std::string& name) const;
 };

@@ -1,0 +1,29 @@
+# Every scenes/*.yaml with an expect: block is a ctest test that runs `wrenchgrasp run` on it and
+# checks the report. The grasp sets are made by the project itself on the first run (B_gengr
+# generates what is missing): the lift-up scenario runs first as the fixture that makes the
+# cuboid's set, which the scenarios on the same cuboid then share.
+add_executable(scenario_check scenario_check.cc)
+target_link_libraries(scenario_check PRIVATE wg_core nlohmann_json::nlohmann_json)
+target_compile_options(scenario_check PRIVATE ${WG_WARNINGS})
+add_dependencies(scenario_check wrenchgrasp)
+
+set(scenario_db ${PROJECT_BINARY_DIR}/scenario_grasps)
+set(scenario_out ${PROJECT_BINARY_DIR}/scenario_reports)
+file(MAKE_DIRECTORY ${scenario_out})
+file(GLOB scenario_files ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+foreach(file ${scenario_files})
+  file(READ ${file} text)
+  if(NOT text MATCHES "\nexpect:")
+    continue()
+  endif()
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME scenario_${name}
+           COMMAND scenario_check $<TARGET_FILE:wrenchgrasp> ${file} ${scenario_db} ${scenario_out}/${name}.json
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario_${name} PROPERTIES LABELS scenario TIMEOUT 300)
+  if(name STREQUAL "lift_up")
+    set_tests_properties(scenario_${name} PROPERTIES FIXTURES_SETUP box_grasps)
+  else()
+    set_tests_properties(scenario_${name} PROPERTIES FIXTURES_REQUIRED box_grasps)
+  endif()
+endforeach()
