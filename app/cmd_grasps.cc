@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "grasp/contacts_json.h"
@@ -63,36 +64,6 @@ struct GenerateArgs {
   bool json = false;
 };
 
-// A progress bar on a terminal, plain lines every 5 s otherwise (logs, CI).
-class ProgressPrinter {
- public:
-  ProgressPrinter() : tty_(isatty(STDERR_FILENO) != 0) {}
-  void operator()(const sim::GenerateProgress& p) {
-    const int run_done = p.done - p.resumed;
-    const double rate = p.elapsed > 0 ? run_done / p.elapsed : 0;
-    const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
-    const double frac = p.total > 0 ? double(p.done) / p.total : 1;
-    char line[200];
-    if (tty_) {
-      const int width = 30, fill = static_cast<int>(frac * width);
-      std::string bar(fill, '#');
-      bar.resize(width, '.');
-      std::snprintf(line, sizeof(line), "\r[%s] %d/%d %5.1f%%  %.1f cand/s  ETA %.0f s  %d grasps ",
-                    bar.c_str(), p.done, p.total, 100 * frac, rate, eta, p.grasps);
-      std::fputs(line, stderr);
-      if (p.done == p.total) std::fputs("\n", stderr);
-      std::fflush(stderr);
-    } else if (p.elapsed - last_ >= 5.0 || p.done == p.total) {
-      last_ = p.elapsed;
-      spdlog::info("grasps: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps",
-                   p.done, p.total, 100 * frac, rate, eta, p.grasps);
-    }
-  }
-
- private:
-  bool tty_;
-  double last_ = -1e9;
-};
 
 int RunGenerate(const GenerateArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);

@@ -9,10 +9,10 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "agent/control_subsystem.h"
 #include "app/commands.h"
+#include "app/progress.h"
 #include "app/run_services.h"
 #include "core/error.h"
 #include "core/scenario.h"
@@ -39,24 +39,6 @@ nlohmann::json ErrorJson(const core::Pose& a, const core::Pose& b) {
   return {{"m", e.position}, {"deg", e.rotation * 180 / M_PI}};
 }
 
-void PrintProgress(const sim::GenerateProgress& p) {
-  static const bool tty = isatty(STDERR_FILENO) != 0;
-  static double last = -1e9;
-  const double rate = p.elapsed > 0 ? (p.done - p.resumed) / p.elapsed : 0;
-  const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
-  const double frac = p.total > 0 ? double(p.done) / p.total : 1;
-  if (tty) {
-    std::string bar(int(frac * 30), '#');
-    bar.resize(30, '.');
-    std::fprintf(stderr, "\rB_gengr: generating grasps [%s] %d/%d  %.0f cand/s  ETA %.0f s ", bar.c_str(), p.done,
-                 p.total, rate, eta);
-    if (p.done == p.total) std::fputs("\n", stderr);
-  } else if (p.elapsed - last >= 5.0 || p.done == p.total) {
-    last = p.elapsed;
-    spdlog::info("B_gengr: generating grasps {}/{} ({:.0f}%), {:.0f} cand/s, ETA {:.0f} s", p.done, p.total,
-                 100 * frac, rate, eta);
-  }
-}
 
 int RunAgent(const RunOptions& o) {
   core::Scenario scenario = core::LoadScenario(o.scenario);
@@ -73,7 +55,7 @@ int RunAgent(const RunOptions& o) {
   cam_config.noise_sigma = o.noise;
   cam_config.seed = std::uint64_t(scenario.seed);
   SimMarkerReceptor r_cam(sim, cam_config);
-  DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, PrintProgress);
+  DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, ProgressPrinter("B_gengr: generating grasps"));
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
   agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr);
 

@@ -43,7 +43,9 @@
     <geom name="table_leg_4" class="static" type="cylinder" pos="0.92 0.45 0.35" size="0.025 0.35" material="table_mat"/>
     <!-- the stand-alone camera (SAC), looking at the table's workspace from the front-right, 0.85 m from the default object -->
     <camera name="scene_cam" pos="1.107 -0.273 1.475" xyaxes="0.47410 0.88047 0 -0.64706 0.34842 0.67817" fovy="30"/>
-    <!-- a wide view for videos -->
+    <!-- a close view of the robot and the table for videos (wrenchgrasp run/sim --video-camera video_cam) -->
+    <camera name="video_cam" pos="1.45 -0.95 1.45" xyaxes="0.67798 0.73508 0 -0.24704 0.22786 0.94183" fovy="45"/>
+    <!-- a wide view of the whole workcell -->
     <camera name="overview_cam" pos="1.9 -1.5 1.75" xyaxes="0.62 0.78 0 -0.30 0.24 0.92" fovy="50"/>
     <body name="arm_mount" pos="0 0 0.78"/>
   </worldbody>

@@ -136,10 +136,28 @@ TEST(Cli, SimVideoHasDurationTimesFpsFrames) {
   fs::remove_all(d);
 }
 
+TEST(Cli, PlannedDefaultScenarioIsExecutedBySimScriptAndLiftsTheBox) {
+  // issue 6: `plan` with the true object pose and the default top grasp, executed open-loop
+  const fs::path d = TempDir();
+  const std::string plan = (d / "plan.yaml").string(), report = (d / "sim.json").string();
+  const CliRun p = Exec("plan " + kScenes + "lift_up.yaml --out " + plan);
+  ASSERT_EQ(p.code, 0) << p.output;
+  const CliRun r = Exec("sim " + kScenes + "lift_up.yaml --script " + plan + " --json > " + report);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(report);
+  const std::string json((std::istreambuf_iterator<char>(in)), {});
+  const size_t at = json.find("\"lifted_m\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  const double lifted = std::stod(json.substr(at + 12));
+  EXPECT_GT(lifted, 0.08) << json;  // 0.1 m asked, less the impedance sag under the load
+  EXPECT_NE(json.find("\"outcome\": \"success\""), std::string::npos);
+  fs::remove_all(d);
+}
+
 TEST(Cli, HelpExplainsEverySubcommand) {
   const CliRun r = Exec("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* sub : {"sim", "render", "gws", "ik"}) EXPECT_NE(r.output.find(std::string("  ") + sub + " "), std::string::npos) << sub;
+  for (const char* sub : {"run", "sim", "render", "perceive", "gws", "grasps", "ik", "plan"}) EXPECT_NE(r.output.find(std::string("  ") + sub + " "), std::string::npos) << sub;
   const CliRun s = Exec("sim --help");
   EXPECT_NE(s.output.find("--script"), std::string::npos);
   EXPECT_EQ(Exec("no-such-command").code, 2);

@@ -1,0 +1,33 @@
+#include "app/progress.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace wg::app {
+
+ProgressPrinter::ProgressPrinter(std::string label)
+    : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+
+void ProgressPrinter::operator()(const sim::GenerateProgress& p) {
+  const int run_done = p.done - p.resumed;
+  const double rate = p.elapsed > 0 ? run_done / p.elapsed : 0;
+  const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+  const double frac = p.total > 0 ? double(p.done) / p.total : 1;
+  if (tty_) {
+    const int width = 30, fill = static_cast<int>(frac * width);
+    std::string bar(fill, '#');
+    bar.resize(width, '.');
+    std::fprintf(stderr, "\r%s [%s] %d/%d %5.1f%%  %.1f cand/s  ETA %.0f s  %d grasps ", label_.c_str(),
+                 bar.c_str(), p.done, p.total, 100 * frac, rate, eta, p.grasps);
+    if (p.done == p.total) std::fputs("\n", stderr);
+    std::fflush(stderr);
+  } else if (p.elapsed - last_ >= 5.0 || p.done == p.total) {
+    last_ = p.elapsed;
+    spdlog::info("{}: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps", label_, p.done,
+                 p.total, 100 * frac, rate, eta, p.grasps);
+  }
+}
+
+}  // namespace wg::app
