@@ -242,24 +242,6 @@ struct EvaluateArgs {
   int top = 20;
   int width = 800, height = 600;
 };
-
-// The scenario's task wrench set W in O: gravity at each pose of T plus the user wrenches.
-grasp::WrenchMatrix TaskWrenches(const core::Scenario& s, const core::ObjectSpec& o) {
-  grasp::TaskWrenchSpec spec;
-  spec.poses_WO = core::TaskObjectPoses(o.X_WO, *s.task);
-  for (const core::TaskWrenchSpec& w : s.task->wrenches) {
-    if (w.gravity) {
-      spec.mass = o.mass;
-      continue;
-    }
-    grasp::UserWrench u;
-    u.w = w.wrench;
-    u.frame = w.frame == "object" ? grasp::WrenchFrame::kObject : grasp::WrenchFrame::kWorld;
-    spec.user.push_back(u);
-  }
-  return grasp::TaskWrenchSet(spec);
-}
-
 void WritePlot(const core::ObjectSpec& object, const std::vector<grasp::GraspRecord>& grasps,
                const std::vector<double>& M, double m_best, const EvaluateArgs& a) {
   std::vector<sim::PlotSphere> spheres;
@@ -289,7 +271,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(object.name, object.size, object.friction);
   const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
-  const grasp::WrenchMatrix W = TaskWrenches(scenario, object);
+  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
   grasp::GwsBatch batch;
   for (const auto& g : grasps) batch.Add(g.gws);
   const Eigen::VectorXd Mv = grasps.empty() ? Eigen::VectorXd() : batch.MinQuality(W);

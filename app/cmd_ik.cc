@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/number_list.h"
 #include "core/pose.h"
 #include "planning/ik_lwr.h"
 #include "robot/arm_model.h"
@@ -27,37 +28,6 @@ struct IkArgs {
   bool json = false;
 };
 
-// "x y z qw qx qy qz" (spaces and/or commas) -> pose; throws InputError naming the option.
-core::Pose ParsePose(const std::string& text, const std::string& option) {
-  std::string s = text;
-  for (char& c : s) {
-    if (c == ',') c = ' ';
-  }
-  std::istringstream in(s);
-  std::vector<double> v;
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(x)) {
-      throw core::InputError(option, "", "'" + token + "' is not a finite number");
-    }
-    v.push_back(x);
-  }
-  if (v.size() != 7) {
-    throw core::InputError(
-        option, "", "expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
-  }
-  const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
-  if (!(q.norm() > 1e-9)) throw core::InputError(option, "", "quaternion has zero norm");
-  return core::MakePose({v[0], v[1], v[2]}, q);
-}
-
 nlohmann::json ToJson(const core::Vector7& v) {
   nlohmann::json a = nlohmann::json::array();
   for (int i = 0; i < 7; ++i) a.push_back(v(i));
@@ -65,8 +35,8 @@ nlohmann::json ToJson(const core::Vector7& v) {
 }
 
 int Run(const IkArgs& args) {
-  const core::Pose X_in = ParsePose(args.pose, "--pose");
-  const core::Pose X_WB = ParsePose(args.base, "--base");
+  const core::Pose X_in = core::ParsePoseText(args.pose, "--pose");
+  const core::Pose X_WB = core::ParsePoseText(args.base, "--base");
   const bool hand = args.frame == "hand";
 
   robot::ArmModelConfig config;

@@ -15,6 +15,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/number_list.h"
 #include "core/plan.h"
 #include "core/scenario.h"
 #include "grasp/grasp_database.h"
@@ -42,34 +43,8 @@ struct PlanArgs {
   bool json = false;
 };
 
-// Whitespace- and/or comma-separated finite numbers, exactly `n` of them; throws InputError naming
-// the option.
-std::vector<double> ParseNumbers(const std::string& text, std::size_t n, const std::string& option) {
-  std::string s = text;
-  std::replace(s.begin(), s.end(), ',', ' ');
-  std::istringstream in(s);
-  std::vector<double> v;
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(x))
-      throw core::InputError(option, "", "'" + token + "' is not a finite number");
-    v.push_back(x);
-  }
-  if (v.size() != n)
-    throw core::InputError(option, "",
-                           "expected " + std::to_string(n) + " numbers, got " + std::to_string(v.size()));
-  return v;
-}
-
 planning::HandConfig ParseHand(const std::string& text, const std::string& option) {
-  const std::vector<double> v = ParseNumbers(text, 4, option);
+  const std::vector<double> v = core::ParseNumberList(text, option, "", 4);
   return planning::HandConfig(v[0], v[1], v[2], v[3]);
 }
 
@@ -81,23 +56,6 @@ json Vec(const Eigen::VectorXd& v) {
 
 json Num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-// The scenario's task wrench set W in O: gravity at each pose of T, then the user wrenches.
-grasp::WrenchMatrix TaskWrenches(const core::Scenario& s, const core::ObjectSpec& o) {
-  grasp::TaskWrenchSpec spec;
-  spec.poses_WO = core::TaskObjectPoses(o.X_WO, *s.task);
-  for (const core::TaskWrenchSpec& w : s.task->wrenches) {
-    if (w.gravity) {
-      spec.mass = o.mass;
-      continue;
-    }
-    grasp::UserWrench u;
-    u.w = w.wrench;
-    u.frame = w.frame == "object" ? grasp::WrenchFrame::kObject : grasp::WrenchFrame::kWorld;
-    spec.user.push_back(u);
-  }
-  return grasp::TaskWrenchSet(spec);
-}
-
 // G_best from the database: every stored grasp evaluated (M = min WQ over W), those with
 // M >= gamma M_best kept, best first, at most max_grasps.
 std::vector<planning::GraspCandidate> GraspsFromDatabase(const PlanArgs& a,
@@ -106,7 +64,7 @@ std::vector<planning::GraspCandidate> GraspsFromDatabase(const PlanArgs& a,
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(o.name, o.size, o.friction);
   const std::vector<grasp::GraspRecord> records = db.LoadGrasps(o.name);
-  const grasp::WrenchMatrix W = TaskWrenches(s, o);
+  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*s.task, o.mass, o.X_WO);
   std::vector<double> M;
   for (const grasp::GraspRecord& r : records) M.push_back(grasp::MinQuality(r.gws, W));
   const grasp::Selection sel = grasp::SelectGrasps(M, s.planner.gamma);
@@ -155,7 +113,7 @@ int Run(const PlanArgs& a) {
     grasps = GraspsFromDatabase(a, scenario, *object);
     grasp_source = "database";
   } else if (!a.grasp.empty()) {
-    const std::vector<double> v = ParseNumbers(a.grasp, 7, "--grasp");
+    const std::vector<double> v = core::ParseNumberList(a.grasp, "--grasp", "", 7);
     const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
     if (!(q.norm() > 1e-9)) throw core::InputError("--grasp", "", "quaternion has zero norm");
     planning::GraspCandidate g;

@@ -89,13 +89,7 @@ bool ControlSubsystem::PlanningBehaviour() {
   // B_plan, stage 1: G_ev = EW(G, W), M = min over W of WQ; G_best = {M >= gamma M_best}
   const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
   const core::Pose X_WO = memory_.environment.Find(object.name)->X_WO;
-  grasp::TaskWrenchSpec spec;
-  for (const auto& w : scenario_.task->wrenches) {
-    if (w.gravity) spec.mass = object.mass;
-    else spec.user.push_back({w.wrench, w.frame == "object" ? grasp::WrenchFrame::kObject : grasp::WrenchFrame::kWorld});
-  }
-  spec.poses_WO = core::TaskObjectPoses(X_WO, *scenario_.task);
-  memory_.W = grasp::TaskWrenchSet(spec);
+  memory_.W = grasp::ScenarioTaskWrenches(*scenario_.task, object.mass, X_WO);
   std::vector<grasp::WrenchSpace> spaces;
   for (const auto& g : memory_.G) spaces.push_back(g.gws);
   const Eigen::VectorXd M = grasp::GwsBatch(spaces).MinQuality(memory_.W);

@@ -38,4 +38,17 @@ WrenchMatrix TaskWrenchSet(const TaskWrenchSpec& spec) {
   return W;
 }
 
+WrenchMatrix ScenarioTaskWrenches(const core::TaskSpec& task, double mass, const core::Pose& X_WO) {
+  TaskWrenchSpec spec;
+  spec.poses_WO = core::TaskObjectPoses(X_WO, task);
+  for (const core::TaskWrenchSpec& w : task.wrenches) {
+    if (w.gravity) {
+      spec.mass = mass;
+      continue;
+    }
+    spec.user.push_back({w.wrench, w.frame == "object" ? WrenchFrame::kObject : WrenchFrame::kWorld});
+  }
+  return TaskWrenchSet(spec);
+}
+
 }  // namespace wg::grasp

@@ -2,6 +2,8 @@
 // frame O (at the centre of mass), as columns [f; tau] about the com.
 #pragma once
 
+#include "core/scenario.h"
+
 #include <Eigen/Core>
 #include <vector>
 
@@ -38,5 +40,9 @@ WrenchMatrix GravityWrenches(double mass, const Eigen::Vector3d& gravity_W,
 // then each object-frame user wrench once. Without poses, world-frame wrenches use the identity
 // pose and gravity is left out.
 WrenchMatrix TaskWrenchSet(const TaskWrenchSpec& spec);
+
+// The task wrench set of a scenario's task for an object of mass `mass` at X_WO (the perceived or
+// the true initial pose): gravity at each pose of T when the task lists it, plus its user wrenches.
+WrenchMatrix ScenarioTaskWrenches(const core::TaskSpec& task, double mass, const core::Pose& X_WO);
 
 }  // namespace wg::grasp

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/number_list.h"
 
 namespace wg::planning {
 
@@ -78,26 +79,6 @@ void CollectDefaults(const XMLElement* def, const Attributes& inherited,
     CollectDefaults(c, mine, classes);
 }
 
-std::vector<double> Numbers(const std::string& text, const std::string& source,
-                            const std::string& field) {
-  std::istringstream in(text);
-  std::vector<double> v;
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(x))
-      throw core::InputError(source, field, "'" + token + "' is not a finite number");
-    v.push_back(x);
-  }
-  return v;
-}
-
 class Reader {
  public:
   Reader(std::string source, std::string mount) : source_(std::move(source)), mount_(mount) {}
@@ -143,8 +124,8 @@ class Reader {
     // bodies take no attributes from <default>
     const std::string pos = is_geom ? Attr(e, cls, "pos", "0 0 0") : Own(e, "pos", "0 0 0");
     const std::string quat = is_geom ? Attr(e, cls, "quat", "1 0 0 0") : Own(e, "quat", "1 0 0 0");
-    const std::vector<double> p = Numbers(pos, source_, field + ".pos");
-    const std::vector<double> q = Numbers(quat, source_, field + ".quat");
+    const std::vector<double> p = core::ParseNumberList(pos, source_, field + ".pos");
+    const std::vector<double> q = core::ParseNumberList(quat, source_, field + ".quat");
     if (p.size() != 3) throw core::InputError(source_, field + ".pos", "expected 3 numbers");
     if (q.size() != 4) throw core::InputError(source_, field + ".quat", "expected 4 numbers");
     const Eigen::Quaterniond quat_e(q[0], q[1], q[2], q[3]);  // MJCF order w x y z
@@ -162,7 +143,7 @@ class Reader {
     const int conaffinity = std::stoi(Attr(g, cls, "conaffinity", "1"));
     if (contype == 0 && conaffinity == 0) return;  // visual only
     const std::string type = Attr(g, cls, "type", "sphere");
-    const std::vector<double> size = Numbers(Attr(g, cls, "size", ""), source_, field + ".size");
+    const std::vector<double> size = core::ParseNumberList(Attr(g, cls, "size", ""), source_, field + ".size");
     auto need = [&](std::size_t n) {
       if (size.size() < n)
         throw core::InputError(source_, field + ".size",
