@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -71,6 +72,8 @@ int RunAgent(const RunOptions& o) {
 
   const std::string object = scenario.task->object;
   const core::Pose X_WO_true0 = sim.ObjectPose(object);
+  std::map<std::string, core::Pose> X_WO_initial;  // every object's true pose at t = 0
+  for (const auto& ob : scenario.objects) X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
   std::optional<core::Pose> X_EO_grasp;
   double worst_drift_m = 0, worst_drift_deg = 0;
   long next_frame = 0;
@@ -128,15 +131,15 @@ int RunAgent(const RunOptions& o) {
   }
   r["behaviours"] = seq;
   r["timings"] = {{"behaviours_wall_seconds", timings}, {"total_wall_seconds", wall},
-                  {"simulated_seconds", sim.time()}, {"physics_real_time_factor", sim.time() / physics_seconds}};
+                  {"simulated_seconds", sim.time()}, {"physics_real_time_factor", physics_seconds > 0 ? sim.time() / physics_seconds : 0.0}};
   // perception: estimated vs true
   nlohmann::json perception = nlohmann::json::array();
   for (const auto& e : m.environment.objects) {
     nlohmann::json j = {{"object", e.name}, {"localised", e.localised()}, {"markers_used", e.UsedIds()}};
     if (e.localised()) {
       j["estimated"] = PoseJson(e.X_WO);
-      j["true"] = PoseJson(X_WO_true0);
-      j["error"] = ErrorJson(e.X_WO, e.name == object ? X_WO_true0 : scenario.FindObject(e.name)->X_WO);
+      j["true"] = PoseJson(X_WO_initial.at(e.name));
+      j["error"] = ErrorJson(e.X_WO, X_WO_initial.at(e.name));
     } else {
       j["reason"] = e.status.reason;
     }
@@ -179,8 +182,10 @@ int RunAgent(const RunOptions& o) {
   const core::Pose X_WO_end = sim.ObjectPose(object);
   const core::Pose X_WO_goal = core::TaskObjectPoses(X_WO_true0, *scenario.task).back();
   nlohmann::json physics;
+  // held: grasped, never more than 1 cm / 10 deg off its place in the hand, and where the task wanted
+  // it at the end (within 3 cm: the impedance sag of a lift is ~1 cm)
   const bool held = X_EO_grasp && worst_drift_m < 0.01 && worst_drift_deg < 10 &&
-                    (X_WO_end.translation() - X_WO_true0.translation()).norm() > 0.02;
+                    core::ComparePoses(X_WO_end, X_WO_goal).position < 0.03;
   physics["held"] = held;
   physics["grasped"] = bool(X_EO_grasp);
   physics["object_to_hand_drift"] = {{"m", worst_drift_m}, {"deg", worst_drift_deg}};
@@ -194,7 +199,11 @@ int RunAgent(const RunOptions& o) {
     const auto dir = std::filesystem::path(o.report).parent_path();
     if (!dir.empty()) std::filesystem::create_directories(dir);
     const std::string tmp = o.report + ".tmp";
-    std::ofstream(tmp) << r.dump(2) << "\n";
+    {
+      std::ofstream out(tmp);
+      out << r.dump(2) << "\n";
+      if (!out) throw core::InputError("--report", "", "cannot write " + o.report);
+    }
     std::filesystem::rename(tmp, o.report);
   }
   std::cout << "scenario " << scenario.name << ": " << r["outcome"].get<std::string>();

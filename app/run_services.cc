@@ -28,16 +28,26 @@ agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
                                           const std::function<void(int, int)>& progress) {
   agent::GraspSet set;
   const std::string path = DatabasePath(object);
-  std::filesystem::create_directories(directory_);
-  const bool existed = std::filesystem::exists(path);
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (ec) throw core::InputError("--grasp-db-dir", "", directory_ + ": " + ec.message());
+  // "generated" when this call simulated candidates (a new set, or an interrupted one finished)
+  bool simulated = false;
   sim::GenerateOptions options;
   options.jobs = jobs_;
   options.progress = [&](const sim::GenerateProgress& p) {
+    simulated = simulated || p.done > p.resumed;
     if (progress_) progress_(p);
     progress(p.done, p.total);
   };
-  set.grasps = sim::LoadOrGenerateGraspSet(path, object, params_, options);
-  set.generated = !existed;
+  try {
+    set.grasps = sim::LoadOrGenerateGraspSet(path, object, params_, options);
+  } catch (const core::InputError&) {
+    throw;  // a foreign, stale or corrupt database: bad input, exit 2
+  } catch (const std::runtime_error& e) {
+    set.status = core::Status::Fail(path + ": " + e.what());  // B_gengr ends with an error status
+  }
+  set.generated = simulated;
   return set;
 }
 

@@ -146,7 +146,7 @@ bool ControlSubsystem::TaskExecutionBehaviour(double t_now) {
     plan_started_ = true;
   }
   const ExecutionStatus s = executor_.Step(t_now);
-  if (executor_.grasp() && !memory_.alpha) {
+  if (executor_.grasp() && executor_.grasp()->ok && !memory_.alpha) {
     memory_.alpha = executor_.grasp()->psi;
     memory_.alpha_time = executor_.grasp_time();
   }

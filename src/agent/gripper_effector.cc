@@ -15,7 +15,10 @@ GripperEffector::GripperEffector(HandInterface& hand, GripperConfig config)
 void GripperEffector::StartMove(const core::MoveGripperAction& action, double t_now) {
   reading_ = hand_.Read();
   start_ = setpoint_.target;  // continue from the last command
-  goal_ = action.q;
+  // the hand's joint ranges (spread 0..pi, proximal 0..140 deg): the motors stop there, and a goal
+  // beyond them would look like a finger lagging its command, i.e. like a contact
+  const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
+  goal_ = action.q.cwiseMax(Eigen::Vector4d::Zero()).cwiseMin(hi);
   t_profile_end_ = t_now;
   for (int k = 0; k < 4; ++k) {
     profile_[k] = core::Trapezoid::Make(std::abs(goal_(k) - start_(k)), action.qdot(k), config_.acceleration);

@@ -16,6 +16,10 @@ ManipulatorEffector::ManipulatorEffector(ArmInterface& arm, ManipulatorConfig co
 
 void ManipulatorEffector::StartJoint(const core::MoveJointAction& action, double t_now) {
   reading_ = arm_.Read();
+  if (action.s_q.empty()) {
+    status_ = {EffectorState::kDone, ""};
+    return;
+  }
   // start from the commanded configuration when the arm follows it, so the setpoint stays continuous
   const bool continuous = have_setpoint_ && setpoint_.mode == ArmControlMode::kJointImpedance &&
                           (setpoint_.q_d - reading_.q).cwiseAbs().maxCoeff() < config_.joint_tolerance;
@@ -41,6 +45,10 @@ void ManipulatorEffector::StartJoint(const core::MoveJointAction& action, double
 
 void ManipulatorEffector::StartTask(const core::MoveTaskAction& action, double t_now) {
   reading_ = arm_.Read();
+  if (action.s_r.empty()) {
+    status_ = {EffectorState::kDone, ""};
+    return;
+  }
   const bool continuous = have_setpoint_ && setpoint_.mode == ArmControlMode::kCartesianImpedance;
   times_ = {0.0};
   X_way_ = {continuous ? setpoint_.X_WE_d : reading_.X_WE};
@@ -113,7 +121,7 @@ EffectorStatus ManipulatorEffector::Step(double t_now) {
     core::HermiteAt(q_way_[k - 1], v_way_[k - 1], q_way_[k], v_way_[k], T, u, &q, &v);
     setpoint_.q_d = q;
     setpoint_.qdot_d = v;
-    // the error against the setpoint of the previous step, which the arm has been tracking
+    // the error against the current setpoint
     const Vector7 e = (setpoint_.q_d - reading_.q).cwiseAbs();
     int worst = 0;
     max_error_ = std::max(max_error_, e.maxCoeff(&worst));

@@ -88,7 +88,11 @@ class PlanReader {
       a.q = Vec(body, "q", 4, p);
       if (body["qdot"].IsDefined()) a.qdot = Vec(body, "qdot", 4, p);
       if (body["current"].IsDefined()) a.current = Vec(body, "current", 4, p);
+      // the BarrettHand's ranges: spread 0..pi, proximal 0..140 deg
+      const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
       for (int i = 0; i < 4; ++i) {
+        if (a.q(i) < 0 || a.q(i) > hi(i))
+          Fail(p + ".q", "element " + std::to_string(i) + " outside the joint range [0, " + std::to_string(hi(i)) + "]");
         if (!(a.qdot(i) > 0)) Fail(p + ".qdot", "maximum velocities must be positive");
         if (!(a.current(i) >= 0)) Fail(p + ".current", "maximum currents must not be negative");
       }

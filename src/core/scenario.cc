@@ -157,6 +157,7 @@ TaskSpec ParseTask(const Fields& f) {
       if (tp.axis.norm() < 1e-9) r.Fail("axis", "must not be zero");
       tp.axis.normalize();
       tp.angle_deg = r.Get<double>("angle");
+      if (!std::isfinite(tp.angle_deg)) r.Fail("angle", "must be a finite number");
     }
     if (p.Has("duration")) tp.duration = p.Positive("duration");
     t.poses.push_back(tp);
@@ -198,7 +199,13 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   if (f.Has("robot")) {
     const Fields r = f.Sub("robot");
     if (r.Has("q0")) s.robot.q0 = r.Vector("q0", 7);
-    if (r.Has("hand_q0")) s.robot.hand_q0 = r.Vector("hand_q0", 4);
+    if (r.Has("hand_q0")) {
+      s.robot.hand_q0 = r.Vector("hand_q0", 4);
+      const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
+      for (int i = 0; i < 4; ++i)
+        if (s.robot.hand_q0(i) < 0 || s.robot.hand_q0(i) > hi(i))
+          r.Fail("hand_q0", "element " + std::to_string(i) + " outside the joint range [0, " + std::to_string(hi(i)) + "]");
+    }
   }
   if (f.Has("camera")) {
     const Fields c = f.Sub("camera");
@@ -226,12 +233,12 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   if (f.Has("planner")) {
     const Fields p = f.Sub("planner");
     s.planner.gamma = p.Get<double>("gamma", s.planner.gamma);
-    if (s.planner.gamma < 0 || s.planner.gamma > 1) p.Fail("gamma", "must be within [0, 1]");
+    if (!(s.planner.gamma > 0 && s.planner.gamma <= 1)) p.Fail("gamma", "must be within (0, 1]");
     s.planner.free_joint = p.Get<int>("free_joint", s.planner.free_joint);
     if (s.planner.free_joint < 0 || s.planner.free_joint > 6) p.Fail("free_joint", "must be 0..6");
     s.planner.free_joint_increment = p.Positive("free_joint_increment", s.planner.free_joint_increment);
     s.planner.inflate = p.Get<double>("inflate", s.planner.inflate);
-    if (s.planner.inflate < 0) p.Fail("inflate", "must not be negative");
+    if (!(s.planner.inflate >= 0) || !std::isfinite(s.planner.inflate)) p.Fail("inflate", "must be a finite number >= 0");
   }
   if (f.Has("verify")) s.verify_d_max = f.Sub("verify").Positive("d_max", s.verify_d_max);
   if (f.Has("expect")) {

@@ -30,12 +30,8 @@ Simulation::Simulation(const core::Scenario& scenario)
   ft_force_adr_ = model_->sensor_adr[RequireId(model_.get(), mjOBJ_SENSOR, "hand_ft_force")];
   ft_torque_adr_ = model_->sensor_adr[RequireId(model_.get(), mjOBJ_SENSOR, "hand_ft_torque")];
   // the hand's mass and centre of mass (the subtree below the F/T sensor), for removing its weight
-  const int mount = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
-  hand_mass_ = model_->body_subtreemass[mount];
-  const core::Pose X_WS = SitePose(data_.get(), ft_site_);
-  const Eigen::Vector3d com_W(data_->subtree_com[3 * mount], data_->subtree_com[3 * mount + 1],
-                              data_->subtree_com[3 * mount + 2]);
-  hand_com_in_site_ = X_WS.inverse() * com_W;
+  hand_mount_ = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
+  hand_mass_ = model_->body_subtreemass[hand_mount_];
 }
 
 void Simulation::Step() {
@@ -83,7 +79,9 @@ core::Wrench Simulation::WristWrenchE() const {
   const Eigen::Vector3d g_S = X_WS.linear().transpose() * Eigen::Vector3d(0, 0, model_->opt.gravity[2]);
   // the arm holds the hand's weight: f_hold = -m g, applied through the hand's centre of mass
   const Eigen::Vector3d f_weight_S = -hand_mass_ * g_S;
-  const Eigen::Vector3d t_weight_S = hand_com_in_site_.cross(f_weight_S);
+  // the hand's centre of mass moves with its fingers: take the current one
+  const Eigen::Vector3d com_W = Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * hand_mount_);
+  const Eigen::Vector3d t_weight_S = (X_WS.inverse() * com_W).cross(f_weight_S);
   // wrench the environment exerts on the hand = -(sensor - weight part), i.e. what the arm must add
   core::Wrench w_S;
   w_S << -(f_S - f_weight_S), -(t_S - t_weight_S);

@@ -68,7 +68,7 @@ class Simulation {
   std::unique_ptr<TactileSensor> tactile_;
   int ft_force_adr_ = -1, ft_torque_adr_ = -1, ft_site_ = -1, palm_site_ = -1;
   double hand_mass_ = 0;
-  Eigen::Vector3d hand_com_in_site_ = Eigen::Vector3d::Zero();
+  int hand_mount_ = -1;
 };
 
 }  // namespace wg::sim

@@ -41,7 +41,7 @@ class FakeReceptor : public MarkerReceptor {
   std::vector<perception::MarkerObservation> Sense() override {
     ++calls;
     if (!visible) return {};
-    perception::MarkerObservation o;
+    perception::MarkerObservation o{};
     o.id = 7;
     o.size = 0.045;
     o.X_WM = s_.objects[0].X_WO * s_.objects[0].markers[0].X_OM;

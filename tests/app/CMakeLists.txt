@@ -1,4 +1,4 @@
-wg_test(cli_test SOURCES cli_test.cc LIBS wg_core LABELS app)
+wg_test(cli_test SOURCES cli_test.cc LIBS wg_core nlohmann_json::nlohmann_json LABELS app)
 if(TARGET cli_test)
   target_compile_definitions(cli_test PRIVATE WG_BINARY="$<TARGET_FILE:wrenchgrasp>")
   add_dependencies(cli_test wrenchgrasp)

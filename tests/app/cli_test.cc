@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -16,8 +17,8 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-CliRun Exec(const std::string& args) {
-  const std::string cmd = std::string(WG_BINARY) + " " + args + " 2>&1";
+CliRun Exec(const std::string& args, bool merge_stderr = true) {
+  const std::string cmd = std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : "");
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -142,15 +143,14 @@ TEST(Cli, PlannedDefaultScenarioIsExecutedBySimScriptAndLiftsTheBox) {
   const std::string plan = (d / "plan.yaml").string(), report = (d / "sim.json").string();
   const CliRun p = Exec("plan " + kScenes + "lift_up.yaml --out " + plan);
   ASSERT_EQ(p.code, 0) << p.output;
-  const CliRun r = Exec("sim " + kScenes + "lift_up.yaml --script " + plan + " --json > " + report);
+  // --json: stdout is one JSON document and nothing else (logs go to stderr)
+  const CliRun r = Exec("sim " + kScenes + "lift_up.yaml --script " + plan + " --json 2>/dev/null > " + report, false);
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(report);
-  const std::string json((std::istreambuf_iterator<char>(in)), {});
-  const size_t at = json.find("\"lifted_m\": ");
-  ASSERT_NE(at, std::string::npos) << json;
-  const double lifted = std::stod(json.substr(at + 12));
-  EXPECT_GT(lifted, 0.08) << json;  // 0.1 m asked, less the impedance sag under the load
-  EXPECT_NE(json.find("\"outcome\": \"success\""), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(in);  // throws (fails the test) on anything else
+  EXPECT_EQ(j["plan"]["outcome"], "success");
+  // 0.1 m asked, less the impedance sag under the load
+  EXPECT_GT(j["objects"]["box"]["lifted_m"].get<double>(), 0.08) << j.dump();
   fs::remove_all(d);
 }
 

@@ -58,6 +58,8 @@ TEST(Plan, BadPlansNameTheActionAndTheField) {
   EXPECT_NE(ErrorOf("actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 0, 0, 0, 0], t: 1}]}\n")
                 .find("actions[0].MoveTask.s_r[0].pose: quaternion has zero norm"),
             std::string::npos);
+  EXPECT_NE(ErrorOf("actions:\n  - MoveGripper: {q: [0, 2.6, 1, 1]}\n").find("actions[0].MoveGripper.q: element 1 outside the joint range"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("actions: [\n").find("syntax error"), std::string::npos);
   EXPECT_NE(ErrorOf("steps: []\n").find("actions: missing required field"), std::string::npos);
 }

@@ -65,6 +65,10 @@ TEST(Scenario, BadInputNamesTheFileAndTheField) {
   EXPECT_EQ(ErrorOf("name: t\nobjects: [{name: b}]\n"), file + ": objects[0].size: missing required field");
   EXPECT_NE(ErrorOf("name: [t\n").find("YAML syntax error at line"), std::string::npos);
   EXPECT_EQ(ErrorOf("seed: 1\n"), file + ": name: missing required field");
+  EXPECT_EQ(ErrorOf(With("0.5", "+x") + "planner: {gamma: 0}\n"), file + ": planner.gamma: must be within (0, 1]");
+  EXPECT_EQ(ErrorOf(With("0.5", "+x") + "planner: {gamma: .nan}\n"), file + ": planner.gamma: must be within (0, 1]");
+  EXPECT_NE(ErrorOf(With("0.5", "+x") + "robot: {hand_q0: [0, 3, 0, 0]}\n").find("robot.hand_q0: element 1 outside the joint range"),
+            std::string::npos);
 }
 
 }  // namespace

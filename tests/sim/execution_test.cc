@@ -114,12 +114,16 @@ TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
   const core::Pose X_WO0 = b.sim.ObjectPose("box");
   b.exec.Start(plan, 0);
   double f_free = 0;
+  Eigen::Vector3d f_free_W = Eigen::Vector3d::Zero();
   int n_free = 0;
   core::Pose X_EO_grasp;
   bool grasped = false;
   while (b.exec.Step(b.sim.time()).state == agent::ExecutionState::kRunning && b.sim.time() < 30) {
     // the free hand, on its way down (action 2, the approach): the force estimate's zero
-    if (b.exec.status().action == 2) f_free += b.e_man.EstimatedToolWrench().head<3>().norm(), ++n_free;
+    if (b.exec.status().action == 2) {
+      f_free += b.e_man.EstimatedToolWrench().head<3>().norm(), ++n_free;
+      f_free_W += b.sim.arm_state().X_WE.linear() * b.e_man.EstimatedToolWrench().head<3>();
+    }
     if (b.exec.grasp() && !grasped) {
       grasped = true;
       X_EO_grasp = b.sim.arm_state().X_WE.inverse() * b.sim.ObjectPose("box");
@@ -144,6 +148,12 @@ TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
   // the estimated tool force rises by m g once the object hangs in the hand
   const double rise = f_hold.head<3>().norm() - f_free / std::max(1, n_free);
   EXPECT_NEAR(rise, m * 9.81, 0.15 * m * 9.81) << "hold " << f_hold.transpose();
+  // and it is the weight: it pulls the hand down along world z
+  const Eigen::Vector3d f_hold_W = b.sim.arm_state().X_WE.linear() * f_hold.head<3>();
+  EXPECT_NEAR(f_hold_W.z() - f_free_W.z() / std::max(1, n_free), -m * 9.81, 0.15 * m * 9.81) << f_hold_W.transpose();
+  // the wrist F/T sensor (the simulator's truth) agrees with the estimate while holding
+  const core::Wrench truth = b.sim.WristWrenchE();
+  EXPECT_NEAR((truth.head<3>() - f_hold.head<3>()).norm(), 0, 0.15 * m * 9.81) << truth.transpose();
   std::printf("top grasp: lifted %.1f mm, drift %.2f mm / %.2f deg, force rise %.2f N (m g = %.2f N)\n",
               lifted * 1e3, drift.position * 1e3, drift.rotation * 180 / M_PI, rise, m * 9.81);
 }

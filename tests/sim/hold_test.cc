@@ -47,6 +47,28 @@ TEST(Hold, WristSensorReadsTheHandAsWeightless) {
   const core::Wrench w = sim.WristWrenchE();
   EXPECT_LT(w.head<3>().norm(), 0.05) << w.transpose();
   EXPECT_LT(w.tail<3>().norm(), 0.01) << w.transpose();
+  // closing the fingers in the air moves the hand's centre of mass: still nothing touches it
+  HandCommand close;
+  close.target << 0, 2.0, 2.0, 2.0;
+  sim.hand().SetCommand(close);
+  sim.StepFor(2.5);
+  const core::Wrench c = sim.WristWrenchE();
+  EXPECT_LT(c.head<3>().norm(), 0.05) << c.transpose();
+  EXPECT_LT(c.tail<3>().norm(), 0.01) << c.transpose();
+}
+
+TEST(Hold, WristSensorSeesAPushOnTheHandWithTheRightSign) {
+  // a known external force on the palm (xfrc_applied) must come out as that force, in E
+  const core::Scenario s = core::LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/lift_up.yaml");
+  Simulation sim(s);
+  sim.StepFor(0.3);
+  const int palm = mj_name2id(sim.model(), mjOBJ_BODY, "hand_palm_link");
+  const Eigen::Vector3d f_W(0, 0, -5.0);  // 5 N down, through the palm's centre of mass
+  for (int i = 0; i < 3; ++i) sim.data()->xfrc_applied[6 * palm + i] = f_W(i);
+  sim.StepFor(1.0);
+  const core::Wrench w = sim.WristWrenchE();
+  const Eigen::Vector3d f_E = sim.arm_state().X_WE.linear().transpose() * f_W;
+  EXPECT_NEAR((w.head<3>() - f_E).norm(), 0, 0.05) << w.transpose() << " vs " << f_E.transpose();
 }
 
 }  // namespace
