@@ -178,7 +178,7 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object) {
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.001" gravity="0 0 0" cone="elliptic" impratio="10" noslip_iterations="5"
           solver="Newton" iterations="50" tolerance="1e-8"/>
-  <size njmax="2000" nconmax="300"/>
+  <size njmax="600" nconmax="150"/>
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>
   <worldbody>
     <light directional="true" pos="0 0 3" dir="0 0 -1"/>
