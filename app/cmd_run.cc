@@ -17,8 +17,7 @@
 #include "app/run_services.h"
 #include "core/error.h"
 #include "core/scenario.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
+#include "render/video_recorder.h"
 #include "sim/agent_hardware.h"
 
 namespace wg::app {
@@ -60,15 +59,11 @@ int RunAgent(const RunOptions& o) {
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
   agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr);
 
-  std::unique_ptr<render::SceneRenderer> renderer;
-  std::unique_ptr<render::VideoWriter> video;
-  const std::string camera = o.video_camera.empty() ? scenario.camera.name : o.video_camera;
-  if (!o.video.empty()) {
-    if (mj_name2id(sim.model(), mjOBJ_CAMERA, camera.c_str()) < 0)
-      throw core::InputError("--video-camera", "", "the model has no camera named " + camera);
-    renderer = std::make_unique<render::SceneRenderer>(sim.model(), o.width, o.height);
-    video = std::make_unique<render::VideoWriter>(o.video, o.width, o.height, o.fps);
-  }
+  std::unique_ptr<render::VideoRecorder> video;
+  if (!o.video.empty())
+    video = std::make_unique<render::VideoRecorder>(sim.model(), o.video,
+                                                    o.video_camera.empty() ? scenario.camera.name : o.video_camera,
+                                                    o.width, o.height, o.fps);
 
   const std::string object = scenario.task->object;
   const core::Pose X_WO_true0 = sim.ObjectPose(object);
@@ -76,7 +71,6 @@ int RunAgent(const RunOptions& o) {
   for (const auto& ob : scenario.objects) X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
   std::optional<core::Pose> X_EO_grasp;
   double worst_drift_m = 0, worst_drift_deg = 0;
-  long next_frame = 0;
   double t_finished = -1, physics_seconds = 0;
   while (sim.time() < o.max_time) {
     c.Step(sim.time());
@@ -88,13 +82,10 @@ int RunAgent(const RunOptions& o) {
     }
     if (c.finished() && t_finished < 0) t_finished = sim.time();
     if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9) break;
-    if (video && sim.time() + 1e-9 >= next_frame / o.fps) {
-      render::RenderOptions ro;
+    if (video) {
       char text[160];
       std::snprintf(text, sizeof(text), "%s   t = %.2f s", agent::BehaviourName(c.state()), sim.time());
-      ro.overlay = text;
-      video->Write(renderer->Render(sim.data(), camera, ro));
-      ++next_frame;
+      video->Record(sim.data(), sim.time(), text);
     }
     const auto t0 = std::chrono::steady_clock::now();
     sim.Step();

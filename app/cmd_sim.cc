@@ -19,8 +19,7 @@
 #include "core/plan.h"
 #include "core/scenario.h"
 #include "render/plot.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
+#include "render/video_recorder.h"
 #include "sim/agent_hardware.h"
 #include "sim/simulation.h"
 
@@ -109,15 +108,11 @@ int RunSim(const SimOptions& o) {
     sim::SaveComposedScene(sim.composed(), o.save_model);
     spdlog::info("saved the composed model to {}", o.save_model);
   }
-  std::unique_ptr<render::SceneRenderer> renderer;
-  std::unique_ptr<render::VideoWriter> video;
-  const std::string camera = o.video_camera.empty() ? scenario.camera.name : o.video_camera;
-  if (!o.video.empty()) {
-    if (mj_name2id(sim.model(), mjOBJ_CAMERA, camera.c_str()) < 0)
-      throw core::InputError("--video-camera", "", "the model has no camera named " + camera);
-    renderer = std::make_unique<render::SceneRenderer>(sim.model(), o.width, o.height);
-    video = std::make_unique<render::VideoWriter>(o.video, o.width, o.height, o.fps);
-  }
+  std::unique_ptr<render::VideoRecorder> video;
+  if (!o.video.empty())
+    video = std::make_unique<render::VideoRecorder>(sim.model(), o.video,
+                                                    o.video_camera.empty() ? scenario.camera.name : o.video_camera,
+                                                    o.width, o.height, o.fps, o.shadows);
   // the task object (or the first object) is the one logged and judged
   std::string object;
   if (scenario.task) object = scenario.task->object;
@@ -137,7 +132,7 @@ int RunSim(const SimOptions& o) {
   std::vector<std::pair<double, std::string>> events;
   const double dt = sim.timestep();
   const long log_every = std::max(1L, std::lround(1.0 / (o.log_rate * dt)));
-  long next_frame = 0, step = 0;
+  long step = 0;
   double end_time = plan ? (o.duration_given ? o.duration : o.max_time) : o.duration;
   double max_joint_error = 0;
   int last_action = -1;
@@ -157,15 +152,11 @@ int RunSim(const SimOptions& o) {
       if (exec.state != agent::ExecutionState::kRunning && !o.duration_given)
         end_time = std::min(end_time, sim.time() + o.hold);
     }
-    if (video && sim.time() + 1e-9 >= next_frame / o.fps) {
-      render::RenderOptions ro;
-      ro.shadows = o.shadows;
+    if (video) {
       char text[128];
       std::snprintf(text, sizeof(text), "t = %.2f s%s%s", sim.time(), plan && last_action >= 0 ? "   " : "",
                     plan && last_action >= 0 ? core::ActionName(plan->actions[last_action]).c_str() : "");
-      ro.overlay = text;
-      video->Write(renderer->Render(sim.data(), camera, ro));
-      ++next_frame;
+      video->Record(sim.data(), sim.time(), text);
     }
     if (step % log_every == 0 && (!o.log.empty() || !o.plot.empty())) {
       const sim::ArmState a = sim.arm_state();

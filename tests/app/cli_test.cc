@@ -1,6 +1,8 @@
 // The command line end to end: exit codes, messages naming the file and field, video frame counts.
 #include <gtest/gtest.h>
 
+#include "common/run_command.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -12,19 +14,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+
 struct CliRun {
   int code;
-  std::string output;  // stdout and stderr
+  std::string output;  // stdout (and stderr unless merge_stderr is false)
 };
 
 CliRun Exec(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : "");
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+  const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : ""));
+  return {r.code, r.output};
 }
 
 fs::path TempDir() {
@@ -124,15 +122,9 @@ TEST(Cli, SimVideoHasDurationTimesFpsFrames) {
   const std::string video = (d / "v.mp4").string();
   const CliRun r = Exec("sim " + kScenes + "lift_up.yaml --duration 1.5 --fps 20 --video " + video);
   ASSERT_EQ(r.code, 0) << r.output;
-  const CliRun probe = [&] {
-    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                            "stream=nb_read_frames,width,height -of csv=p=0 " + video + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    char buf[256] = "";
-    std::string out;
-    while (fgets(buf, sizeof(buf), p)) out += buf;
-    return CliRun{pclose(p), out};
-  }();
+  const auto probe = wg::testing::RunCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height "
+      "-of csv=p=0 " + video + " 2>&1");
   EXPECT_EQ(probe.output, "640,480,30\n");
   fs::remove_all(d);
 }

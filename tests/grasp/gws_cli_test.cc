@@ -1,6 +1,8 @@
 // Runs the built `wrenchgrasp gws` on files in a temporary directory: exit codes and JSON fields.
 #include <gtest/gtest.h>
 
+#include "common/run_command.h"
+
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -16,17 +18,10 @@ struct Result {
 };
 
 Result RunGws(const std::string& args) {
-  const std::string cmd = std::string(WG_BINARY) + " gws " + args + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  Result r;
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " gws " + args + " 2>/dev/null");
+  return {r.code, r.output};
 }
+
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/wg_gws_" + name;

@@ -1,6 +1,8 @@
 // Runs the built `wrenchgrasp perceive`: one JSON document, the default box localised, the image,
 // seeded noise, exit codes.
 #include <gtest/gtest.h>
+
+#include "common/run_command.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -17,17 +19,10 @@ struct Result {
 };
 
 Result RunPerceive(const std::string& args) {
-  const std::string cmd = std::string(WG_BINARY) + " perceive " + args + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  Result r;
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " perceive " + args + " 2>/dev/null");
+  return {r.code, r.output};
 }
+
 
 TEST(PerceiveCli, JsonReportOfTheDefaultScenario) {
   const std::string png = ::testing::TempDir() + "/wg_perceive.png";
