@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include "grasp/task_wrenches.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "sim/grasp_benchmark.h"
 #include "sim/grasp_generator.h"
 
 namespace wg::app {
@@ -333,6 +335,130 @@ int RunEvaluate(const EvaluateArgs& a) {
 
 }  // namespace
 
+
+namespace {
+
+// ---------------------------------------------------------------------------------- benchmark
+struct BenchmarkArgs {
+  std::string db, scenario;
+  int samples = 40;
+  bool json = false;
+};
+
+// Spearman's rank correlation (average ranks for ties).
+double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
+  auto ranks = [](const std::vector<double>& v) {
+    std::vector<int> idx(v.size());
+    for (size_t i = 0; i < v.size(); ++i) idx[i] = int(i);
+    std::sort(idx.begin(), idx.end(), [&](int x, int y) { return v[x] < v[y]; });
+    std::vector<double> r(v.size());
+    for (size_t i = 0; i < idx.size();) {
+      size_t j = i;
+      while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
+      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j);
+      i = j + 1;
+    }
+    return r;
+  };
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  const double n = double(a.size());
+  if (n < 3) return 0;
+  double ma = 0, mb = 0;
+  for (size_t i = 0; i < a.size(); ++i) ma += ra[i] / n, mb += rb[i] / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    sab += (ra[i] - ma) * (rb[i] - mb);
+    saa += (ra[i] - ma) * (ra[i] - ma);
+    sbb += (rb[i] - mb) * (rb[i] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
+}
+
+int RunBenchmark(const BenchmarkArgs& a) {
+  const core::Scenario scenario = core::LoadScenario(a.scenario);
+  if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
+  if (a.samples < 3) throw core::InputError("--samples", "", "must be at least 3");
+  const core::ObjectSpec& object = PickObject(scenario, scenario.task->object);
+  grasp::GraspDatabase db(a.db, false);
+  db.RequireObject(object.name, object.size, object.friction);
+  const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
+  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
+  // the grasps ranked by M; samples evenly spaced over the ranking
+  std::vector<double> M;
+  for (const auto& g : grasps) M.push_back(grasp::MinQuality(g.gws, W));
+  std::vector<int> order(grasps.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return M[x] > M[y]; });
+  const int n = std::min<int>(a.samples, int(order.size()));
+  sim::HandSimulation hs(object, true);
+  std::vector<sim::GraspTrial> trials;
+  std::vector<int> picked;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < n; ++k) {
+    const int i = order[size_t(std::llround(double(k) * (order.size() - 1) / std::max(1, n - 1)))];
+    // pull along the task wrench that limits this grasp (the argmin of M), i.e. its worst load
+    int worst = 0;
+    double worst_wq = 1e300;
+    for (int j = 0; j < W.cols(); ++j) {
+      const double wq = grasp::WrenchQuality(grasps[i].gws, W.col(j));
+      if (wq < worst_wq) worst_wq = wq, worst = j;
+    }
+    const Eigen::Vector3d f = W.col(worst).head<3>();
+    if (f.norm() < 1e-9) continue;  // a pure torque: no force to pull with
+    trials.push_back(sim::RunGraspTrial(hs, grasps[i], -f.normalized()));
+    picked.push_back(i);
+    if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rgrasp benchmark: %d/%d", k + 1, n);
+  }
+  if (isatty(STDERR_FILENO)) std::fputs("\n", stderr);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the measured breakaway force against M and against the GWS's prediction
+  std::vector<double> m_valid, pred_valid, slip_valid, ratio;
+  for (size_t k = 0; k < trials.size(); ++k) {
+    if (!trials[k].valid) continue;
+    m_valid.push_back(M[picked[k]]);
+    pred_valid.push_back(trials[k].predicted_force);
+    slip_valid.push_back(trials[k].slip_force);
+    if (!trials[k].held_to_max && trials[k].predicted_force > 0.1)
+      ratio.push_back(trials[k].slip_force / trials[k].predicted_force);
+  }
+  std::sort(ratio.begin(), ratio.end());
+  const double median_ratio = ratio.empty() ? 0 : ratio[ratio.size() / 2];
+  const double rho_m = Spearman(m_valid, slip_valid), rho_pred = Spearman(pred_valid, slip_valid);
+  json out;
+  out["db"] = a.db;
+  out["scenario"] = scenario.name;
+  out["trials"] = trials.size();
+  out["valid"] = m_valid.size();
+  out["spearman_M_vs_slip_force"] = rho_m;
+  out["spearman_predicted_vs_slip_force"] = rho_pred;
+  out["median_slip_over_predicted"] = median_ratio;
+  out["seconds"] = seconds;
+  json rows = json::array();
+  for (size_t k = 0; k < trials.size(); ++k) {
+    const auto& t = trials[k];
+    rows.push_back({{"id", t.grasp_id}, {"M", Number(M[picked[k]])}, {"valid", t.valid}, {"normal_force", t.normal_force},
+                    {"wq_unit", Number(t.wq_unit)}, {"predicted_force", Number(t.predicted_force)},
+                    {"slip_force", t.slip_force}, {"held_to_max", t.held_to_max}, {"reason", t.reason}});
+  }
+  out["grasps"] = rows;
+  if (a.json) {
+    std::cout << out.dump(2) << std::endl;
+    return 0;
+  }
+  std::printf("%6s %9s %8s %9s %9s %9s\n", "id", "M", "N [N]", "pred [N]", "slip [N]", "");
+  for (size_t k = 0; k < trials.size(); ++k) {
+    const auto& t = trials[k];
+    std::printf("%6lld %9.4f %8.2f %9.2f %9.2f %s\n", (long long)t.grasp_id, M[picked[k]], t.normal_force,
+                t.predicted_force, t.slip_force, t.valid ? (t.held_to_max ? "held to the maximum" : "") : t.reason.c_str());
+  }
+  std::printf("%zu trials (%zu valid) in %.1f s: Spearman(M, slip force) = %.3f, Spearman(predicted, slip) = %.3f, "
+              "median slip / predicted = %.2f\n",
+              trials.size(), m_valid.size(), seconds, rho_m, rho_pred, median_ratio);
+  return 0;
+}
+
+}  // namespace
+
 void RegisterGrasps(CLI::App& root, Registry& registry) {
   CLI::App* grasps = root.add_subcommand(
       "grasps", "The grasp database: generation by simulated finger closing, listing, evaluation.");
@@ -392,6 +518,19 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   eval->add_option("--top", e->top, "Rows printed in text mode (20)");
   eval->add_flag("--json", e->json, "Print one JSON document");
   registry.emplace_back(eval, [e] { return RunEvaluate(*e); });
+
+  auto b = std::make_shared<BenchmarkArgs>();
+  CLI::App* bench = grasps->add_subcommand(
+      "benchmark",
+      "Physics-based grasp success: for grasps sampled evenly over the ranking by M, the hand closes on\n"
+      "the free object (hand-only model, no gravity) and a force along the grasp's worst task wrench\n"
+      "rises at 10 N/s until the object slips in the hand. Reports the slip force against M and\n"
+      "against the GWS's prediction WQ(unit force) x total normal force (rank correlations).");
+  bench->add_option("--db", b->db, "Grasp database")->required();
+  bench->add_option("--scenario", b->scenario, "Scenario file with a task")->required();
+  bench->add_option("--samples", b->samples, "Grasps to try")->capture_default_str();
+  bench->add_flag("--json", b->json, "Print one JSON document");
+  registry.emplace_back(bench, [b] { return RunBenchmark(*b); });
 }
 
 }  // namespace wg::app

@@ -8,10 +8,10 @@
 
 namespace wg::sim {
 
-HandSimulation::HandSimulation(const core::ObjectSpec& object) {
+HandSimulation::HandSimulation(const core::ObjectSpec& object, bool free_object) {
   core::ObjectSpec o = object;
   o.X_WO = core::Pose::Identity();
-  composed_ = ComposeHandOnlyScene(o);
+  composed_ = ComposeHandOnlyScene(o, free_object);
   model_ = CompileModel(composed_.xml, composed_.files, "hand-only model of " + object.name);
   Init();
 }
@@ -65,6 +65,17 @@ void HandSimulation::PlaceHand(const core::Pose& X_OE, const Eigen::Vector4d& q)
 }
 
 core::Pose HandSimulation::HandPose() const { return SitePose(data_.get(), palm_site_); }
+
+core::Pose HandSimulation::ObjectPose() const {
+  core::Pose X = core::Pose::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * object_body_);
+  X.translation() = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * object_body_);
+  return X;
+}
+
+void HandSimulation::PushObject(const Eigen::Vector3d& f_W) {
+  for (int i = 0; i < 3; ++i) data_->xfrc_applied[6 * object_body_ + i] = f_W(i);
+}
 
 void HandSimulation::Step() {
   mj_step1(model_.get(), data_.get());

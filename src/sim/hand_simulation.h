@@ -27,8 +27,9 @@ struct HandObjectContact {
 
 class HandSimulation {
  public:
-  // Compiles the hand-only model for `object`; the object sits at X_WO = identity.
-  explicit HandSimulation(const core::ObjectSpec& object);
+  // Compiles the hand-only model for `object`; the object sits at X_WO = identity, fixed in the
+  // world, or free (free_object: Contacts() are then in world axes, which leave O as it moves).
+  explicit HandSimulation(const core::ObjectSpec& object, bool free_object = false);
   // Shares an already compiled model layout: a fresh model copy (the hand controller switches
   // couplings in its model, so every simulation owns one) and data.
   HandSimulation(const HandSimulation& other);
@@ -38,7 +39,10 @@ class HandSimulation {
   void PlaceHand(const core::Pose& X_OE, const Eigen::Vector4d& q);
   // Commands the mocap target of the hand frame (the weld pulls the hand there smoothly).
   void SetHandTarget(const core::Pose& X_OE);
-  core::Pose HandPose() const;  // actual X_OE
+  core::Pose HandPose() const;  // actual pose of E in the world (= X_OE while the object is fixed)
+  core::Pose ObjectPose() const;  // the object's pose in the world
+  // Applies a force [N] at the object's centre of mass, world axes (free object only).
+  void PushObject(const Eigen::Vector3d& f_W);
 
   void Step();
   double time() const { return data_->time; }

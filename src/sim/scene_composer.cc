@@ -171,7 +171,7 @@ ComposedScene ComposeWorkcellScene(const core::Scenario& scenario) {
   return scene;
 }
 
-ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object) {
+ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_object) {
   ComposedScene scene;
   XMLDocument doc, hand;
   doc.Parse(R"(<mujoco model="hand_only">
@@ -189,7 +189,7 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object) {
 </mujoco>)");
   LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
   Attach(doc, "hand_only", "hand_base", hand);
-  AddObject(doc, object, scene, false);
+  AddObject(doc, object, scene, free_object);
   scene.xml = Print(doc);
   return scene;
 }

@@ -18,9 +18,10 @@ struct ComposedScene {
 // Throws core::InputError naming the file when the workcell or a model file is missing or malformed.
 ComposedScene ComposeWorkcellScene(const core::Scenario& scenario);
 
-// The hand alone, its mount welded to a mocap body "hand_mocap", plus one scenario object held in
-// place by a weld to the world, no gravity: the grasp generator's model (paper section IV-B).
-ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object);
+// The hand alone, its mount welded to a mocap body "hand_mocap", plus one scenario object, no
+// gravity: the grasp generator's model (paper section IV-B), with the object fixed in the world; or,
+// with free_object, the object on a free joint (the grasp benchmark pulls it out of the hand).
+ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_object = false);
 
 // Writes xml to `path` and the generated files next to it, so that the saved model loads on its own.
 void SaveComposedScene(const ComposedScene& scene, const std::string& path);
