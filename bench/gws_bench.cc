@@ -9,6 +9,7 @@
 #include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
 #include "grasp/wrench_space.h"
+#include "tests/grasp/lp_quality.h"
 
 namespace wg::grasp {
 namespace {
@@ -129,41 +130,8 @@ void BM_MinQualityNaiveLoop1000x100(benchmark::State& state) {
 }
 BENCHMARK(BM_MinQualityNaiveLoop1000x100)->Unit(benchmark::kMillisecond);
 
-// One LP per (grasp, wrench) on the primitive wrenches, as an LP-based evaluator would do.
-double LpQuality(const WrenchMatrix& prims, const core::Wrench& w) {
-  glp_prob* lp = glp_create_prob();
-  glp_set_obj_dir(lp, GLP_MAX);
-  const int n = static_cast<int>(prims.cols());
-  glp_add_rows(lp, 7);
-  for (int r = 1; r <= 6; ++r) glp_set_row_bnds(lp, r, GLP_FX, 0, 0);
-  glp_set_row_bnds(lp, 7, GLP_UP, 0, 1);
-  glp_add_cols(lp, n + 1);
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0};
-  for (int c = 1; c <= n + 1; ++c) {
-    glp_set_col_bnds(lp, c, GLP_LO, 0, 0);
-    glp_set_obj_coef(lp, c, c == n + 1 ? 1 : 0);
-    for (int r = 1; r <= 6; ++r) {
-      ia.push_back(r);
-      ja.push_back(c);
-      ar.push_back(c == n + 1 ? w(r - 1) : prims(r - 1, c - 1));
-    }
-    if (c <= n) {
-      ia.push_back(7);
-      ja.push_back(c);
-      ar.push_back(1);
-    }
-  }
-  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp params;
-  glp_init_smcp(&params);
-  params.msg_lev = GLP_MSG_OFF;
-  glp_simplex(lp, &params);
-  const double a = glp_get_obj_val(lp);
-  glp_delete_prob(lp);
-  return a;
-}
 
+// One LP per (grasp, wrench) on the primitive wrenches, as an LP-based evaluator would do.
 void BM_MinQualityLpPerWrench(benchmark::State& state) {
   // 20 of the grasps (LPs are slow); the time per 1000 grasps is extrapolated in the counter
   const int count = 20;
@@ -184,7 +152,7 @@ void BM_MinQualityLpPerWrench(benchmark::State& state) {
     double sum = 0;
     for (const WrenchMatrix& p : prims) {
       double m = 1e300;
-      for (int j = 0; j < W.cols(); ++j) m = std::min(m, LpQuality(p, W.col(j)));
+      for (int j = 0; j < W.cols(); ++j) m = std::min(m, testing::LpQuality(p, W.col(j), false));
       sum += m;
     }
     benchmark::DoNotOptimize(sum);
