@@ -35,19 +35,21 @@ set(WG_WARNINGS -Wall -Wextra)
 # Where models/ and scenes/ live; tests and the binary's defaults resolve relative paths here.
 set(WG_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
-# One library per module (DESIGN.md). Only sim and render link MuJoCo.
-function(wg_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  # a source listed before it is written (several people work at once) is skipped with a warning
-  set(sources "")
-  foreach(src ${ARG_SOURCES})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-      list(APPEND sources ${src})
-    else()
-      message(WARNING "module ${name}: source ${src} is missing")
+# wg_require_sources(<what> <file>...): a listed source that is missing is a configure error, so
+# that deleting a file can never silently drop code or a test from the build.
+function(wg_require_sources what)
+  foreach(src ${ARGN})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+      message(FATAL_ERROR "${what}: source ${CMAKE_CURRENT_SOURCE_DIR}/${src} is missing")
     endif()
   endforeach()
-  add_library(wg_${name} STATIC ${sources})
+endfunction()
+
+# One library per module (docs/architecture.md). Only sim and render link MuJoCo.
+function(wg_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  wg_require_sources("module ${name}" ${ARG_SOURCES})
+  add_library(wg_${name} STATIC ${ARG_SOURCES})
   target_include_directories(wg_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_compile_options(wg_${name} PRIVATE ${WG_WARNINGS})
   target_link_libraries(wg_${name} PUBLIC ${ARG_DEPS})
@@ -55,9 +57,7 @@ function(wg_module name)
 endfunction()
 
 foreach(module core robot grasp planning perception sim agent)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
+  add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(render)
 add_subdirectory(app)

@@ -66,7 +66,6 @@ struct GenerateArgs {
   bool json = false;
 };
 
-
 int RunGenerate(const GenerateArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   const core::ObjectSpec& object = PickObject(scenario, a.object);
@@ -273,7 +272,8 @@ int RunEvaluate(const EvaluateArgs& a) {
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(object.name, object.size, object.friction);
   const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
-  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
+  const grasp::WrenchMatrix W =
+      grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
   grasp::GwsBatch batch;
   for (const auto& g : grasps) batch.Add(g.gws);
   const Eigen::VectorXd Mv = grasps.empty() ? Eigen::VectorXd() : batch.MinQuality(W);
@@ -335,7 +335,6 @@ int RunEvaluate(const EvaluateArgs& a) {
 
 }  // namespace
 
-
 namespace {
 
 // ---------------------------------------------------------------------------------- benchmark
@@ -382,7 +381,8 @@ int RunBenchmark(const BenchmarkArgs& a) {
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(object.name, object.size, object.friction);
   const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
-  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
+  const grasp::WrenchMatrix W =
+      grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
   // the grasps ranked by M; samples evenly spaced over the ranking
   std::vector<double> M;
   for (const auto& g : grasps) M.push_back(grasp::MinQuality(g.gws, W));
@@ -410,7 +410,8 @@ int RunBenchmark(const BenchmarkArgs& a) {
     if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rgrasp benchmark: %d/%d", k + 1, n);
   }
   if (isatty(STDERR_FILENO)) std::fputs("\n", stderr);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // the measured breakaway force against M and against the GWS's prediction
   std::vector<double> m_valid, pred_valid, slip_valid, ratio;
   for (size_t k = 0; k < trials.size(); ++k) {
@@ -436,9 +437,15 @@ int RunBenchmark(const BenchmarkArgs& a) {
   json rows = json::array();
   for (size_t k = 0; k < trials.size(); ++k) {
     const auto& t = trials[k];
-    rows.push_back({{"id", t.grasp_id}, {"M", Number(M[picked[k]])}, {"valid", t.valid}, {"normal_force", t.normal_force},
-                    {"wq_unit", Number(t.wq_unit)}, {"predicted_force", Number(t.predicted_force)},
-                    {"slip_force", t.slip_force}, {"held_to_max", t.held_to_max}, {"reason", t.reason}});
+    rows.push_back({{"id", t.grasp_id},
+                    {"M", Number(M[picked[k]])},
+                    {"valid", t.valid},
+                    {"normal_force", t.normal_force},
+                    {"wq_unit", Number(t.wq_unit)},
+                    {"predicted_force", Number(t.predicted_force)},
+                    {"slip_force", t.slip_force},
+                    {"held_to_max", t.held_to_max},
+                    {"reason", t.reason}});
   }
   out["grasps"] = rows;
   if (a.json) {
@@ -448,12 +455,15 @@ int RunBenchmark(const BenchmarkArgs& a) {
   std::printf("%6s %9s %8s %9s %9s %9s\n", "id", "M", "N [N]", "pred [N]", "slip [N]", "");
   for (size_t k = 0; k < trials.size(); ++k) {
     const auto& t = trials[k];
-    std::printf("%6lld %9.4f %8.2f %9.2f %9.2f %s\n", (long long)t.grasp_id, M[picked[k]], t.normal_force,
-                t.predicted_force, t.slip_force, t.valid ? (t.held_to_max ? "held to the maximum" : "") : t.reason.c_str());
+    std::printf("%6lld %9.4f %8.2f %9.2f %9.2f %s\n", (long long)t.grasp_id, M[picked[k]],
+                t.normal_force, t.predicted_force, t.slip_force,
+                t.valid ? (t.held_to_max ? "held to the maximum" : "") : t.reason.c_str());
   }
-  std::printf("%zu trials (%zu valid) in %.1f s: Spearman(M, slip force) = %.3f, Spearman(predicted, slip) = %.3f, "
-              "median slip / predicted = %.2f\n",
-              trials.size(), m_valid.size(), seconds, rho_m, rho_pred, median_ratio);
+  std::printf(
+      "%zu trials (%zu valid) in %.1f s: Spearman(M, slip force) = %.3f, Spearman(predicted, slip) "
+      "= %.3f, "
+      "median slip / predicted = %.2f\n",
+      trials.size(), m_valid.size(), seconds, rho_m, rho_pred, median_ratio);
   return 0;
 }
 
@@ -522,8 +532,10 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   auto b = std::make_shared<BenchmarkArgs>();
   CLI::App* bench = grasps->add_subcommand(
       "benchmark",
-      "Physics-based grasp success: for grasps sampled evenly over the ranking by M, the hand closes on\n"
-      "the free object (hand-only model, no gravity) and a force along the grasp's worst task wrench\n"
+      "Physics-based grasp success: for grasps sampled evenly over the ranking by M, the hand "
+      "closes on\n"
+      "the free object (hand-only model, no gravity) and a force along the grasp's worst task "
+      "wrench\n"
       "rises at 10 N/s until the object slips in the hand. Reports the slip force against M and\n"
       "against the GWS's prediction WQ(unit force) x total normal force (rank correlations).");
   bench->add_option("--db", b->db, "Grasp database")->required();

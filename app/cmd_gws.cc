@@ -80,12 +80,14 @@ int Run(const GwsArgs& args) {
     }
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << "contacts: " << set.contacts.size() << " (" << grasp::ContactModelName(set.params.model)
-              << ", mu " << set.params.mu << ", " << set.params.cone_edges << " cone edges)\n"
-              << "GWS: " << (args.norm == "linf" ? "L-infinity" : "L1") << ", "
-              << gws.n_primitives << " wrenches after pruning, rank " << gws.rank << ", "
-              << gws.n_planes() << " planes\n"
-              << "torque scale: " << gws.torque_scale << " 1/m (" << TorqueScaleSource(set) << ")\n";
+    std::cout << "contacts: " << set.contacts.size() << " ("
+              << grasp::ContactModelName(set.params.model) << ", mu " << set.params.mu << ", "
+              << set.params.cone_edges << " cone edges)\n"
+              << "GWS: " << (args.norm == "linf" ? "L-infinity" : "L1") << ", " << gws.n_primitives
+              << " wrenches after pruning, rank " << gws.rank << ", " << gws.n_planes()
+              << " planes\n"
+              << "torque scale: " << gws.torque_scale << " 1/m (" << TorqueScaleSource(set)
+              << ")\n";
     if (!gws.status) std::cout << "hull failed: " << gws.status.reason << "\n";
     std::cout << "force closure: " << (gws.force_closure ? "yes" : "no")
               << (gws.reason.empty() ? "" : " (" + gws.reason + ")") << "\n"
@@ -118,7 +120,8 @@ void RegisterGws(CLI::App& root, Registry& registry) {
       "epsilon, volume and the planes are in scaled coordinates [f; torque_scale * tau].\n"
       "In JSON an unbounded WQ (zero wrench) is null. Exit 1 when the hull cannot be built.");
   sub->add_option("--contacts", args->contacts, "contacts.json")->required();
-  sub->add_option("--wrenches", args->wrenches, "wrenches.json: {\"wrenches\": [[fx,fy,fz,tx,ty,tz]]}");
+  sub->add_option("--wrenches", args->wrenches,
+                  "wrenches.json: {\"wrenches\": [[fx,fy,fz,tx,ty,tz]]}");
   sub->add_option("--norm", args->norm, "l1 (default) or linf")
       ->check(CLI::IsMember({"l1", "linf"}));
   sub->add_option("--prune", args->prune, "merge scaled wrenches closer than this (default 1e-6)")

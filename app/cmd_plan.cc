@@ -58,8 +58,7 @@ json Num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 // G_best from the database: every stored grasp evaluated (M = min WQ over W), those with
 // M >= gamma M_best kept, best first, at most max_grasps.
-std::vector<planning::GraspCandidate> GraspsFromDatabase(const PlanArgs& a,
-                                                         const core::Scenario& s,
+std::vector<planning::GraspCandidate> GraspsFromDatabase(const PlanArgs& a, const core::Scenario& s,
                                                          const core::ObjectSpec& o) {
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(o.name, o.size, o.friction);
@@ -96,7 +95,8 @@ int Run(const PlanArgs& a) {
   if (!a.db.empty() && !a.grasp.empty())
     throw core::InputError("--db", "", "give either --db or --grasp, not both");
   if (scenario.planner.free_joint != 2)
-    throw core::InputError(scenario.file, "planner.free_joint", "only 2 (arm_2_joint) is supported");
+    throw core::InputError(scenario.file, "planner.free_joint",
+                           "only 2 (arm_2_joint) is supported");
 
   robot::ArmModelConfig arm_config;
   arm_config.hand_required = true;
@@ -168,15 +168,18 @@ int Run(const PlanArgs& a) {
                           {"q_gr", Vec(grasps[k].q_gr)},
                           {"q_grasp", o.status.ok ? Vec(o.q_grasp) : json(nullptr)},
                           {"q_pregrasp", o.status.ok ? Vec(o.q_pregrasp) : json(nullptr)},
-                          {"time", {{"ik", o.time.ik},
-                                    {"rrt", o.time.rrt},
-                                    {"rrt_checks", o.time.rrt_checks},
-                                    {"checks", o.time.checks},
-                                    {"total", o.time.total}}}});
+                          {"time",
+                           {{"ik", o.time.ik},
+                            {"rrt", o.time.rrt},
+                            {"rrt_checks", o.time.rrt_checks},
+                            {"checks", o.time.checks},
+                            {"total", o.time.total}}}});
     }
     out["outcomes"] = outcomes;
-    out["time"] = {{"ik", r.time.ik},         {"rrt", r.time.rrt},
-                   {"rrt_checks", r.time.rrt_checks}, {"checks", r.time.checks},
+    out["time"] = {{"ik", r.time.ik},
+                   {"rrt", r.time.rrt},
+                   {"rrt_checks", r.time.rrt_checks},
+                   {"checks", r.time.checks},
                    {"total", r.time.total}};
     if (!a.out.empty() && r.status.ok) out["plan_file"] = a.out;
     out["plan"] = r.status.ok ? json::parse(core::PlanToJson(r.plan)) : json(nullptr);
@@ -218,7 +221,8 @@ void RegisterPlan(CLI::App& root, Registry& registry) {
       "plan",
       "Manipulation planning (paper IV-C steps 1-5) for the scenario's task with the true object\n"
       "poses: per grasp, the best collision-free IK configuration at the grasp pose, a BiRRT\n"
-      "joint path to a pre-grasp pose 8 cm back along the approach, the straight approach, closing\n"
+      "joint path to a pre-grasp pose 8 cm back along the approach, the straight approach, "
+      "closing\n"
       "with a squeeze, and the task path with the object attached. Prints each grasp's outcome\n"
       "(the failing step and why) and writes the plan with the lowest IK cost. Grasps: --grasp,\n"
       "--db (G_best by the task-oriented measure) or a default top grasp. Exit 1 when no grasp\n"

@@ -38,7 +38,8 @@ int RunRender(const RenderCmdOptions& o) {
 
 void RegisterRender(CLI::App& root, Registry& registry) {
   auto o = std::make_shared<RenderCmdOptions>();
-  CLI::App* sub = root.add_subcommand("render", "Render a scenario's initial state from a camera to a PNG.");
+  CLI::App* sub =
+      root.add_subcommand("render", "Render a scenario's initial state from a camera to a PNG.");
   sub->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   sub->add_option("--camera", o->camera, "Camera name (default: the scenario's camera)");
   sub->add_option("--out", o->out, "Output PNG")->required();

@@ -75,16 +75,18 @@ void WriteLog(const std::vector<Sample>& samples, const std::string& path) {
   }
 }
 
-void WritePlot(const std::vector<Sample>& samples, const std::vector<std::pair<double, std::string>>& events,
-               const std::string& path) {
+void WritePlot(const std::vector<Sample>& samples,
+               const std::vector<std::pair<double, std::string>>& events, const std::string& path) {
   render::LinePlot p;
   p.title = "Force on the tool in E: from joint torques (solid), wrist F/T sensor (dashed)";
   p.x_label = "t [s]";
   p.y_label = "F [N]";
   const int colours[3][3] = {{220, 50, 50}, {40, 160, 40}, {40, 80, 220}};
   for (int c = 0; c < 3; ++c) {
-    render::PlotSeries est{std::string("est f") + "xyz"[c], {}, colours[c][2], colours[c][1], colours[c][0], false};
-    render::PlotSeries tru{std::string("F/T f") + "xyz"[c], {}, colours[c][2], colours[c][1], colours[c][0], true};
+    render::PlotSeries est{
+        std::string("est f") + "xyz" [c], {}, colours[c][2], colours[c][1], colours[c][0], false};
+    render::PlotSeries tru{
+        std::string("F/T f") + "xyz" [c], {}, colours[c][2], colours[c][1], colours[c][0], true};
     for (const Sample& s : samples) {
       est.y.push_back(s.estimated(c));
       tru.y.push_back(s.truth(c));
@@ -99,8 +101,10 @@ void WritePlot(const std::vector<Sample>& samples, const std::vector<std::pair<d
 
 int RunSim(const SimOptions& o) {
   const core::Scenario scenario = core::LoadScenario(o.scenario);
-  if (o.duration_given && !(o.duration > 0)) throw core::InputError("--duration", "", "must be positive");
-  if (!(o.fps > 0 && o.fps <= 1000)) throw core::InputError("--fps", "", "must be within (0, 1000]");
+  if (o.duration_given && !(o.duration > 0))
+    throw core::InputError("--duration", "", "must be positive");
+  if (!(o.fps > 0 && o.fps <= 1000))
+    throw core::InputError("--fps", "", "must be within (0, 1000]");
   std::optional<core::Plan> plan;
   if (!o.script.empty()) plan = core::LoadPlan(o.script);
   sim::Simulation sim(scenario);
@@ -110,13 +114,15 @@ int RunSim(const SimOptions& o) {
   }
   std::unique_ptr<render::VideoRecorder> video;
   if (!o.video.empty())
-    video = std::make_unique<render::VideoRecorder>(sim.model(), o.video,
-                                                    o.video_camera.empty() ? scenario.camera.name : o.video_camera,
-                                                    o.width, o.height, o.fps, o.shadows);
+    video = std::make_unique<render::VideoRecorder>(
+        sim.model(), o.video, o.video_camera.empty() ? scenario.camera.name : o.video_camera,
+        o.width, o.height, o.fps, o.shadows);
   // the task object (or the first object) is the one logged and judged
   std::string object;
-  if (scenario.task) object = scenario.task->object;
-  else if (!scenario.objects.empty()) object = scenario.objects[0].name;
+  if (scenario.task)
+    object = scenario.task->object;
+  else if (!scenario.objects.empty())
+    object = scenario.objects[0].name;
   std::vector<core::Pose> object_start;
   for (const auto& obj : scenario.objects) object_start.push_back(sim.ObjectPose(obj.name));
 
@@ -143,7 +149,8 @@ int RunSim(const SimOptions& o) {
   while (sim.time() < end_time - 1e-9) {
     if (plan) {
       exec = executor.Step(sim.time());
-      if (exec.action != last_action && exec.action >= 0 && exec.state == agent::ExecutionState::kRunning) {
+      if (exec.action != last_action && exec.action >= 0 &&
+          exec.state == agent::ExecutionState::kRunning) {
         last_action = exec.action;
         events.push_back({sim.time(), core::ActionName(plan->actions[exec.action])});
       }
@@ -154,8 +161,9 @@ int RunSim(const SimOptions& o) {
     }
     if (video) {
       char text[128];
-      std::snprintf(text, sizeof(text), "t = %.2f s%s%s", sim.time(), plan && last_action >= 0 ? "   " : "",
-                    plan && last_action >= 0 ? core::ActionName(plan->actions[last_action]).c_str() : "");
+      std::snprintf(
+          text, sizeof(text), "t = %.2f s%s%s", sim.time(), plan && last_action >= 0 ? "   " : "",
+          plan && last_action >= 0 ? core::ActionName(plan->actions[last_action]).c_str() : "");
       video->Record(sim.data(), sim.time(), text);
     }
     if (step % log_every == 0 && (!o.log.empty() || !o.plot.empty())) {
@@ -176,10 +184,13 @@ int RunSim(const SimOptions& o) {
     sim.Step();
     ++step;
     physics_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!plan) max_joint_error = std::max(max_joint_error, (sim.arm_state().q - scenario.robot.q0).cwiseAbs().maxCoeff());
+    if (!plan)
+      max_joint_error =
+          std::max(max_joint_error, (sim.arm_state().q - scenario.robot.q0).cwiseAbs().maxCoeff());
   }
   if (video) video->Close();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!o.log.empty()) WriteLog(samples, o.log);
   if (!o.plot.empty()) WritePlot(samples, events, o.plot);
 
@@ -203,36 +214,45 @@ int RunSim(const SimOptions& o) {
   if (plan) {
     if (exec.state == agent::ExecutionState::kRunning) {
       exec.state = agent::ExecutionState::kFailed;
-      exec.reason = "the plan did not finish within " + std::to_string(end_time) + " s of simulated time";
+      exec.reason =
+          "the plan did not finish within " + std::to_string(end_time) + " s of simulated time";
     }
     const bool ok = exec.state == agent::ExecutionState::kSucceeded;
     code = ok ? 0 : 1;
-    report["plan"] = {{"file", o.script}, {"actions", plan->actions.size()}, {"outcome", ok ? "success" : "failure"}};
+    report["plan"] = {{"file", o.script},
+                      {"actions", plan->actions.size()},
+                      {"outcome", ok ? "success" : "failure"}};
     if (!ok) report["plan"]["failed_action"] = exec.action, report["plan"]["reason"] = exec.reason;
     if (X_EO_grasp) {
       const core::Pose X_EO_end = sim.arm_state().X_WE.inverse() * sim.ObjectPose(object);
       const auto drift = core::ComparePoses(*X_EO_grasp, X_EO_end);
-      report["object_to_hand_drift"] = {{"m", drift.position}, {"deg", drift.rotation * 180 / M_PI}};
+      report["object_to_hand_drift"] = {{"m", drift.position},
+                                        {"deg", drift.rotation * 180 / M_PI}};
     }
   }
   if (o.json) {
     std::cout << report.dump(2) << std::endl;
   } else {
-    std::cout << "scenario " << scenario.name << ": " << sim.time() << " s simulated in " << wall << " s wall ("
-              << report["real_time_factor"].get<double>() << "x real time; physics alone "
-              << report["physics_real_time_factor"].get<double>() << "x)\n";
-    if (!plan) std::cout << "arm: largest joint deviation from q0 " << max_joint_error * 1e3 << " mrad\n";
+    std::cout << "scenario " << scenario.name << ": " << sim.time() << " s simulated in " << wall
+              << " s wall (" << report["real_time_factor"].get<double>()
+              << "x real time; physics alone " << report["physics_real_time_factor"].get<double>()
+              << "x)\n";
+    if (!plan)
+      std::cout << "arm: largest joint deviation from q0 " << max_joint_error * 1e3 << " mrad\n";
     for (const auto& obj : scenario.objects) {
       const auto& r = report["objects"][obj.name];
-      std::cout << "object " << obj.name << ": moved " << r["moved_m"].get<double>() * 1e3 << " mm (lifted "
-                << r["lifted_m"].get<double>() * 1e3 << " mm), rotated " << r["rotated_deg"].get<double>() << " deg\n";
+      std::cout << "object " << obj.name << ": moved " << r["moved_m"].get<double>() * 1e3
+                << " mm (lifted " << r["lifted_m"].get<double>() * 1e3 << " mm), rotated "
+                << r["rotated_deg"].get<double>() << " deg\n";
     }
     if (report.contains("object_to_hand_drift"))
-      std::cout << "object-to-hand drift since Grasp: " << report["object_to_hand_drift"]["m"].get<double>() * 1e3
-                << " mm, " << report["object_to_hand_drift"]["deg"].get<double>() << " deg\n";
+      std::cout << "object-to-hand drift since Grasp: "
+                << report["object_to_hand_drift"]["m"].get<double>() * 1e3 << " mm, "
+                << report["object_to_hand_drift"]["deg"].get<double>() << " deg\n";
     if (plan)
       std::cout << "plan " << o.script << ": "
-                << (code == 0 ? "every action ended without error" : "FAILED: " + exec.reason) << "\n";
+                << (code == 0 ? "every action ended without error" : "FAILED: " + exec.reason)
+                << "\n";
     if (video) std::cout << "video: " << o.video << " (" << video->frames() << " frames)\n";
     if (!o.log.empty()) std::cout << "log: " << o.log << " (" << samples.size() << " rows)\n";
     if (!o.plot.empty()) std::cout << "plot: " << o.plot << "\n";
@@ -248,23 +268,30 @@ void RegisterSim(CLI::App& root, Registry& registry) {
   CLI::App* sub = root.add_subcommand(
       "sim",
       "Run a scenario's simulation without planning. Without --script the arm holds q0 in joint "
-      "impedance, the hand holds hand_q0 and objects rest; with --script the plan is executed open-loop "
+      "impedance, the hand holds hand_q0 and objects rest; with --script the plan is executed "
+      "open-loop "
       "by the virtual effectors (exit 1 when an action fails, naming it and why).");
   sub->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   sub->add_option("--duration", o->duration,
                   "Simulated seconds (default 5; with --script: until the plan ends + --hold)")
       ->each([o](const std::string&) { o->duration_given = true; });
-  sub->add_option("--script", o->script, "Plan to execute (YAML or JSON, the format of core/plan.h)");
-  sub->add_option("--hold", o->hold, "With --script: seconds to keep simulating after the plan")->capture_default_str();
+  sub->add_option("--script", o->script,
+                  "Plan to execute (YAML or JSON, the format of core/plan.h)");
+  sub->add_option("--hold", o->hold, "With --script: seconds to keep simulating after the plan")
+      ->capture_default_str();
   sub->add_option("--video", o->video, "Write an H.264 MP4 of the run");
-  sub->add_option("--video-camera", o->video_camera, "Camera of the video (default: the scenario's camera)");
+  sub->add_option("--video-camera", o->video_camera,
+                  "Camera of the video (default: the scenario's camera)");
   sub->add_option("--fps", o->fps, "Video frames per simulated second")->capture_default_str();
   sub->add_option("--width", o->width, "Video width")->capture_default_str();
   sub->add_option("--height", o->height, "Video height")->capture_default_str();
   sub->add_flag("--shadows", o->shadows, "Render shadows (slower)");
-  sub->add_option("--save-model", o->save_model, "Save the composed MJCF (and its textures beside it)");
-  sub->add_option("--log", o->log, "CSV log: t, q, q_d, tracking error, hand q, pad sums, wrenches, object pose");
-  sub->add_option("--log-rate", o->log_rate, "Log samples per simulated second")->capture_default_str();
+  sub->add_option("--save-model", o->save_model,
+                  "Save the composed MJCF (and its textures beside it)");
+  sub->add_option("--log", o->log,
+                  "CSV log: t, q, q_d, tracking error, hand q, pad sums, wrenches, object pose");
+  sub->add_option("--log-rate", o->log_rate, "Log samples per simulated second")
+      ->capture_default_str();
   sub->add_option("--plot", o->plot, "PNG plot of the estimated tool force over time");
   sub->add_flag("--json", o->json, "Print the run summary as one JSON document on stdout");
   registry.emplace_back(sub, [o] { return RunSim(*o); });

@@ -19,14 +19,14 @@ void ProgressPrinter::operator()(const sim::GenerateProgress& p) {
     const int width = 30, fill = static_cast<int>(frac * width);
     std::string bar(fill, '#');
     bar.resize(width, '.');
-    std::fprintf(stderr, "\r%s [%s] %d/%d %5.1f%%  %.1f cand/s  ETA %.0f s  %d grasps ", label_.c_str(),
-                 bar.c_str(), p.done, p.total, 100 * frac, rate, eta, p.grasps);
+    std::fprintf(stderr, "\r%s [%s] %d/%d %5.1f%%  %.1f cand/s  ETA %.0f s  %d grasps ",
+                 label_.c_str(), bar.c_str(), p.done, p.total, 100 * frac, rate, eta, p.grasps);
     if (p.done == p.total) std::fputs("\n", stderr);
     std::fflush(stderr);
   } else if (p.elapsed - last_ >= 5.0 || p.done == p.total) {
     last_ = p.elapsed;
-    spdlog::info("{}: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps", label_, p.done,
-                 p.total, 100 * frac, rate, eta, p.grasps);
+    spdlog::info("{}: {}/{} candidates ({:.1f}%), {:.1f} cand/s, ETA {:.0f} s, {} grasps", label_,
+                 p.done, p.total, 100 * frac, rate, eta, p.grasps);
   }
 }
 

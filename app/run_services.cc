@@ -17,11 +17,14 @@ std::vector<perception::MarkerObservation> SimMarkerReceptor::Sense() {
 std::string DatabaseGraspSource::DatabasePath(const core::ObjectSpec& object) const {
   const grasp::ObjectKey key = sim::MakeObjectKey(object, params_);
   std::ostringstream id;
-  id << key.name << key.size.transpose() << " " << key.friction << " " << key.hand_hash << " " << key.params_hash;
+  id << key.name << key.size.transpose() << " " << key.friction << " " << key.hand_hash << " "
+     << key.params_hash;
   const size_t h = std::hash<std::string>{}(id.str());
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016zx", h);
-  return (std::filesystem::path(directory_) / (object.name + "-" + std::string(hex).substr(0, 12) + ".sqlite")).string();
+  return (std::filesystem::path(directory_) /
+          (object.name + "-" + std::string(hex).substr(0, 12) + ".sqlite"))
+      .string();
 }
 
 agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
@@ -53,12 +56,13 @@ agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
 
 EnvironmentTaskPlanner::EnvironmentTaskPlanner(const core::Scenario& scenario, unsigned seed)
     : scenario_(scenario),
-      ik_(arm_, [&] {
-        planning::LwrIkOptions o;
-        o.free_joint = scenario.planner.free_joint;
-        o.free_increment = scenario.planner.free_joint_increment;
-        return o;
-      }()),
+      ik_(arm_,
+          [&] {
+            planning::LwrIkOptions o;
+            o.free_joint = scenario.planner.free_joint;
+            o.free_increment = scenario.planner.free_joint_increment;
+            return o;
+          }()),
       world_(planning::CollisionWorld::FromScenario(arm_, scenario)),
       seed_(seed) {}
 
@@ -70,9 +74,9 @@ void EnvironmentTaskPlanner::UpdateWorld(const perception::EnvironmentModel& env
   }
 }
 
-std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(const perception::EnvironmentModel& environment,
-                                                              const std::string& object,
-                                                              const std::vector<planning::GraspCandidate>& grasps) {
+std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(
+    const perception::EnvironmentModel& environment, const std::string& object,
+    const std::vector<planning::GraspCandidate>& grasps) {
   UpdateWorld(environment);
   const core::Pose X_WO = world_.objects().at(world_.FindObject(object)).X_WO;
   std::vector<core::Status> out;
@@ -85,20 +89,23 @@ std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(const perception::
     const Eigen::Vector3d wrist = X_WF.translation() - kFlangeToWrist * X_WF.linear().col(2);
     const double reach = (wrist - X_WS.translation()).norm();
     if (reach > kReach) {
-      out.push_back(core::Status::Fail("out of reach: wrist " + std::to_string(reach) + " m from the shoulder"));
+      out.push_back(core::Status::Fail("out of reach: wrist " + std::to_string(reach) +
+                                       " m from the shoulder"));
       continue;
     }
     planning::CollisionVerdict v = world_.CheckHandInWorkcell(X_WE, g.q_pre);
     if (!v.collision) v = world_.CheckHandInWorkcell(X_WE, g.q_gr);
-    out.push_back(v.collision ? core::Status::Fail("hand in the workcell at the grasp: " + v.Describe())
-                              : core::Status::Ok());
+    out.push_back(v.collision
+                      ? core::Status::Fail("hand in the workcell at the grasp: " + v.Describe())
+                      : core::Status::Ok());
   }
   return out;
 }
 
-planning::ManipulationResult EnvironmentTaskPlanner::Plan(const perception::EnvironmentModel& environment,
-                                                          const std::vector<planning::GraspCandidate>& grasps,
-                                                          const core::Vector7& q_now, const Eigen::Vector4d& hand_now) {
+planning::ManipulationResult EnvironmentTaskPlanner::Plan(
+    const perception::EnvironmentModel& environment,
+    const std::vector<planning::GraspCandidate>& grasps, const core::Vector7& q_now,
+    const Eigen::Vector4d& hand_now) {
   UpdateWorld(environment);
   planning::ManipulationProblem problem = planning::ProblemFromScenario(scenario_, world_, grasps);
   problem.q_start = q_now;

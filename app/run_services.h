@@ -35,9 +35,14 @@ class SimMarkerReceptor : public agent::MarkerReceptor {
 class DatabaseGraspSource : public agent::GraspSource {
  public:
   // `progress` reports generation (the progress bar); the agent's own callback is also called.
-  DatabaseGraspSource(std::string directory, sim::GeneratorParams params, int jobs, sim::ProgressFn progress)
-      : directory_(std::move(directory)), params_(std::move(params)), jobs_(jobs), progress_(std::move(progress)) {}
-  agent::GraspSet Load(const core::ObjectSpec& object, const std::function<void(int, int)>& progress) override;
+  DatabaseGraspSource(std::string directory, sim::GeneratorParams params, int jobs,
+                      sim::ProgressFn progress)
+      : directory_(std::move(directory)),
+        params_(std::move(params)),
+        jobs_(jobs),
+        progress_(std::move(progress)) {}
+  agent::GraspSet Load(const core::ObjectSpec& object,
+                       const std::function<void(int, int)>& progress) override;
   // The database file used for an object.
   std::string DatabasePath(const core::ObjectSpec& object) const;
 
@@ -55,10 +60,12 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
  public:
   EnvironmentTaskPlanner(const core::Scenario& scenario, unsigned seed);
   planning::ManipulationResult Plan(const perception::EnvironmentModel& environment,
-                                    const std::vector<planning::GraspCandidate>& grasps, const core::Vector7& q_now,
+                                    const std::vector<planning::GraspCandidate>& grasps,
+                                    const core::Vector7& q_now,
                                     const Eigen::Vector4d& hand_now) override;
-  std::vector<core::Status> CheckGrasps(const perception::EnvironmentModel& environment, const std::string& object,
-                                        const std::vector<planning::GraspCandidate>& grasps) override;
+  std::vector<core::Status> CheckGrasps(
+      const perception::EnvironmentModel& environment, const std::string& object,
+      const std::vector<planning::GraspCandidate>& grasps) override;
 
  private:
   void UpdateWorld(const perception::EnvironmentModel& environment);

@@ -29,7 +29,8 @@ std::vector<ContactSet> Grasps(int count, int contacts, unsigned seed) {
       const Eigen::Vector3d d = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
       Contact c;
       c.p = (0.04 + 0.02 * u(rng)) * d;
-      c.n = (-d + 0.35 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized() * u(rng)).normalized();
+      c.n =
+          (-d + 0.35 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized() * u(rng)).normalized();
       set.contacts.push_back(c);
     }
     sets.push_back(set);
@@ -129,7 +130,6 @@ void BM_MinQualityNaiveLoop1000x100(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MinQualityNaiveLoop1000x100)->Unit(benchmark::kMillisecond);
-
 
 // One LP per (grasp, wrench) on the primitive wrenches, as an LP-based evaluator would do.
 void BM_MinQualityLpPerWrench(benchmark::State& state) {

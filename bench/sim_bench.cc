@@ -44,10 +44,16 @@ void BM_Render640x480(benchmark::State& state) {
   wg::render::RenderOptions o;
   o.shadows = state.range(0) != 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.Render(sim.data(), "scene_cam", o));
-  state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(o.shadows ? "shadows" : "no shadows");
 }
-BENCHMARK(BM_Render640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_Render640x480)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 }  // namespace
 

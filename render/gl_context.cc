@@ -26,7 +26,8 @@ GlContext::~GlContext() {
 }
 
 void GlContext::MakeCurrent() {
-  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height))
+  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
+                         impl_->height))
     throw std::runtime_error("OSMesa: cannot make the GL context current");
 }
 

@@ -34,7 +34,9 @@ void SavePlot(const LinePlot& plot, const std::string& path, int width, int heig
   y0 -= pad, y1 += pad;
   if (!(x1 > x0)) x1 = x0 + 1;
   auto px = [&](double x) { return int(area.x + (x - x0) / (x1 - x0) * area.width); };
-  auto py = [&](double y) { return int(area.y + area.height - (y - y0) / (y1 - y0) * area.height); };
+  auto py = [&](double y) {
+    return int(area.y + area.height - (y - y0) / (y1 - y0) * area.height);
+  };
   const auto font = cv::FONT_HERSHEY_SIMPLEX;
   char buf[64];
   // grid and ticks
@@ -47,17 +49,20 @@ void SavePlot(const LinePlot& plot, const std::string& path, int width, int heig
         cv::putText(img, buf, {8, py(v) + 5}, font, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
       } else {
         cv::line(img, {px(v), area.y}, {px(v), area.y + area.height}, cv::Scalar(230, 230, 230));
-        cv::putText(img, buf, {px(v) - 10, area.y + area.height + 20}, font, 0.45, cv::Scalar(60, 60, 60), 1,
-                    cv::LINE_AA);
+        cv::putText(img, buf, {px(v) - 10, area.y + area.height + 20}, font, 0.45,
+                    cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
       }
     }
   }
-  if (y0 < 0 && y1 > 0) cv::line(img, {area.x, py(0)}, {area.x + area.width, py(0)}, cv::Scalar(150, 150, 150));
+  if (y0 < 0 && y1 > 0)
+    cv::line(img, {area.x, py(0)}, {area.x + area.width, py(0)}, cv::Scalar(150, 150, 150));
   cv::rectangle(img, area, cv::Scalar(0, 0, 0));
   for (const auto& [x, label] : plot.markers) {
     if (x < x0 || x > x1) continue;
-    cv::line(img, {px(x), area.y}, {px(x), area.y + area.height}, cv::Scalar(180, 120, 0), 1, cv::LINE_AA);
-    cv::putText(img, label, {px(x) + 3, area.y + 14}, font, 0.4, cv::Scalar(180, 120, 0), 1, cv::LINE_AA);
+    cv::line(img, {px(x), area.y}, {px(x), area.y + area.height}, cv::Scalar(180, 120, 0), 1,
+             cv::LINE_AA);
+    cv::putText(img, label, {px(x) + 3, area.y + 14}, font, 0.4, cv::Scalar(180, 120, 0), 1,
+                cv::LINE_AA);
   }
   int legend_y = top + 10;
   for (const auto& s : plot.series) {
@@ -65,15 +70,18 @@ void SavePlot(const LinePlot& plot, const std::string& path, int width, int heig
     for (size_t i = 1; i < std::min(s.y.size(), plot.x.size()); ++i) {
       if (s.dashed && (i / 8) % 2) continue;
       if (!std::isfinite(s.y[i - 1]) || !std::isfinite(s.y[i])) continue;
-      cv::line(img, {px(plot.x[i - 1]), py(s.y[i - 1])}, {px(plot.x[i]), py(s.y[i])}, colour, 2, cv::LINE_AA);
+      cv::line(img, {px(plot.x[i - 1]), py(s.y[i - 1])}, {px(plot.x[i]), py(s.y[i])}, colour, 2,
+               cv::LINE_AA);
     }
-    cv::line(img, {width - right + 15, legend_y}, {width - right + 45, legend_y}, colour, 2, cv::LINE_AA);
-    cv::putText(img, s.label, {width - right + 50, legend_y + 5}, font, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::line(img, {width - right + 15, legend_y}, {width - right + 45, legend_y}, colour, 2,
+             cv::LINE_AA);
+    cv::putText(img, s.label, {width - right + 50, legend_y + 5}, font, 0.45, cv::Scalar(0, 0, 0),
+                1, cv::LINE_AA);
     legend_y += 22;
   }
   cv::putText(img, plot.title, {left, 25}, font, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, plot.x_label, {area.x + area.width / 2 - 20, height - 15}, font, 0.5, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
+  cv::putText(img, plot.x_label, {area.x + area.width / 2 - 20, height - 15}, font, 0.5,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, plot.y_label, {8, top - 8}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   const auto dir = std::filesystem::path(path).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);

@@ -8,7 +8,8 @@ namespace wg::render {
 SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
     : m_(m), width_(width), height_(height), gl_(width, height) {
   if (width > m->vis.global.offwidth || height > m->vis.global.offheight)
-    throw std::runtime_error("image larger than the model's offscreen buffer (visual/global offwidth)");
+    throw std::runtime_error(
+        "image larger than the model's offscreen buffer (visual/global offwidth)");
   mjv_defaultScene(&scene_);
   mjr_defaultContext(&context_);
   mjv_defaultOption(&option_);
@@ -16,7 +17,8 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
   mjv_makeScene(m, &scene_, 4000);
   mjr_makeContext(m, &context_, mjFONTSCALE_150);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  if (context_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("offscreen buffer unavailable");
+  if (context_.currentBuffer != mjFB_OFFSCREEN)
+    throw std::runtime_error("offscreen buffer unavailable");
   rgb_.resize(size_t(width) * height * 3);
 }
 
@@ -31,7 +33,8 @@ core::CameraIntrinsics SceneRenderer::Intrinsics(const std::string& camera) cons
   return core::CameraIntrinsics::FromFovy(width_, height_, m_->cam_fovy[id]);
 }
 
-core::Image SceneRenderer::Render(const mjData* d, const std::string& camera, const RenderOptions& options) {
+core::Image SceneRenderer::Render(const mjData* d, const std::string& camera,
+                                  const RenderOptions& options) {
   const int id = mj_name2id(m_, mjOBJ_CAMERA, camera.c_str());
   if (id < 0) throw std::runtime_error("model has no camera named " + camera);
   gl_.MakeCurrent();
@@ -47,12 +50,14 @@ core::Image SceneRenderer::Render(const mjData* d, const std::string& camera, co
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
   if (!options.overlay.empty())
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, options.overlay.c_str(), nullptr, &context_);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, options.overlay.c_str(), nullptr,
+                &context_);
   mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
   // glReadPixels rows are bottom-up: flip into top-down rows
   core::Image image(width_, height_, 3);
   const size_t row = size_t(width_) * 3;
-  for (int y = 0; y < height_; ++y) std::memcpy(image.Row(y), rgb_.data() + (height_ - 1 - y) * row, row);
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(image.Row(y), rgb_.data() + (height_ - 1 - y) * row, row);
   return image;
 }
 

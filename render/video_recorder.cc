@@ -11,8 +11,8 @@ const mjModel* RequireCamera(const mjModel* m, const std::string& camera) {
 }
 }  // namespace
 
-VideoRecorder::VideoRecorder(const mjModel* m, const std::string& path, const std::string& camera, int width,
-                             int height, double fps, bool shadows)
+VideoRecorder::VideoRecorder(const mjModel* m, const std::string& path, const std::string& camera,
+                             int width, int height, double fps, bool shadows)
     : path_(path),
       camera_(camera),
       fps_(fps),

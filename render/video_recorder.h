@@ -16,9 +16,10 @@ class VideoRecorder {
  public:
   // Throws core::InputError("--video-camera") when the model has no such camera, and
   // std::runtime_error when no encoder can write `path`.
-  VideoRecorder(const mjModel* m, const std::string& path, const std::string& camera, int width, int height,
-                double fps, bool shadows = false);
-  // Renders a frame when simulated time t has reached the next frame's time; returns whether it did.
+  VideoRecorder(const mjModel* m, const std::string& path, const std::string& camera, int width,
+                int height, double fps, bool shadows = false);
+  // Renders a frame when simulated time t has reached the next frame's time; returns whether it
+  // did.
   bool Record(const mjData* d, double t, const std::string& overlay);
   void Close() { writer_.Close(); }
   int frames() const { return writer_.frames(); }

@@ -32,8 +32,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   impl_->width = width;
   impl_->height = height;
   for (const char* fourcc : {"avc1", "mp4v"}) {
-    if (impl_->writer.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]),
-                           fps, cv::Size(width, height)))
+    if (impl_->writer.open(path, cv::CAP_FFMPEG,
+                           cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), fps,
+                           cv::Size(width, height)))
       return;
   }
   throw std::runtime_error("cannot open a video encoder for " + path);

@@ -1,7 +1,7 @@
 <!-- The static workcell: floor, walls, a pedestal carrying the arm, a table, the fixed camera and lights.
      The scenario composer (src/sim/scene_composer.cc) attaches models/lwr4plus.xml at body "arm_mount",
      models/barrett_hand.xml at the arm's "flange", and the scenario's objects to the worldbody.
-     Contact and solver settings follow shared/reference/mujoco_grasping.md: with MuJoCo's defaults every
+     Contact and solver settings: with MuJoCo's defaults (pyramidal cones, soft contacts) every
      grasp creeps; elliptic cones, impratio 10, noslip and stiff contacts make the slip boundary Coulomb's.
      Friction: MuJoCo takes the larger of two geoms' coefficients, so the table and the hand carry a low
      coefficient (0.1) and the object's own friction decides every contact it is in. -->
@@ -43,7 +43,7 @@
     <geom name="table_leg_4" class="static" type="cylinder" pos="0.92 0.45 0.35" size="0.025 0.35" material="table_mat"/>
     <!-- the stand-alone camera (SAC), looking at the table's workspace from the front-right, 0.85 m from the default object -->
     <camera name="scene_cam" pos="1.107 -0.273 1.475" xyaxes="0.47410 0.88047 0 -0.64706 0.34842 0.67817" fovy="30"/>
-    <!-- a close view of the robot and the table for videos (wrenchgrasp run/sim --video-camera video_cam) -->
+    <!-- a close view of the robot and the table for videos (the video camera of wrenchgrasp run and sim) -->
     <camera name="video_cam" pos="1.45 -0.95 1.45" xyaxes="0.67798 0.73508 0 -0.24704 0.22786 0.94183" fovy="45"/>
     <!-- a wide view of the whole workcell -->
     <camera name="overview_cam" pos="1.9 -1.5 1.75" xyaxes="0.62 0.78 0 -0.30 0.24 0.92" fovy="50"/>

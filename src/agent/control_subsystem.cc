@@ -12,18 +12,26 @@ namespace wg::agent {
 
 const char* BehaviourName(Behaviour b) {
   switch (b) {
-    case Behaviour::kEnv: return "B_env";
-    case Behaviour::kGenGrasps: return "B_gengr";
-    case Behaviour::kPlan: return "B_plan";
-    case Behaviour::kTaskExecution: return "B_tkex";
-    case Behaviour::kGraspVerification: return "B_grver";
-    case Behaviour::kSuccess: return "success";
-    default: return "failure";
+    case Behaviour::kEnv:
+      return "B_env";
+    case Behaviour::kGenGrasps:
+      return "B_gengr";
+    case Behaviour::kPlan:
+      return "B_plan";
+    case Behaviour::kTaskExecution:
+      return "B_tkex";
+    case Behaviour::kGraspVerification:
+      return "B_grver";
+    case Behaviour::kSuccess:
+      return "success";
+    default:
+      return "failure";
   }
 }
 
-ControlSubsystem::ControlSubsystem(const core::Scenario& scenario, MarkerReceptor& r_cam, GraspSource& grasps,
-                                   TaskPlanner& planner, ManipulatorEffector& e_man, GripperEffector& e_gr,
+ControlSubsystem::ControlSubsystem(const core::Scenario& scenario, MarkerReceptor& r_cam,
+                                   GraspSource& grasps, TaskPlanner& planner,
+                                   ManipulatorEffector& e_man, GripperEffector& e_gr,
                                    ControlConfig config)
     : scenario_(scenario),
       r_cam_(r_cam),
@@ -46,7 +54,8 @@ void ControlSubsystem::Enter(Behaviour b, double t_now) {
     if (history_.back().status.empty()) history_.back().status = "ok";
   }
   state_ = b;
-  if (b != Behaviour::kSuccess && b != Behaviour::kFailure) history_.push_back({b, t_now, -1, 0, "", ""});
+  if (b != Behaviour::kSuccess && b != Behaviour::kFailure)
+    history_.push_back({b, t_now, -1, 0, "", ""});
 }
 
 void ControlSubsystem::Fail(const std::string& reason, double t_now) {
@@ -58,11 +67,13 @@ void ControlSubsystem::Fail(const std::string& reason, double t_now) {
 
 bool ControlSubsystem::EnvironmentModelBehaviour() {
   // B_env: object poses from the markers in r_cam's output buffer; static bodies are the workcell's
-  memory_.environment = perception::EstimateEnvironment(scenario_.objects, r_cam_.Sense(), config_.fusion);
+  memory_.environment =
+      perception::EstimateEnvironment(scenario_.objects, r_cam_.Sense(), config_.fusion);
   const perception::ObjectEstimate* target = memory_.environment.Find(scenario_.task->object);
   if (!target || !target->localised()) {
-    pending_error_ = "task object '" + scenario_.task->object + "' " +
-                     (target ? target->status.reason : std::string("is not in the environment model"));
+    pending_error_ =
+        "task object '" + scenario_.task->object + "' " +
+        (target ? target->status.reason : std::string("is not in the environment model"));
     return false;
   }
   return true;
@@ -71,7 +82,8 @@ bool ControlSubsystem::EnvironmentModelBehaviour() {
 bool ControlSubsystem::GraspGenerationBehaviour() {
   // B_gengr: the grasp set G of the task object from the database (generated when missing)
   const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
-  GraspSet set = grasps_.Load(object, progress_ ? progress_ : [](int, int) {});
+  GraspSet set = grasps_.Load(
+      object, progress_ ? progress_ : [](int, int) {});
   if (!set.status.ok) {
     pending_error_ = "no grasp set for '" + object.name + "': " + set.status.reason;
     return false;
@@ -128,7 +140,8 @@ bool ControlSubsystem::PlanningBehaviour() {
   // stage 2: the manipulation plan for each grasp of G_best; the lowest IK cost wins
   std::vector<planning::GraspCandidate> candidates;
   for (int i : memory_.G_best) candidates.push_back(all[i]);
-  memory_.planning = planner_.Plan(memory_.environment, candidates, e_man_.reading().q, e_gr_.reading().q);
+  memory_.planning =
+      planner_.Plan(memory_.environment, candidates, e_man_.reading().q, e_gr_.reading().q);
   if (!memory_.planning.status.ok || memory_.planning.best < 0) {
     pending_error_ = "no plan for any of the " + std::to_string(candidates.size()) +
                      " grasps of G_best: " + memory_.planning.status.reason;
@@ -164,7 +177,8 @@ bool ControlSubsystem::GraspVerificationBehaviour() {
   memory_.tactile_distance = (*memory_.alpha - *memory_.beta).norm();
   if (!(memory_.tactile_distance < scenario_.verify_d_max)) {
     char msg[200];
-    std::snprintf(msg, sizeof(msg), "tactile readings changed: ||alpha - beta|| = %.3f N/cm^2 >= D_max = %.3f",
+    std::snprintf(msg, sizeof(msg),
+                  "tactile readings changed: ||alpha - beta|| = %.3f N/cm^2 >= D_max = %.3f",
                   memory_.tactile_distance, scenario_.verify_d_max);
     pending_error_ = msg;
     return false;
@@ -195,16 +209,23 @@ void ControlSubsystem::Step(double t_now) {
     bool terminal = false;
     Behaviour next = state_;
     switch (state_) {
-      case Behaviour::kEnv: terminal = EnvironmentModelBehaviour(), next = Behaviour::kGenGrasps; break;
-      case Behaviour::kGenGrasps: terminal = GraspGenerationBehaviour(), next = Behaviour::kPlan; break;
-      case Behaviour::kPlan: terminal = PlanningBehaviour(), next = Behaviour::kTaskExecution; break;
+      case Behaviour::kEnv:
+        terminal = EnvironmentModelBehaviour(), next = Behaviour::kGenGrasps;
+        break;
+      case Behaviour::kGenGrasps:
+        terminal = GraspGenerationBehaviour(), next = Behaviour::kPlan;
+        break;
+      case Behaviour::kPlan:
+        terminal = PlanningBehaviour(), next = Behaviour::kTaskExecution;
+        break;
       case Behaviour::kTaskExecution:
         terminal = TaskExecutionBehaviour(t_now), next = Behaviour::kGraspVerification;
         break;
       case Behaviour::kGraspVerification:
         terminal = GraspVerificationBehaviour(), next = Behaviour::kSuccess;
         break;
-      default: break;
+      default:
+        break;
     }
     history_.back().wall_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -21,7 +21,15 @@
 
 namespace wg::agent {
 
-enum class Behaviour { kEnv, kGenGrasps, kPlan, kTaskExecution, kGraspVerification, kSuccess, kFailure };
+enum class Behaviour {
+  kEnv,
+  kGenGrasps,
+  kPlan,
+  kTaskExecution,
+  kGraspVerification,
+  kSuccess,
+  kFailure
+};
 // "B_env", "B_gengr", "B_plan", "B_tkex", "B_grver", "success", "failure"
 const char* BehaviourName(Behaviour b);
 
@@ -36,20 +44,20 @@ struct BehaviourRecord {
 // The internal memory c_c_V.
 struct Memory {
   perception::EnvironmentModel environment;
-  std::vector<grasp::GraspRecord> G;       // the grasp set
+  std::vector<grasp::GraspRecord> G;  // the grasp set
   bool grasps_generated = false;
-  grasp::WrenchMatrix W;                   // task wrench set, object frame
-  std::vector<double> M;                   // G_ev: M of every grasp of G
-  std::vector<core::Status> feasible;      // hand clear of the static workcell at the grasp
-  std::vector<int> G_best;                 // indices into G, best first
+  grasp::WrenchMatrix W;               // task wrench set, object frame
+  std::vector<double> M;               // G_ev: M of every grasp of G
+  std::vector<core::Status> feasible;  // hand clear of the static workcell at the grasp
+  std::vector<int> G_best;             // indices into G, best first
   double M_best = 0;
-  planning::ManipulationResult planning;   // per-grasp outcomes of the manipulation planner
+  planning::ManipulationResult planning;  // per-grasp outcomes of the manipulation planner
   core::Plan P;
-  int chosen = -1;                         // index into G of the executed grasp
-  std::optional<TactileVector> alpha;      // tactile snapshot taken by Grasp
+  int chosen = -1;                     // index into G of the executed grasp
+  std::optional<TactileVector> alpha;  // tactile snapshot taken by Grasp
   double alpha_time = -1;
-  std::optional<TactileVector> beta;       // at the end of the plan
-  double tactile_distance = -1;            // ||alpha - beta||
+  std::optional<TactileVector> beta;  // at the end of the plan
+  double tactile_distance = -1;       // ||alpha - beta||
 };
 
 struct ControlConfig {

@@ -21,7 +21,8 @@ void GripperEffector::StartMove(const core::MoveGripperAction& action, double t_
   goal_ = action.q.cwiseMax(Eigen::Vector4d::Zero()).cwiseMin(hi);
   t_profile_end_ = t_now;
   for (int k = 0; k < 4; ++k) {
-    profile_[k] = core::Trapezoid::Make(std::abs(goal_(k) - start_(k)), action.qdot(k), config_.acceleration);
+    profile_[k] =
+        core::Trapezoid::Make(std::abs(goal_(k) - start_(k)), action.qdot(k), config_.acceleration);
     t_profile_end_ = std::max(t_profile_end_, t_now + profile_[k].Duration());
   }
   // the motors' own limiter sits just above the profile so it never clips it
@@ -53,7 +54,8 @@ EffectorStatus GripperEffector::Step(double t_now) {
       } else if (t_still_ < 0) {
         t_still_ = t_now;
       }
-      if (t_now - t_profile_end_ >= config_.timeout || (t_still_ >= 0 && t_now - t_still_ >= config_.settle_time)) {
+      if (t_now - t_profile_end_ >= config_.timeout ||
+          (t_still_ >= 0 && t_now - t_still_ >= config_.settle_time)) {
         moving_ = false;
         status_ = {EffectorState::kDone, ""};
       }
@@ -68,8 +70,10 @@ EffectorStatus GripperEffector::Step(double t_now) {
 std::array<bool, 3> GripperEffector::FingerContacts() const {
   std::array<bool, 3> contact{};
   for (int k = 0; k < 3; ++k) {
-    const bool lagging = std::abs(setpoint_.target(k + 1) - reading_.q(k + 1)) > config_.contact_joint_error;
-    const bool touching = reading_.tactile.segment<24>(24 * (k + 1)).maxCoeff() > config_.contact_pressure;
+    const bool lagging =
+        std::abs(setpoint_.target(k + 1) - reading_.q(k + 1)) > config_.contact_joint_error;
+    const bool touching =
+        reading_.tactile.segment<24>(24 * (k + 1)).maxCoeff() > config_.contact_pressure;
     contact[k] = lagging || touching;
   }
   return contact;
@@ -84,7 +88,8 @@ GraspCheck GripperEffector::Grasp() const {
     if (g.finger_contact[k]) continue;
     g.ok = false;
     char msg[160];
-    std::snprintf(msg, sizeof(msg), "%sfinger F%d has no contact (joint error %.2f deg, pad max %.3f N/cm^2)",
+    std::snprintf(msg, sizeof(msg),
+                  "%sfinger F%d has no contact (joint error %.2f deg, pad max %.3f N/cm^2)",
                   g.reason.empty() ? "" : "; ", k + 1,
                   std::abs(setpoint_.target(k + 1) - reading_.q(k + 1)) * 180 / M_PI,
                   reading_.tactile.segment<24>(24 * (k + 1)).maxCoeff());

@@ -1,6 +1,6 @@
-// Virtual effector e_gr (paper III-C, IV-D): MoveGripper as a trapezoidal velocity profile per joint
-// within the maximum velocities, the current limits passed to the motors; reads the joint positions
-// and the 96-cell tactile vector psi; detects finger contacts; performs Grasp.
+// Virtual effector e_gr (paper III-C, IV-D): MoveGripper as a trapezoidal velocity profile per
+// joint within the maximum velocities, the current limits passed to the motors; reads the joint
+// positions and the 96-cell tactile vector psi; detects finger contacts; performs Grasp.
 #pragma once
 
 #include <array>
@@ -14,12 +14,12 @@
 namespace wg::agent {
 
 struct GripperConfig {
-  double acceleration = 8.0;            // [rad/s^2] of the trapezoidal profiles
+  double acceleration = 8.0;                        // [rad/s^2] of the trapezoidal profiles
   double contact_joint_error = 1.0 * M_PI / 180.0;  // a finger lagging its command by more: contact
   double contact_pressure = 4.0 / 256.0;  // [N/cm^2] a pad cell above this: contact (4 counts)
-  double settle_speed = 0.02;           // [rad/s] fingers slower than this have stopped
-  double settle_time = 0.1;             // [s] stopped this long after the profile: done
-  double timeout = 2.0;                 // [s] after the profile, done even if a finger still creeps
+  double settle_speed = 0.02;             // [rad/s] fingers slower than this have stopped
+  double settle_time = 0.1;               // [s] stopped this long after the profile: done
+  double timeout = 2.0;  // [s] after the profile, done even if a finger still creeps
 };
 
 struct GraspCheck {

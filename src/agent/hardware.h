@@ -1,5 +1,6 @@
 // The interfaces between the agent's virtual effectors/receptor and the real effectors/receptor
-// (the paper's E_man, E_gr, R_cam). sim/ implements them on MuJoCo; tests implement them with fakes.
+// (the paper's E_man, E_gr, R_cam). sim/ implements them on MuJoCo; tests implement them with
+// fakes.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,7 +19,7 @@ struct ArmReading {
   double time = 0;
   Vector7 q = Vector7::Zero(), qdot = Vector7::Zero();
   Vector7 tau_measured = Vector7::Zero();  // joint torque sensors
-  Vector7 tau_model = Vector7::Zero();     // the controller's model torque (gravity, Coriolis, tool)
+  Vector7 tau_model = Vector7::Zero();  // the controller's model torque (gravity, Coriolis, tool)
   core::Pose X_WE = core::Pose::Identity();
   Eigen::Matrix<double, 6, 7> J_WE = Eigen::Matrix<double, 6, 7>::Zero();  // [v; omega] of E, world
 };

@@ -20,9 +20,11 @@ void ManipulatorEffector::StartJoint(const core::MoveJointAction& action, double
     status_ = {EffectorState::kDone, ""};
     return;
   }
-  // start from the commanded configuration when the arm follows it, so the setpoint stays continuous
-  const bool continuous = have_setpoint_ && setpoint_.mode == ArmControlMode::kJointImpedance &&
-                          (setpoint_.q_d - reading_.q).cwiseAbs().maxCoeff() < config_.joint_tolerance;
+  // start from the commanded configuration when the arm follows it, so the setpoint stays
+  // continuous
+  const bool continuous =
+      have_setpoint_ && setpoint_.mode == ArmControlMode::kJointImpedance &&
+      (setpoint_.q_d - reading_.q).cwiseAbs().maxCoeff() < config_.joint_tolerance;
   times_ = {0.0};
   q_way_ = {continuous ? setpoint_.q_d : reading_.q};
   v_way_ = {Vector7::Zero()};
@@ -126,8 +128,10 @@ EffectorStatus ManipulatorEffector::Step(double t_now) {
     int worst = 0;
     max_error_ = std::max(max_error_, e.maxCoeff(&worst));
     if (e(worst) > config_.joint_tolerance) {
-      std::snprintf(msg, sizeof(msg), "joint %d (arm_%d_joint) tracking error %.4f rad exceeds the tolerance %.4f rad",
-                    worst + 1, worst, e(worst), config_.joint_tolerance);
+      std::snprintf(
+          msg, sizeof(msg),
+          "joint %d (arm_%d_joint) tracking error %.4f rad exceeds the tolerance %.4f rad",
+          worst + 1, worst, e(worst), config_.joint_tolerance);
       Fail(msg);
       return status_;
     }
@@ -150,14 +154,16 @@ EffectorStatus ManipulatorEffector::Step(double t_now) {
     if (dp.norm() > config_.position_tolerance) {
       int axis = 0;
       dp.cwiseAbs().maxCoeff(&axis);
-      std::snprintf(msg, sizeof(msg), "hand position error %.4f m (largest along world %c: %.4f m) exceeds the tolerance %.4f m",
+      std::snprintf(msg, sizeof(msg),
+                    "hand position error %.4f m (largest along world %c: %.4f m) exceeds the "
+                    "tolerance %.4f m",
                     dp.norm(), "xyz"[axis], dp(axis), config_.position_tolerance);
       Fail(msg);
       return status_;
     }
     if (rot > config_.rotation_tolerance) {
-      std::snprintf(msg, sizeof(msg), "hand rotation error %.4f rad exceeds the tolerance %.4f rad", rot,
-                    config_.rotation_tolerance);
+      std::snprintf(msg, sizeof(msg), "hand rotation error %.4f rad exceeds the tolerance %.4f rad",
+                    rot, config_.rotation_tolerance);
       Fail(msg);
       return status_;
     }

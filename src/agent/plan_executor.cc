@@ -12,8 +12,10 @@ void PlanExecutor::Start(const core::Plan& plan, double t_now) {
   manipulator_.SetGrasping(false);
   status_ = {ExecutionState::kRunning, 0, ""};
   action_started_ = false;
-  if (plan_.actions.empty()) status_ = {ExecutionState::kSucceeded, -1, ""};
-  else StartAction(t_now);
+  if (plan_.actions.empty())
+    status_ = {ExecutionState::kSucceeded, -1, ""};
+  else
+    StartAction(t_now);
 }
 
 void PlanExecutor::Fail(const std::string& why) {
@@ -25,9 +27,12 @@ void PlanExecutor::Fail(const std::string& why) {
 void PlanExecutor::StartAction(double t_now) {
   const core::PlanAction& a = plan_.actions[status_.action];
   action_started_ = true;
-  if (const auto* mj = std::get_if<core::MoveJointAction>(&a)) manipulator_.StartJoint(*mj, t_now);
-  else if (const auto* mt = std::get_if<core::MoveTaskAction>(&a)) manipulator_.StartTask(*mt, t_now);
-  else if (const auto* mg = std::get_if<core::MoveGripperAction>(&a)) gripper_.StartMove(*mg, t_now);
+  if (const auto* mj = std::get_if<core::MoveJointAction>(&a))
+    manipulator_.StartJoint(*mj, t_now);
+  else if (const auto* mt = std::get_if<core::MoveTaskAction>(&a))
+    manipulator_.StartTask(*mt, t_now);
+  else if (const auto* mg = std::get_if<core::MoveGripperAction>(&a))
+    gripper_.StartMove(*mg, t_now);
 }
 
 ExecutionStatus PlanExecutor::Step(double t_now) {
@@ -40,7 +45,8 @@ ExecutionStatus PlanExecutor::Step(double t_now) {
     Fail(man.reason);
     return status_;
   }
-  if (std::holds_alternative<core::MoveJointAction>(a) || std::holds_alternative<core::MoveTaskAction>(a)) {
+  if (std::holds_alternative<core::MoveJointAction>(a) ||
+      std::holds_alternative<core::MoveTaskAction>(a)) {
     done = man.state == EffectorState::kDone;
   } else if (std::holds_alternative<core::MoveGripperAction>(a)) {
     done = gr.state == EffectorState::kDone;

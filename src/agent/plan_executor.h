@@ -1,6 +1,7 @@
 // Executes a plan action by action through the virtual effectors (the transition function of the
-// paper's B_tkex): MoveJoint and MoveTask through e_man, MoveGripper and Grasp through e_gr. It waits
-// for each action to end; any error status ends the execution with the action's index and reason.
+// paper's B_tkex): MoveJoint and MoveTask through e_man, MoveGripper and Grasp through e_gr. It
+// waits for each action to end; any error status ends the execution with the action's index and
+// reason.
 #pragma once
 
 #include <optional>
@@ -16,8 +17,8 @@ enum class ExecutionState { kRunning, kSucceeded, kFailed };
 
 struct ExecutionStatus {
   ExecutionState state = ExecutionState::kRunning;
-  int action = -1;      // index of the current (or failing) action
-  std::string reason;   // "action 3 (Grasp): finger F2 has no contact ..."
+  int action = -1;     // index of the current (or failing) action
+  std::string reason;  // "action 3 (Grasp): finger F2 has no contact ..."
 };
 
 class PlanExecutor {

@@ -49,9 +49,9 @@ class TaskPlanner {
                                             const Eigen::Vector4d& hand_now) = 0;
   // Whether each grasp can be reached at all in the environment: the hand at the object's pose
   // (in preshape and at contact) clear of the static workcell. Default: every grasp can.
-  virtual std::vector<core::Status> CheckGrasps(const perception::EnvironmentModel& environment,
-                                                const std::string& object,
-                                                const std::vector<planning::GraspCandidate>& grasps) {
+  virtual std::vector<core::Status> CheckGrasps(
+      const perception::EnvironmentModel& environment, const std::string& object,
+      const std::vector<planning::GraspCandidate>& grasps) {
     (void)environment, (void)object;
     return std::vector<core::Status>(grasps.size());
   }

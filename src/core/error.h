@@ -1,4 +1,5 @@
-// Errors for bad user input. Expected algorithmic outcomes are values (see status.h), not exceptions.
+// Errors for bad user input. Expected algorithmic outcomes are values (see status.h), not
+// exceptions.
 #pragma once
 
 #include <stdexcept>

@@ -10,7 +10,7 @@ namespace wg::core {
 struct Image {
   int width = 0;
   int height = 0;
-  int channels = 3;  // 3 = RGB, 1 = gray
+  int channels = 3;                // 3 = RGB, 1 = gray
   std::vector<std::uint8_t> data;  // row-major, top row first
 
   Image() = default;

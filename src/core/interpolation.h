@@ -13,8 +13,10 @@ namespace wg::core {
 template <typename V>
 void HermiteAt(const V& q0, const V& v0, const V& q1, const V& v1, double T, double s, V* q, V* v) {
   const double u = s / T, u2 = u * u, u3 = u2 * u;
-  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-  const double d00 = (6 * u2 - 6 * u) / T, d10 = 3 * u2 - 4 * u + 1, d01 = (-6 * u2 + 6 * u) / T, d11 = 3 * u2 - 2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
+               h11 = u3 - u2;
+  const double d00 = (6 * u2 - 6 * u) / T, d10 = 3 * u2 - 4 * u + 1, d01 = (-6 * u2 + 6 * u) / T,
+               d11 = 3 * u2 - 2 * u;
   *q = h00 * q0 + h10 * T * v0 + h01 * q1 + h11 * T * v1;
   *v = d00 * q0 + d10 * v0 + d01 * q1 + d11 * v1;
 }

@@ -8,8 +8,8 @@
 
 namespace wg::core {
 
-std::vector<double> ParseNumberList(const std::string& text, const std::string& source, const std::string& field,
-                                    int expected) {
+std::vector<double> ParseNumberList(const std::string& text, const std::string& source,
+                                    const std::string& field, int expected) {
   std::string s = text;
   std::replace(s.begin(), s.end(), ',', ' ');
   std::istringstream in(s);
@@ -28,14 +28,17 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
     v.push_back(x);
   }
   if (expected >= 0 && int(v.size()) != expected)
-    throw InputError(source, field, "expected " + std::to_string(expected) + " numbers, got " + std::to_string(v.size()));
+    throw InputError(
+        source, field,
+        "expected " + std::to_string(expected) + " numbers, got " + std::to_string(v.size()));
   return v;
 }
 
 Pose ParsePoseText(const std::string& text, const std::string& source, const std::string& field) {
   const std::vector<double> v = ParseNumberList(text, source, field);
   if (v.size() != 7)
-    throw InputError(source, field, "expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
+    throw InputError(source, field,
+                     "expected 7 numbers \"x y z qw qx qy qz\", got " + std::to_string(v.size()));
   const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
   if (!(q.norm() > 1e-9)) throw InputError(source, field, "quaternion has zero norm");
   return MakePose({v[0], v[1], v[2]}, q);

@@ -22,7 +22,8 @@ class PlanReader {
     throw InputError(source_, field, msg);
   }
 
-  Eigen::VectorXd Vec(const YAML::Node& parent, const std::string& key, int n, const std::string& path) const {
+  Eigen::VectorXd Vec(const YAML::Node& parent, const std::string& key, int n,
+                      const std::string& path) const {
     const YAML::Node v = parent[key];
     const std::string field = path + "." + key;
     if (!v.IsDefined() || v.IsNull()) Fail(field, "missing required field");
@@ -51,7 +52,8 @@ class PlanReader {
       Fail(path + ".t", "is not a number");
     }
     if (!(v > 0) || !std::isfinite(v))
-      Fail(path + ".t", "segment durations must be positive (times must increase), got " + std::to_string(v));
+      Fail(path + ".t",
+           "segment durations must be positive (times must increase), got " + std::to_string(v));
     return v;
   }
 
@@ -67,17 +69,20 @@ class PlanReader {
     return z;
   }
 
-  YAML::Node Segments(const YAML::Node& body, const std::string& key, const std::string& path) const {
+  YAML::Node Segments(const YAML::Node& body, const std::string& key,
+                      const std::string& path) const {
     const YAML::Node s = body[key];
     if (!s.IsDefined()) Fail(path + "." + key, "missing required field");
-    if (!s.IsSequence() || s.size() == 0) Fail(path + "." + key, "must be a non-empty list of segments");
+    if (!s.IsSequence() || s.size() == 0)
+      Fail(path + "." + key, "must be a non-empty list of segments");
     return s;
   }
 
   PlanAction Read(const YAML::Node& item, const std::string& path) const {
     if (item.IsScalar() && item.as<std::string>() == "Grasp") return GraspAction{};
     if (!item.IsMap() || item.size() != 1)
-      Fail(path, "an action is a map with exactly one key: MoveJoint, MoveTask, MoveGripper or Grasp");
+      Fail(path,
+           "an action is a map with exactly one key: MoveJoint, MoveTask, MoveGripper or Grasp");
     const std::string name = item.begin()->first.as<std::string>();
     const YAML::Node body = item.begin()->second;
     const std::string p = path + "." + name;
@@ -92,7 +97,8 @@ class PlanReader {
       const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
       for (int i = 0; i < 4; ++i) {
         if (a.q(i) < 0 || a.q(i) > hi(i))
-          Fail(p + ".q", "element " + std::to_string(i) + " outside the joint range [0, " + std::to_string(hi(i)) + "]");
+          Fail(p + ".q", "element " + std::to_string(i) + " outside the joint range [0, " +
+                             std::to_string(hi(i)) + "]");
         if (!(a.qdot(i) > 0)) Fail(p + ".qdot", "maximum velocities must be positive");
         if (!(a.current(i) >= 0)) Fail(p + ".current", "maximum currents must not be negative");
       }
@@ -153,11 +159,13 @@ nlohmann::json ToJson(const Plan& plan) {
   for (const auto& action : plan.actions) {
     nlohmann::json body = nlohmann::json::object();
     if (const auto* a = std::get_if<MoveJointAction>(&action)) {
-      for (const auto& w : a->s_q) body["s_q"].push_back({{"q", Vec(w.q)}, {"qdot", Vec(w.qdot)}, {"t", w.t}});
+      for (const auto& w : a->s_q)
+        body["s_q"].push_back({{"q", Vec(w.q)}, {"qdot", Vec(w.qdot)}, {"t", w.t}});
       if (a->stiffness) body["stiffness"] = Vec(*a->stiffness);
       if (a->damping) body["damping"] = *a->damping;
     } else if (const auto* a = std::get_if<MoveTaskAction>(&action)) {
-      for (const auto& w : a->s_r) body["s_r"].push_back({{"pose", Vec(Vector7FromPose(w.X_WE))}, {"t", w.t}});
+      for (const auto& w : a->s_r)
+        body["s_r"].push_back({{"pose", Vec(Vector7FromPose(w.X_WE))}, {"t", w.t}});
       if (a->stiffness) body["stiffness"] = Vec(*a->stiffness);
       if (a->damping) body["damping"] = *a->damping;
     } else if (const auto* a = std::get_if<MoveGripperAction>(&action)) {
@@ -192,10 +200,14 @@ void EmitYaml(YAML::Emitter& out, const nlohmann::json& j) {
 
 std::string ActionName(const PlanAction& action) {
   switch (action.index()) {
-    case 0: return "MoveJoint";
-    case 1: return "MoveTask";
-    case 2: return "MoveGripper";
-    default: return "Grasp";
+    case 0:
+      return "MoveJoint";
+    case 1:
+      return "MoveTask";
+    case 2:
+      return "MoveGripper";
+    default:
+      return "Grasp";
   }
 }
 
@@ -204,9 +216,11 @@ Plan ParsePlan(const std::string& text, const std::string& source) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(source, "", "syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw InputError(source, "",
+                     "syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  if (!root.IsMap() || !root["actions"].IsDefined()) throw InputError(source, "actions", "missing required field");
+  if (!root.IsMap() || !root["actions"].IsDefined())
+    throw InputError(source, "actions", "missing required field");
   if (!root["actions"].IsSequence()) throw InputError(source, "actions", "must be a list");
   PlanReader reader(source);
   Plan plan;

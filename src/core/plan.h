@@ -2,16 +2,19 @@
 // (JSON, a subset of YAML, is read too and can be written).
 //
 //   actions:
-//     - MoveGripper: {q: [spread, f1, f2, f3], qdot: [4 max velocities], current: [4 max currents A]}
-//     - MoveJoint:   {s_q: [{q: [7], qdot: [7], t: seconds}, ...], stiffness: [7] (opt), damping: z (opt)}
+//     - MoveGripper: {q: [spread, f1, f2, f3], qdot: [4 max velocities], current: [4 max currents
+//     A]}
+//     - MoveJoint:   {s_q: [{q: [7], qdot: [7], t: seconds}, ...], stiffness: [7] (opt), damping: z
+//     (opt)}
 //     - Grasp:       {}
 //     - MoveTask:    {s_r: [{pose: [x, y, z, qw, qx, qy, qz], t: seconds}, ...],
 //                     stiffness: [kx, ky, kz, krx, kry, krz] (opt), damping: z (opt)}
 //
 // Segment semantics: every element is a waypoint reached `t` seconds after the previous one (the
 // first after the motion starts, from the configuration the arm is in); t is a duration, > 0.
-// MoveJoint interpolates with cubic Hermite splines through (q, qdot); MoveTask interpolates the hand
-// frame E linearly in position and by slerp in orientation; poses are X_WE (hand frame in the world).
+// MoveJoint interpolates with cubic Hermite splines through (q, qdot); MoveTask interpolates the
+// hand frame E linearly in position and by slerp in orientation; poses are X_WE (hand frame in the
+// world).
 #pragma once
 
 #include <Eigen/Core>

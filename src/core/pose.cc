@@ -50,7 +50,8 @@ double RotationDistance(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b) 
 }
 
 PoseError ComparePoses(const Pose& X_a, const Pose& X_b) {
-  return {(X_a.translation() - X_b.translation()).norm(), RotationDistance(X_a.linear(), X_b.linear())};
+  return {(X_a.translation() - X_b.translation()).norm(),
+          RotationDistance(X_a.linear(), X_b.linear())};
 }
 
 }  // namespace wg::core

@@ -40,7 +40,8 @@ class Fields {
   }
   double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) const {
     const double v = fallback ? Get<double>(key, *fallback) : Get<double>(key);
-    if (!(v > 0) || !std::isfinite(v)) Fail(key, "must be a positive number, got " + std::to_string(v));
+    if (!(v > 0) || !std::isfinite(v))
+      Fail(key, "must be a positive number, got " + std::to_string(v));
     return v;
   }
   Eigen::VectorXd Vector(const std::string& key, int n) const {
@@ -87,7 +88,9 @@ class Fields {
   std::string path_;
 };
 
-std::string Indexed(const std::string& key, size_t i) { return key + "[" + std::to_string(i) + "]"; }
+std::string Indexed(const std::string& key, size_t i) {
+  return key + "[" + std::to_string(i) + "]";
+}
 
 Pose ParsePoseField(const Fields& f) {
   const Eigen::Vector3d xyz = f.Vector("xyz", 3);
@@ -137,7 +140,8 @@ ObjectSpec ParseObject(const Fields& f) {
     const YAML::Node ms = f.Node("markers");
     if (!ms.IsSequence()) f.Fail("markers", "must be a list");
     for (size_t i = 0; i < ms.size(); ++i)
-      o.markers.push_back(ParseMarker(Fields(ms[i], f.source(), f.Path(Indexed("markers", i))), o.size));
+      o.markers.push_back(
+          ParseMarker(Fields(ms[i], f.source(), f.Path(Indexed("markers", i))), o.size));
   }
   return o;
 }
@@ -170,8 +174,9 @@ TaskSpec ParseTask(const Fields& f) {
       const std::string field = f.Path(Indexed("wrenches", i));
       if (ws[i].IsScalar()) {
         if (ws[i].as<std::string>() != "gravity")
-          throw InputError(f.source(), field, "unknown wrench '" + ws[i].as<std::string>() +
-                                                  "' (use gravity or {force, torque, frame})");
+          throw InputError(f.source(), field,
+                           "unknown wrench '" + ws[i].as<std::string>() +
+                               "' (use gravity or {force, torque, frame})");
         w.gravity = true;
       } else {
         const Fields wf(ws[i], f.source(), field);
@@ -204,7 +209,8 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
       const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
       for (int i = 0; i < 4; ++i)
         if (s.robot.hand_q0(i) < 0 || s.robot.hand_q0(i) > hi(i))
-          r.Fail("hand_q0", "element " + std::to_string(i) + " outside the joint range [0, " + std::to_string(hi(i)) + "]");
+          r.Fail("hand_q0", "element " + std::to_string(i) + " outside the joint range [0, " +
+                                std::to_string(hi(i)) + "]");
     }
   }
   if (f.Has("camera")) {
@@ -212,7 +218,8 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     s.camera.name = c.Get<std::string>("name", s.camera.name);
     s.camera.width = c.Get<int>("width", s.camera.width);
     s.camera.height = c.Get<int>("height", s.camera.height);
-    if (s.camera.width < 16 || s.camera.height < 16 || s.camera.width > 1280 || s.camera.height > 960)
+    if (s.camera.width < 16 || s.camera.height < 16 || s.camera.width > 1280 ||
+        s.camera.height > 960)
       c.Fail("width", "image size must be within 16x16 .. 1280x960");
   }
   if (f.Has("objects")) {
@@ -222,7 +229,8 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
       s.objects.push_back(ParseObject(Fields(objs[i], source, Indexed("objects", i))));
       for (size_t j = 0; j < i; ++j)
         if (s.objects[j].name == s.objects[i].name)
-          throw InputError(source, Indexed("objects", i) + ".name", "duplicate name " + s.objects[i].name);
+          throw InputError(source, Indexed("objects", i) + ".name",
+                           "duplicate name " + s.objects[i].name);
     }
   }
   if (f.Has("task")) {
@@ -236,21 +244,25 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     if (!(s.planner.gamma > 0 && s.planner.gamma <= 1)) p.Fail("gamma", "must be within (0, 1]");
     s.planner.free_joint = p.Get<int>("free_joint", s.planner.free_joint);
     if (s.planner.free_joint < 0 || s.planner.free_joint > 6) p.Fail("free_joint", "must be 0..6");
-    s.planner.free_joint_increment = p.Positive("free_joint_increment", s.planner.free_joint_increment);
+    s.planner.free_joint_increment =
+        p.Positive("free_joint_increment", s.planner.free_joint_increment);
     s.planner.inflate = p.Get<double>("inflate", s.planner.inflate);
-    if (!(s.planner.inflate >= 0) || !std::isfinite(s.planner.inflate)) p.Fail("inflate", "must be a finite number >= 0");
+    if (!(s.planner.inflate >= 0) || !std::isfinite(s.planner.inflate))
+      p.Fail("inflate", "must be a finite number >= 0");
   }
   if (f.Has("verify")) s.verify_d_max = f.Sub("verify").Positive("d_max", s.verify_d_max);
   if (f.Has("expect")) {
     const Fields e = f.Sub("expect");
     ExpectSpec x;
     x.outcome = e.Get<std::string>("outcome");
-    if (x.outcome != "success" && x.outcome != "failure") e.Fail("outcome", "must be success or failure");
+    if (x.outcome != "success" && x.outcome != "failure")
+      e.Fail("outcome", "must be success or failure");
     x.failed_behaviour = e.Get<std::string>("failed_behaviour", "");
     if (e.Has("held")) x.held = e.Get<bool>("held");
     x.grasp_face = e.Get<std::string>("grasp_face", "");
     x.grasp_face_not = e.Get<std::string>("grasp_face_not", "");
-    if (e.Has("max_grasp_com_distance")) x.max_grasp_com_distance = e.Positive("max_grasp_com_distance");
+    if (e.Has("max_grasp_com_distance"))
+      x.max_grasp_com_distance = e.Positive("max_grasp_com_distance");
     s.expect = x;
   }
   return s;
@@ -267,15 +279,16 @@ const ObjectSpec* Scenario::FindObject(const std::string& object_name) const {
 std::string ResolvePath(const std::string& path, const std::string& relative_to_dir) {
   const fs::path p(path);
   if (p.is_absolute()) return path;
-  for (const fs::path& base : {fs::path(relative_to_dir), fs::current_path(), fs::path(WG_SOURCE_DIR)}) {
+  for (const fs::path& base :
+       {fs::path(relative_to_dir), fs::current_path(), fs::path(WG_SOURCE_DIR)}) {
     const fs::path candidate = base / p;
     if (fs::exists(candidate)) return candidate.lexically_normal().string();
   }
   return path;
 }
 
-Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size, const std::string& source,
-                      const std::string& field) {
+Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size,
+                      const std::string& source, const std::string& field) {
   if (face.size() != 2 || (face[0] != '+' && face[0] != '-') || face[1] < 'x' || face[1] > 'z')
     throw InputError(source, field, "unknown face '" + face + "' (use +x, -x, +y, -y, +z or -z)");
   const int axis = face[1] - 'x';
@@ -296,7 +309,8 @@ std::vector<Pose> TaskObjectPoses(const Pose& X_WO0, const TaskSpec& task) {
   std::vector<Pose> poses;
   for (const auto& tp : task.poses) {
     Pose X = X_WO0;
-    X.linear() = Eigen::AngleAxisd(tp.angle_deg * M_PI / 180.0, tp.axis).toRotationMatrix() * X_WO0.linear();
+    X.linear() =
+        Eigen::AngleAxisd(tp.angle_deg * M_PI / 180.0, tp.axis).toRotationMatrix() * X_WO0.linear();
     X.translation() = X_WO0.translation() + tp.translate;
     poses.push_back(X);
   }
@@ -308,7 +322,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw InputError(source, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw InputError(source, "",
+                     "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw InputError(source, "", "the scenario must be a YAML map");
   return ParseRoot(root, source, fs::path(source).parent_path().string());

@@ -1,5 +1,6 @@
 // A whole run as one struct: the scenario file (YAML) of DESIGN.md, loaded and validated.
-// Pure data: no MuJoCo. The simulator composes its model from it, the planner and the agent read it.
+// Pure data: no MuJoCo. The simulator composes its model from it, the planner and the agent read
+// it.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,17 +17,17 @@ namespace wg::core {
 // z = outward normal of the face, x = the tag's right and y = the tag's up as seen from outside.
 struct MarkerSpec {
   int id = 0;
-  double size = 0.04;   // black-square edge [m] (AprilTag's tagsize); the printed tag is 10/8 of it
-  std::string face;     // "+x", "-x", "+y", "-y", "+z", "-z", or empty for an explicit pose
+  double size = 0.04;  // black-square edge [m] (AprilTag's tagsize); the printed tag is 10/8 of it
+  std::string face;    // "+x", "-x", "+y", "-y", "+z", "-z", or empty for an explicit pose
   Pose X_OM = Pose::Identity();
 };
 
 struct ObjectSpec {
   std::string name;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // full edge lengths [m] of the cuboid
-  double mass = 0;                                  // [kg], uniform density
-  double friction = 0.8;                            // Coulomb coefficient against hand and table
-  Pose X_WO = Pose::Identity();                     // true initial pose (frame O at the centre of mass)
+  double mass = 0;                                 // [kg], uniform density
+  double friction = 0.8;                           // Coulomb coefficient against hand and table
+  Pose X_WO = Pose::Identity();  // true initial pose (frame O at the centre of mass)
   Eigen::Vector4d rgba{0.85, 0.85, 0.8, 1};
   std::vector<MarkerSpec> markers;
 };
@@ -81,7 +82,7 @@ struct ExpectSpec {
 };
 
 struct Scenario {
-  std::string file;      // where it was loaded from
+  std::string file;  // where it was loaded from
   std::string name;
   int seed = 1;
   std::string workcell;  // resolved path of the workcell MJCF
@@ -105,8 +106,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source);
 
 // X_OM of a marker centred on a named face of a cuboid of full size `size`.
 // Throws InputError (source/field as given) for an unknown face name.
-Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size, const std::string& source,
-                      const std::string& field);
+Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size,
+                      const std::string& source, const std::string& field);
 
 // World pose of the object at each task pose: X_WO_k from the initial X_WO0.
 std::vector<Pose> TaskObjectPoses(const Pose& X_WO0, const TaskSpec& task);

@@ -31,8 +31,8 @@ std::optional<ContactModel> ContactModelFromName(const std::string& name);
 // Parameters shared by all contacts of a grasp.
 struct ContactParams {
   ContactModel model = ContactModel::kPointWithFriction;
-  double mu = 0.5;      // Coulomb friction coefficient, >= 0 (unused by kFrictionless)
-  int cone_edges = 8;   // m, edges of the linearised cone, >= 3 (unused by kFrictionless)
+  double mu = 0.5;     // Coulomb friction coefficient, >= 0 (unused by kFrictionless)
+  int cone_edges = 8;  // m, edges of the linearised cone, >= 3 (unused by kFrictionless)
   // Soft finger only: torsional friction coefficient [m], |tau_n| <= torsion * f_n. A patch of
   // radius ~1 cm with mu ~0.5 gives a few mm; 0.005 m is the default.
   double torsion = 0.005;
@@ -40,7 +40,7 @@ struct ContactParams {
 
 // One contact on the object, all vectors in the object frame.
 struct Contact {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();  // contact point
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();   // contact point
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();  // unit normal into the object (the finger's push)
   // Direction of the first cone edge's tangential part; projected onto the tangent plane.
   // Without it, DefaultTangent(n) is used.

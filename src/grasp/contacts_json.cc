@@ -130,13 +130,17 @@ WrenchMatrix ParseWrenches(const json& doc, const std::string& source) {
   for (size_t k = 0; k < list.size(); ++k) {
     const std::string field = "wrenches[" + std::to_string(k) + "]";
     if (!list[k].is_array()) r.Fail(field, "expected an array of 6 numbers");
-    if (list[k].size() != 6) r.Fail(field, "expected 6 numbers, got " + std::to_string(list[k].size()));
-    for (int i = 0; i < 6; ++i) W(i, k) = r.Number(list[k][i], field + "[" + std::to_string(i) + "]");
+    if (list[k].size() != 6)
+      r.Fail(field, "expected 6 numbers, got " + std::to_string(list[k].size()));
+    for (int i = 0; i < 6; ++i)
+      W(i, k) = r.Number(list[k][i], field + "[" + std::to_string(i) + "]");
   }
   return W;
 }
 
-ContactSet ReadContactsFile(const std::string& path) { return ParseContacts(ReadJsonFile(path), path); }
+ContactSet ReadContactsFile(const std::string& path) {
+  return ParseContacts(ReadJsonFile(path), path);
+}
 
 WrenchMatrix ReadWrenchesFile(const std::string& path) {
   return ParseWrenches(ReadJsonFile(path), path);

@@ -44,8 +44,8 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void ColumnMax(
     double best = -kInf;
     for (int l = 0; l < 4; ++l) best = std::max(best, m[l]);
     for (; r < count; ++r) {
-      best = std::max(best, a0[r] * w0 + a1[r] * w1 + a2[r] * w2 + a3[r] * w3 + a4[r] * w4 +
-                                a5[r] * w5);
+      best = std::max(best,
+                      a0[r] * w0 + a1[r] * w1 + a2[r] * w2 + a3[r] * w3 + a4[r] * w4 + a5[r] * w5);
     }
     out[j] = best;
   }

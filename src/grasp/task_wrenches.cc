@@ -46,7 +46,8 @@ WrenchMatrix ScenarioTaskWrenches(const core::TaskSpec& task, double mass, const
       spec.mass = mass;
       continue;
     }
-    spec.user.push_back({w.wrench, w.frame == "object" ? WrenchFrame::kObject : WrenchFrame::kWorld});
+    spec.user.push_back(
+        {w.wrench, w.frame == "object" ? WrenchFrame::kObject : WrenchFrame::kWorld});
   }
   return TaskWrenchSet(spec);
 }

@@ -2,12 +2,11 @@
 // frame O (at the centre of mass), as columns [f; tau] about the com.
 #pragma once
 
-#include "core/scenario.h"
-
 #include <Eigen/Core>
 #include <vector>
 
 #include "core/pose.h"
+#include "core/scenario.h"
 #include "core/wrench.h"
 #include "grasp/contact_model.h"
 

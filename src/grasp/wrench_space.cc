@@ -1,14 +1,15 @@
 #include "grasp/wrench_space.h"
 
+#include <libqhullcpp/Qhull.h>
+#include <libqhullcpp/QhullFacetList.h>
+#include <libqhullcpp/QhullVertex.h>
+#include <libqhullcpp/QhullVertexSet.h>
+
 #include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <exception>
-#include <libqhullcpp/Qhull.h>
-#include <libqhullcpp/QhullFacetList.h>
-#include <libqhullcpp/QhullVertexSet.h>
-#include <libqhullcpp/QhullVertex.h>
 #include <map>
 #include <sstream>
 
@@ -33,7 +34,8 @@ struct Hull {
   core::Status status;
 };
 
-// Adds n.s <= 0 and -n.s <= 0 for each direction outside the span: a flat set has zero extent there.
+// Adds n.s <= 0 and -n.s <= 0 for each direction outside the span: a flat set has zero extent
+// there.
 void AddComplementPlanes(const Eigen::Matrix<double, 6, 6>& U, int rank, Hull& hull) {
   for (int i = rank; i < 6; ++i) {
     hull.normals.push_back(U.col(i));
@@ -263,13 +265,15 @@ WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_
       }
       WrenchMatrix sum(6, count);
       for (int a = 0; a < points.cols(); ++a) {
-        for (int b = 0; b < term.cols(); ++b) sum.col(a * term.cols() + b) = points.col(a) + term.col(b);
+        for (int b = 0; b < term.cols(); ++b)
+          sum.col(a * term.cols() + b) = points.col(a) + term.col(b);
       }
       sum = Prune(sum, options.prune_distance);
       hull = ComputeHull(sum, options.merge_tolerance, true, options.compute_volume);
       if (!hull.status) break;
       WrenchMatrix vertices(6, hull.vertex_ids.size());
-      for (size_t k = 0; k < hull.vertex_ids.size(); ++k) vertices.col(k) = sum.col(hull.vertex_ids[k]);
+      for (size_t k = 0; k < hull.vertex_ids.size(); ++k)
+        vertices.col(k) = sum.col(hull.vertex_ids[k]);
       points = vertices;
     }
   }
@@ -280,7 +284,8 @@ WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_
   gws.norm = options.norm;
   gws.rank = hull.rank;
   gws.volume = hull.rank == 6 ? hull.volume : 0.0;
-  gws.n_primitives = std::max(0, static_cast<int>(points.cols()) - (options.norm == GwsNorm::kL1 ? 1 : 0));
+  gws.n_primitives =
+      std::max(0, static_cast<int>(points.cols()) - (options.norm == GwsNorm::kL1 ? 1 : 0));
   const int P = static_cast<int>(hull.offsets.size());
   gws.normals.resize(P, 6);
   gws.offsets.resize(P);
@@ -313,7 +318,8 @@ WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options) {
   std::vector<WrenchMatrix> per_contact;
   for (size_t i = 0; i < set.contacts.size(); ++i) {
     const std::string why = ValidateContact(set.contacts[i], set.params);
-    if (!why.empty()) return Failed(lambda, options.norm, "contact " + std::to_string(i) + ": " + why);
+    if (!why.empty())
+      return Failed(lambda, options.norm, "contact " + std::to_string(i) + ": " + why);
     per_contact.push_back(PrimitiveWrenches(set.contacts[i], set.params, set.com));
   }
   return BuildWrenchSpaceFromPrimitives(per_contact, lambda, options);

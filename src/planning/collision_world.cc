@@ -42,13 +42,15 @@ std::vector<LinkShape> MergeCapsules(std::vector<LinkShape> in) {
       if (used[j] || j == i || in[j].shape.type != Primitive::Type::kSphere) continue;
       if (std::abs(in[j].shape.radius - r) > 1e-9) continue;
       const Eigen::Vector3d c = in[j].X_LG.translation();
-      if (cap0 < 0 && near(c, end0)) cap0 = static_cast<int>(j);
-      else if (cap1 < 0 && near(c, end1)) cap1 = static_cast<int>(j);
+      if (cap0 < 0 && near(c, end0))
+        cap0 = static_cast<int>(j);
+      else if (cap1 < 0 && near(c, end1))
+        cap1 = static_cast<int>(j);
     }
     if (cap0 < 0 || cap1 < 0) continue;
     used[i] = used[cap0] = used[cap1] = true;
-    out.push_back({in[i].name.empty() ? "capsule" : in[i].name, Primitive::Capsule(r, h),
-                   in[i].X_LG});
+    out.push_back(
+        {in[i].name.empty() ? "capsule" : in[i].name, Primitive::Capsule(r, h), in[i].X_LG});
   }
   for (std::size_t i = 0; i < in.size(); ++i) {
     if (!used[i]) out.push_back(in[i]);
@@ -197,12 +199,12 @@ CollisionWorld::CollisionWorld(const robot::ArmModel& arm, const Workcell& workc
     ObjectBodies ob;
     const Eigen::Vector3d half = o.size / 2;
     ob.exact.name = ob.inflated.name = o.name;
-    ob.exact.geoms.push_back(MakeGeom(
-        o.name, Primitive::Box(half - Eigen::Vector3d::Constant(config_.touch_tolerance)),
-        core::Pose::Identity()));
-    ob.inflated.geoms.push_back(MakeGeom(
-        o.name, Primitive::Box(half + Eigen::Vector3d::Constant(config_.inflate)),
-        core::Pose::Identity()));
+    ob.exact.geoms.push_back(
+        MakeGeom(o.name, Primitive::Box(half - Eigen::Vector3d::Constant(config_.touch_tolerance)),
+                 core::Pose::Identity()));
+    ob.inflated.geoms.push_back(
+        MakeGeom(o.name, Primitive::Box(half + Eigen::Vector3d::Constant(config_.inflate)),
+                 core::Pose::Identity()));
     ob.exact.Bound();
     ob.inflated.Bound();
     object_bodies_.push_back(std::move(ob));
@@ -250,7 +252,8 @@ std::vector<core::Pose> CollisionWorld::RobotBodyPoses(const core::Vector7& q,
   const core::Pose X_WH = X_WB_ * X_BL[flange_link_];  // the hand's root sits on the flange
   std::vector<core::Pose> X;
   X.reserve(robot_.size());
-  for (const RobotBody& b : robot_) X.push_back(b.hand ? X_WH * X_HL[b.link] : X_WB_ * X_BL[b.link]);
+  for (const RobotBody& b : robot_)
+    X.push_back(b.hand ? X_WH * X_HL[b.link] : X_WB_ * X_BL[b.link]);
   return X;
 }
 
@@ -304,7 +307,8 @@ CollisionVerdict CollisionWorld::CheckHand(const core::Pose& X_WE, const HandCon
   return v;
 }
 
-CollisionVerdict CollisionWorld::CheckHandInWorkcell(const core::Pose& X_WE, const HandConfig& hand_q) const {
+CollisionVerdict CollisionWorld::CheckHandInWorkcell(const core::Pose& X_WE,
+                                                     const HandConfig& hand_q) const {
   const std::vector<core::Pose> X_HL = arm_.hand_tree()->LinkPoses(HandDofs(hand_q));
   const core::Pose X_WH = X_WE * arm_.X_FE().inverse();
   CollisionVerdict v;

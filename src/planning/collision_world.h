@@ -61,7 +61,7 @@ struct MovableObject {
 enum class ObjectModel { kExact, kInflated };
 
 struct Attachment {
-  int object = -1;                          // index into objects()
+  int object = -1;                           // index into objects()
   core::Pose X_EO = core::Pose::Identity();  // = X_OE^-1 of the grasp
 };
 
@@ -142,8 +142,8 @@ class CollisionWorld {
   struct RobotBody {
     Body body;
     bool hand = false;
-    int link = -1;  // index into its tree's links()
-    std::string parent;  // name of the parent link (geometry or not), "" at the root
+    int link = -1;        // index into its tree's links()
+    std::string parent;   // name of the parent link (geometry or not), "" at the root
     bool welded = false;  // fixed to the world (the arm base)
   };
   struct ObjectBodies {

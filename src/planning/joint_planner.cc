@@ -44,7 +44,8 @@ class OmplAdapter {
   }
   static std::vector<core::Vector7> Waypoints(const og::PathGeometric& path) {
     std::vector<core::Vector7> out;
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(ToVector(path.getState(i)));
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+      out.push_back(ToVector(path.getState(i)));
     return out;
   }
 };
@@ -85,8 +86,7 @@ bool JointPlanner::CheckMotion(const core::Vector7& a, const core::Vector7& b,
   return true;
 }
 
-bool JointPlanner::CheckPath(const std::vector<core::Vector7>& waypoints,
-                             double resolution) const {
+bool JointPlanner::CheckPath(const std::vector<core::Vector7>& waypoints, double resolution) const {
   for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
     if (!CheckMotion(waypoints[i], waypoints[i + 1], resolution)) return false;
   }
@@ -158,10 +158,9 @@ JointPath JointPlanner::Plan(const core::Vector7& start, const core::Vector7& go
   const ob::PlannerStatus status = planner->solve(ptc);
   out.plan_seconds = Seconds(t0);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    out.status = core::Status::Fail(
-        "RRTConnect found no path (" + status.asString() + ") within " +
-        std::to_string(options_.max_iterations) + " iterations / " +
-        std::to_string(options_.max_seconds) + " s");
+    out.status = core::Status::Fail("RRTConnect found no path (" + status.asString() + ") within " +
+                                    std::to_string(options_.max_iterations) + " iterations / " +
+                                    std::to_string(options_.max_seconds) + " s");
     out.validity_checks = *checks;
     return out;
   }
@@ -193,8 +192,8 @@ std::vector<core::JointWaypoint> TimeJointPath(const std::vector<core::Vector7>&
   std::vector<core::Vector7> mean(n);
   for (std::size_t i = 0; i < n; ++i) {
     const core::Vector7 dq = waypoints[i + 1] - waypoints[i];
-    const double t = 1.5 * (dq.cwiseAbs().cwiseQuotient(options.velocity_fraction * v_max))
-                               .maxCoeff();
+    const double t =
+        1.5 * (dq.cwiseAbs().cwiseQuotient(options.velocity_fraction * v_max)).maxCoeff();
     seg[i].q = waypoints[i + 1];
     seg[i].t = std::max(options.min_segment_time, t);
     mean[i] = dq / seg[i].t;

@@ -32,9 +32,9 @@ struct JointPlannerOptions {
 struct JointPath {
   core::Status status;
   std::vector<core::Vector7> waypoints;  // start first, goal last, after shortcutting
-  double plan_seconds = 0;      // RRTConnect
-  double simplify_seconds = 0;  // shortcutting
-  long validity_checks = 0;     // calls of the validity function
+  double plan_seconds = 0;               // RRTConnect
+  double simplify_seconds = 0;           // shortcutting
+  long validity_checks = 0;              // calls of the validity function
 };
 
 class JointPlanner {

@@ -208,10 +208,10 @@ GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
       continue;
     }
     const auto t_time = Clock::now();
-    const TimedJointPath timed_path =
-        TimeAndCheck(path.waypoints, v_max,
-                     [&](const core::Vector7& q) { return world_.IsFree(q, grasp.q_pre, inflated); },
-                     options_.joint.resolution, options_.timing);
+    const TimedJointPath timed_path = TimeAndCheck(
+        path.waypoints, v_max,
+        [&](const core::Vector7& q) { return world_.IsFree(q, grasp.q_pre, inflated); },
+        options_.joint.resolution, options_.timing);
     out.time.checks += Seconds(t_time);
     if (!timed_path.status.ok) {
       note(PlanStep::kJointPath, "joint path timing: " + timed_path.status.reason);
@@ -233,7 +233,8 @@ GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
     approach.s_r.push_back({X_WE_grasp, retreat.s_r.front().t});
     core::MoveGripperAction close;
     close.q = grasp.q_gr;
-    for (int f = 1; f < 4; ++f) close.q(f) = std::min(kProximalMax, grasp.q_gr(f) + options_.finger_squeeze);
+    for (int f = 1; f < 4; ++f)
+      close.q(f) = std::min(kProximalMax, grasp.q_gr(f) + options_.finger_squeeze);
     close.qdot << options_.preshape_velocity, options_.grasp_finger_velocity,
         options_.grasp_finger_velocity, options_.grasp_finger_velocity;
     close.current << options_.preshape_current, options_.grasp_finger_current,
@@ -266,8 +267,9 @@ ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem)
     const GraspOutcome& o = r.outcomes.back();
     r.time.Add(o.time);
     if (!o.status.ok) {
-      reasons += (reasons.empty() ? "" : "; ") + std::string("grasp ") + std::to_string(o.grasp_id) +
-                 ": " + StepName(o.failed_step) + ": " + o.status.reason;
+      reasons += (reasons.empty() ? "" : "; ") + std::string("grasp ") +
+                 std::to_string(o.grasp_id) + ": " + StepName(o.failed_step) + ": " +
+                 o.status.reason;
       continue;
     }
     if (r.best < 0) {
@@ -275,7 +277,8 @@ ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem)
       continue;
     }
     const GraspOutcome& b = r.outcomes[r.best];
-    if (o.ik_cost < b.ik_cost || (o.ik_cost == b.ik_cost && o.M > b.M)) r.best = static_cast<int>(k);
+    if (o.ik_cost < b.ik_cost || (o.ik_cost == b.ik_cost && o.M > b.M))
+      r.best = static_cast<int>(k);
   }
   r.time.total = Seconds(t0);
   if (problem.grasps.empty()) {

@@ -2,7 +2,8 @@
 // and the selection of the plan with the lowest IK cost.
 //
 // Per grasp <X_OE, q_pre, q_gr, M>:
-//   1. grasp IK: every IK solution (free joint swept) for X_WE = X_WO X_OE, ranked by IK cost (ties:
+//   1. grasp IK: every IK solution (free joint swept) for X_WE = X_WO X_OE, ranked by IK cost
+//   (ties:
 //      nearer to the start configuration); the best ones collision-free with the exact objects and
 //      the hand in preshape are the candidates (a finger touching the object is allowed);
 //   2. preshape: <MoveGripper, q_pre> at the start configuration (checked);
@@ -49,9 +50,9 @@ struct GraspCandidate {
 };
 
 struct ManipulationProblem {
-  int object = -1;                       // index into the world's objects (its pose: the world's)
-  std::vector<core::Pose> X_WO_task;     // T: object poses to move through
-  std::vector<double> task_durations;    // per pose of T [s]; <= 0 or absent: speed limits decide
+  int object = -1;                     // index into the world's objects (its pose: the world's)
+  std::vector<core::Pose> X_WO_task;   // T: object poses to move through
+  std::vector<double> task_durations;  // per pose of T [s]; <= 0 or absent: speed limits decide
   core::Vector7 q_start = core::Vector7::Zero();
   HandConfig hand_start = HandConfig::Zero();
   std::vector<GraspCandidate> grasps;
@@ -64,8 +65,8 @@ ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const Co
                                         std::vector<GraspCandidate> grasps);
 
 struct ManipulationOptions {
-  double pregrasp_distance = 0.08;   // [m] retreat along -z_E for the RRT's goal
-  double finger_squeeze = 0.35;      // [rad] commanded beyond q_gr (the paper: +20 deg)
+  double pregrasp_distance = 0.08;     // [m] retreat along -z_E for the RRT's goal
+  double finger_squeeze = 0.35;        // [rad] commanded beyond q_gr (the paper: +20 deg)
   double grasp_finger_velocity = 0.5;  // [rad/s] closing
   // [A] while closing: below the TorqueSwitch breakaway (1 Nm at 1 Nm/A) so the fingers squeeze
   // with their proximal links instead of breaking away.
@@ -96,14 +97,14 @@ struct GraspOutcome {
   int grasp_id = 0;
   double M = 0;
   core::Status status;
-  PlanStep failed_step = PlanStep::kNone;  // kNone when status.ok
+  PlanStep failed_step = PlanStep::kNone;                    // kNone when status.ok
   double ik_cost = std::numeric_limits<double>::infinity();  // of the configuration used
-  int ik_solutions = 0;      // at the grasp pose, within limits
+  int ik_solutions = 0;                                      // at the grasp pose, within limits
   int candidates_tried = 0;  // collision-free IK configurations verified
   core::Vector7 q_grasp = core::Vector7::Zero();
   core::Vector7 q_pregrasp = core::Vector7::Zero();
   std::vector<core::Vector7> q_task;  // configuration at every sample of the task path (step 5)
-  core::Plan plan;  // empty unless status.ok
+  core::Plan plan;                    // empty unless status.ok
   StepTimes time;
 };
 
@@ -148,7 +149,8 @@ struct TopGraspOptions {
   double preshape = 0.3;         // [rad] fingers
   int id = 0;
 };
-GraspCandidate TopGrasp(const CollisionWorld& world, int object, const TopGraspOptions& options = {});
+GraspCandidate TopGrasp(const CollisionWorld& world, int object,
+                        const TopGraspOptions& options = {});
 
 // The fingers' contact configuration for a hand pose X_OE on an object: each finger (F1..F3)
 // closes alone from q_pre in 0.01 rad steps until the hand first touches the exact object, or stops

@@ -62,17 +62,19 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
   for (std::size_t k = 0; k < X_WE_targets.size(); ++k) {
     const core::Pose& X_next = X_WE_targets[k];
     const core::PoseError d = core::ComparePoses(X_prev, X_next);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::max(
-                                  d.position / options.position_step, d.rotation / options.rotation_step))));
-    double t = std::max(d.position / options.max_linear_speed, d.rotation / options.max_angular_speed);
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::max(d.position / options.position_step,
+                                                        d.rotation / options.rotation_step))));
+    double t =
+        std::max(d.position / options.max_linear_speed, d.rotation / options.max_angular_speed);
     if (k < durations.size() && durations[k] > 0) t = durations[k];
     t = std::max(t, 1e-3);
     const double dt = t / n;
     for (int i = 1; i <= n; ++i) {
       const core::Pose X = core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n);
       const auto t0 = std::chrono::steady_clock::now();
-      const std::optional<IkSolution> s = SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump,
-                                                    options.free_neighbours);
+      const std::optional<IkSolution> s =
+          SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump, options.free_neighbours);
       ik_time += Seconds(t0);
       ++out.samples;
       if (!s) {
@@ -86,8 +88,8 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
       const double ratio = (dq.cwiseAbs() / dt).cwiseQuotient(v_max).maxCoeff();
       if (ratio > options.joint_velocity_fraction) {
         std::snprintf(buf, sizeof(buf),
-                      "segment %zu, sample %d/%d: joint speed %.0f %% of the limit (max %.0f %%)", k,
-                      i, n, 100 * ratio, 100 * options.joint_velocity_fraction);
+                      "segment %zu, sample %d/%d: joint speed %.0f %% of the limit (max %.0f %%)",
+                      k, i, n, 100 * ratio, 100 * options.joint_velocity_fraction);
         return finish(core::Status::Fail(buf));
       }
       const auto t1 = std::chrono::steady_clock::now();

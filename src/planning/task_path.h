@@ -1,7 +1,7 @@
 // Task-space trajectory check (the paper's step 5, also used for the straight approach): the hand
 // frame E moves through a list of poses X_WE_k, linearly in position and by slerp in orientation
-// (as the Cartesian effector interpolates MoveTask). The motion is sampled at a stated step; at each
-// sample the IK is solved with the free joint at its previous value and its neighbours, the
+// (as the Cartesian effector interpolates MoveTask). The motion is sampled at a stated step; at
+// each sample the IK is solved with the free joint at its previous value and its neighbours, the
 // solution closest to the previous configuration is kept (bounded joint jump: the closed form can
 // jump branches near singularities, which the arm could not follow), and the configuration is
 // collision-checked. The result is a MoveTask segment list with durations that respect a maximum
@@ -24,14 +24,14 @@ struct TaskPathOptions {
   double rotation_step = 2.0 * M_PI / 180;  // [rad] between samples
   double max_joint_jump = 0.15;             // [rad] largest joint change between two samples
   int free_neighbours = 2;  // free joint tried at q_prev +- k increments, k = 0..free_neighbours
-  double max_linear_speed = 0.05;   // [m/s] of E
-  double max_angular_speed = 0.5;   // [rad/s] of E
+  double max_linear_speed = 0.05;  // [m/s] of E
+  double max_angular_speed = 0.5;  // [rad/s] of E
   // The joint speeds implied by the samples must stay below this fraction of the limits.
   double joint_velocity_fraction = 1.0;
 };
 
 struct TaskPathResult {
-  core::Status status;  // fails naming the segment, the sample and the reason
+  core::Status status;                  // fails naming the segment, the sample and the reason
   std::vector<core::TaskWaypoint> s_r;  // one per target pose
   std::vector<core::Vector7> q;         // the configuration at every sample, start included
   core::Vector7 q_end = core::Vector7::Zero();

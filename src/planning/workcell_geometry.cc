@@ -118,8 +118,8 @@ class Reader {
                        bool is_geom) const {
     for (const char* bad : {"euler", "axisangle", "xyaxes", "zaxis", "fromto"}) {
       if (e->Attribute(bad))
-        throw core::InputError(source_, field,
-                               std::string("placement by '") + bad + "' is not supported (pos/quat)");
+        throw core::InputError(
+            source_, field, std::string("placement by '") + bad + "' is not supported (pos/quat)");
     }
     // bodies take no attributes from <default>
     const std::string pos = is_geom ? Attr(e, cls, "pos", "0 0 0") : Own(e, "pos", "0 0 0");
@@ -143,7 +143,8 @@ class Reader {
     const int conaffinity = std::stoi(Attr(g, cls, "conaffinity", "1"));
     if (contype == 0 && conaffinity == 0) return;  // visual only
     const std::string type = Attr(g, cls, "type", "sphere");
-    const std::vector<double> size = core::ParseNumberList(Attr(g, cls, "size", ""), source_, field + ".size");
+    const std::vector<double> size =
+        core::ParseNumberList(Attr(g, cls, "size", ""), source_, field + ".size");
     auto need = [&](std::size_t n) {
       if (size.size() < n)
         throw core::InputError(source_, field + ".size",

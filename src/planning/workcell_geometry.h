@@ -51,7 +51,8 @@ struct Workcell {
 // collidable geom of an unsupported type (mesh, hfield, ellipsoid), a geom or body placed by
 // anything but pos/quat (euler, axisangle, xyaxes, zaxis, fromto), sizes that are missing or not
 // positive, and a missing `arm_mount_body`.
-Workcell ReadWorkcell(const std::string& mjcf_path, const std::string& arm_mount_body = "arm_mount");
+Workcell ReadWorkcell(const std::string& mjcf_path,
+                      const std::string& arm_mount_body = "arm_mount");
 Workcell ParseWorkcell(const std::string& mjcf_text, const std::string& source,
                        const std::string& arm_mount_body = "arm_mount");
 

@@ -14,13 +14,15 @@ using RowMatrix = Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 }  // namespace
 
 const Vector7& ArmVelocityLimits() {
-  static const Vector7 v = (Vector7() << 110, 110, 128, 128, 204, 184, 184).finished() * M_PI / 180.0;
+  static const Vector7 v =
+      (Vector7() << 110, 110, 128, 128, 204, 184, 184).finished() * M_PI / 180.0;
   return v;
 }
 
 core::Pose SitePose(const mjData* d, int site) {
   core::Pose X = core::Pose::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+  X.linear() =
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
   X.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
   return X;
 }
@@ -59,7 +61,8 @@ void ArmController::Update(const mjModel* m, mjData* d) {
   const ArmCommand& c = command_;
   Vector7 tau = c.tau + bias;
   if (c.mode == ArmMode::kJointImpedance) {
-    const Vector7 D = 2.0 * c.joint_damping_ratio * (c.joint_stiffness.cwiseProduct(m_diag)).cwiseSqrt();
+    const Vector7 D =
+        2.0 * c.joint_damping_ratio * (c.joint_stiffness.cwiseProduct(m_diag)).cwiseSqrt();
     tau += c.joint_stiffness.cwiseProduct(c.q_d - q) + D.cwiseProduct(c.qdot_d - qd);
   } else if (c.mode == ArmMode::kCartesianImpedance) {
     const Eigen::Matrix<double, 6, 7> J = JacobianE(m, d);
@@ -75,16 +78,19 @@ void ArmController::Update(const mjModel* m, mjData* d) {
     Eigen::Matrix<double, 7, 7> M;
     for (int a = 0; a < 7; ++a)
       for (int b = 0; b < 7; ++b) M(a, b) = M_full(dof_[a], dof_[b]);
-    const Eigen::Matrix<double, 7, 7> M_inv = M.ldlt().solve(Eigen::Matrix<double, 7, 7>::Identity());
+    const Eigen::Matrix<double, 7, 7> M_inv =
+        M.ldlt().solve(Eigen::Matrix<double, 7, 7>::Identity());
     const Eigen::Matrix<double, 6, 6> Lambda_inv = J * M_inv * J.transpose();
     const Eigen::Matrix<double, 6, 6> Lambda =
         Lambda_inv.completeOrthogonalDecomposition().pseudoInverse();
-    const Vector6 Dc = 2.0 * c.cartesian_damping_ratio *
-                       (c.cartesian_stiffness.cwiseProduct(Lambda.diagonal().cwiseAbs())).cwiseSqrt();
+    const Vector6 Dc =
+        2.0 * c.cartesian_damping_ratio *
+        (c.cartesian_stiffness.cwiseProduct(Lambda.diagonal().cwiseAbs())).cwiseSqrt();
     const Vector6 F = c.cartesian_stiffness.cwiseProduct(e) + Dc.cwiseProduct(c.twist_d - v);
     // dynamically consistent null space: N = I - J^T Jbar^T, Jbar = M^-1 J^T Lambda
     const Eigen::Matrix<double, 7, 6> Jbar = M_inv * J.transpose() * Lambda;
-    const Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - J.transpose() * Jbar.transpose();
+    const Eigen::Matrix<double, 7, 7> N =
+        Eigen::Matrix<double, 7, 7>::Identity() - J.transpose() * Jbar.transpose();
     const Vector7 Dn = 2.0 * 0.7 * (c.null_stiffness * m_diag).cwiseSqrt();
     tau += J.transpose() * F + N * (c.null_stiffness * (c.q_null - q) - Dn.cwiseProduct(qd));
   }
@@ -95,7 +101,8 @@ void ArmController::Update(const mjModel* m, mjData* d) {
     if (excess > 0) tau(i) -= kVelocityLimitDamping * excess * (qd(i) > 0 ? 1 : -1);
   }
   for (int i = 0; i < 7; ++i) {
-    const double lo = m->actuator_ctrlrange[2 * act_[i]], hi = m->actuator_ctrlrange[2 * act_[i] + 1];
+    const double lo = m->actuator_ctrlrange[2 * act_[i]],
+                 hi = m->actuator_ctrlrange[2 * act_[i] + 1];
     last_tau_(i) = std::clamp(tau(i), lo, hi);
     d->ctrl[act_[i]] = last_tau_(i);
   }

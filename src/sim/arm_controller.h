@@ -1,14 +1,17 @@
 // The simulated KUKA LWR 4+ controller (the real effector E_man), with the KUKA controller's modes:
-// - joint impedance: tau = K (q_d - q) + D (qdot_d - qdot) + b(q, qdot), b = MuJoCo's bias forces of
-//   the arm's joints (gravity, Coriolis), which include the known hand as tool load but not a grasped
-//   object (a separate free body), as the KUKA's model compensates the configured tool only;
+// - joint impedance: tau = K (q_d - q) + D (qdot_d - qdot) + b(q, qdot), b = MuJoCo's bias forces
+// of
+//   the arm's joints (gravity, Coriolis), which include the known hand as tool load but not a
+//   grasped object (a separate free body), as the KUKA's model compensates the configured tool
+//   only;
 // - Cartesian impedance about a commanded pose of the hand frame E:
-//   tau = J^T (K_c e - D_c v) + N (K_n (q_n - q) - D_n qdot) + b, e = [p_d - p; axis-angle of R_d R^T];
+//   tau = J^T (K_c e - D_c v) + N (K_n (q_n - q) - D_n qdot) + b, e = [p_d - p; axis-angle of R_d
+//   R^T];
 // - torque pass-through: tau = tau_cmd + b.
 // Damping follows KUKA's normalised damping ratio: D_i = 2 zeta sqrt(K_i M_ii) (joint) and
 // D_c = 2 zeta sqrt(K_c Lambda_ii) with the operational-space inertia Lambda (Cartesian).
-// Limits: torques are clamped to the KUKA maxima by the actuators' ctrlrange; a joint faster than its
-// KUKA velocity limit is braked by a viscous term kVelocityLimitDamping (qdot - qdot_max).
+// Limits: torques are clamped to the KUKA maxima by the actuators' ctrlrange; a joint faster than
+// its KUKA velocity limit is braked by a viscous term kVelocityLimitDamping (qdot - qdot_max).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -32,24 +35,25 @@ struct ArmCommand {
   ArmMode mode = ArmMode::kJointImpedance;
   Vector7 q_d = Vector7::Zero();
   Vector7 qdot_d = Vector7::Zero();
-  Vector7 joint_stiffness = (Vector7() << 1000, 1000, 800, 800, 400, 300, 200).finished();  // Nm/rad
+  Vector7 joint_stiffness =
+      (Vector7() << 1000, 1000, 800, 800, 400, 300, 200).finished();  // Nm/rad
   double joint_damping_ratio = 0.7;
   core::Pose X_WE_d = core::Pose::Identity();  // hand frame E in the world
   Vector6 twist_d = Vector6::Zero();           // [v; omega] of E in the world (feed-forward)
   Vector6 cartesian_stiffness = (Vector6() << 1000, 1000, 1000, 300, 300, 300).finished();
   double cartesian_damping_ratio = 0.7;
-  Vector7 q_null = Vector7::Zero();            // Cartesian mode: null-space rest configuration
-  double null_stiffness = 20;                  // [Nm/rad]
-  Vector7 tau = Vector7::Zero();               // torque mode (and feed-forward in the others)
+  Vector7 q_null = Vector7::Zero();  // Cartesian mode: null-space rest configuration
+  double null_stiffness = 20;        // [Nm/rad]
+  Vector7 tau = Vector7::Zero();     // torque mode (and feed-forward in the others)
 };
 
 struct ArmState {
   Vector7 q, qdot;
-  Vector7 tau_commanded;   // what the controller asked of the motors (after limits)
-  Vector7 tau_measured;    // joint torque sensors: the motor torque the joints transmit
-  Vector7 tau_model;       // the controller's dynamic model torque b(q, qdot)
-  core::Pose X_WF;         // flange
-  core::Pose X_WE;         // hand frame E
+  Vector7 tau_commanded;  // what the controller asked of the motors (after limits)
+  Vector7 tau_measured;   // joint torque sensors: the motor torque the joints transmit
+  Vector7 tau_model;      // the controller's dynamic model torque b(q, qdot)
+  core::Pose X_WF;        // flange
+  core::Pose X_WE;        // hand frame E
 };
 
 class ArmController {

@@ -77,7 +77,8 @@ void BarrettHandController::Update(mjData* d, double dt) {
   {
     const double q = d->qpos[spread_qpos_], qd = d->qvel[spread_dof_];
     const double limit = command_.max_current(0) * kTorquePerAmp;
-    torque_(0) = std::clamp(kSpreadKp * (theta_(0) - q) + kSpreadKd * (theta_dot_(0) - qd), -limit, limit);
+    torque_(0) =
+        std::clamp(kSpreadKp * (theta_(0) - q) + kSpreadKd * (theta_dot_(0) - qd), -limit, limit);
     d->ctrl[spread_act_] = torque_(0);
   }
   for (int k = 0; k < 3; ++k) {
@@ -92,7 +93,9 @@ void BarrettHandController::Update(mjData* d, double dt) {
       const bool closing = th >= q - 1e-3;
       f.q_hold = closing ? std::max(f.q_hold, q) : q;
       const double brake =
-          closing && q < f.q_hold ? std::clamp(kBrakeKp * (f.q_hold - q) - kBrakeKd * qd, 0.0, kBrakeMax) : 0;
+          closing && q < f.q_hold
+              ? std::clamp(kBrakeKp * (f.q_hold - q) - kBrakeKd * qd, 0.0, kBrakeMax)
+              : 0;
       // the worm keeps the preload it was wound to while blocked, even if the current drops
       if (closing && std::abs(qd) < kBlockedSpeed && tau_motor >= 0.95 * limit && limit > 0)
         f.tau_locked = std::max(f.tau_locked, tau_motor);

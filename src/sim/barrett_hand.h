@@ -4,33 +4,36 @@
 //
 // Model, per finger (all angles are the proximal joint's, distal = proximal / 3 while coupled):
 // - the motor setpoint theta moves towards the target at most at the maximum velocity; the motor
-//   torque is tau = kp (theta - q) + kd (theta_dot - q_dot), clamped to +-(current limit x kTorquePerAmp);
-//   a blocked finger therefore squeezes with the current-limited torque;
+//   torque is tau = kp (theta - q) + kd (theta_dot - q_dot), clamped to +-(current limit x
+//   kTorquePerAmp); a blocked finger therefore squeezes with the current-limited torque;
 // - worm brake: while the motor closes the finger, the finger cannot be pushed back open beyond the
-//   largest angle it reached (a one-way stiff spring), and it keeps the torque it was wound to while
-//   blocked even when the current drops, as the real worm is not back-drivable; opening releases both;
-// - TorqueSwitch: when the proximal link is blocked (speed below kBlockedSpeed) with the motor torque
-//   at or above kBreakawayTorque for kBreakawayTime, the clutch slips: the proximal link is locked at its
-//   break angle q_b, the distal coupling (an equality constraint) is switched off and the motor drives
-//   the distal alone towards theta / 3; it re-engages when the setpoint opens back below q_b.
+//   largest angle it reached (a one-way stiff spring), and it keeps the torque it was wound to
+//   while blocked even when the current drops, as the real worm is not back-drivable; opening
+//   releases both;
+// - TorqueSwitch: when the proximal link is blocked (speed below kBlockedSpeed) with the motor
+// torque
+//   at or above kBreakawayTorque for kBreakawayTime, the clutch slips: the proximal link is locked
+//   at its break angle q_b, the distal coupling (an equality constraint) is switched off and the
+//   motor drives the distal alone towards theta / 3; it re-engages when the setpoint opens back
+//   below q_b.
 // - spread: F1 and F2 mirrored through an equality, one position-controlled motor.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
-#include <array>
 #include <Eigen/Core>
+#include <array>
 
 namespace wg::sim {
 
 // Joint torque per ampere of motor current at the finger joints: 0.0177 Nm/A (motor constant)
 // x 125 (proximal reduction) x ~0.45 (worm efficiency), shared robot_facts.md 2.4 and 2.6.
 constexpr double kTorquePerAmp = 1.0;
-constexpr double kBreakawayTorque = 1.0;  // [Nm] proximal torque at which the clutch slips
-constexpr double kBreakawayTime = 0.02;   // [s] the torque must persist this long
-constexpr double kBlockedSpeed = 0.05;    // [rad/s]
-constexpr double kProximalMax = 2.443389; // 140 deg
-constexpr double kDistalMax = 0.837733;   // 48 deg
+constexpr double kBreakawayTorque = 1.0;   // [Nm] proximal torque at which the clutch slips
+constexpr double kBreakawayTime = 0.02;    // [s] the torque must persist this long
+constexpr double kBlockedSpeed = 0.05;     // [rad/s]
+constexpr double kProximalMax = 2.443389;  // 140 deg
+constexpr double kDistalMax = 0.837733;    // 48 deg
 constexpr double kSpreadMax = M_PI;
 
 // Motor order: 0 spread, 1 F1, 2 F2, 3 F3. Angles: spread and proximal joint angles [rad].
@@ -41,7 +44,7 @@ struct HandCommand {
 };
 
 struct HandState {
-  Eigen::Vector4d q = Eigen::Vector4d::Zero();        // spread, F1/F2/F3 proximal
+  Eigen::Vector4d q = Eigen::Vector4d::Zero();         // spread, F1/F2/F3 proximal
   Eigen::Vector3d q_distal = Eigen::Vector3d::Zero();  // F1/F2/F3 distal (relative) joint
   Eigen::Vector4d setpoint = Eigen::Vector4d::Zero();  // motor setpoints theta
   Eigen::Vector4d torque = Eigen::Vector4d::Zero();    // motor torque at the joint
@@ -54,7 +57,8 @@ class BarrettHandController {
   // the model has no BarrettHand. `m` must outlive the controller (its eq_active is switched).
   explicit BarrettHandController(mjModel* m);
 
-  // Sets the hand's configuration directly (before the simulation starts): joints, setpoints, brakes.
+  // Sets the hand's configuration directly (before the simulation starts): joints, setpoints,
+  // brakes.
   void Reset(mjData* d, const Eigen::Vector4d& q);
   void SetCommand(const HandCommand& command);
   const HandCommand& command() const { return command_; }
@@ -69,9 +73,9 @@ class BarrettHandController {
     int prox_act, dist_act, coupling_eq;
     bool broken = false;
     double q_break = 0;
-    double q_hold = 0;          // worm brake: largest angle reached while closing
+    double q_hold = 0;  // worm brake: largest angle reached while closing
     double blocked_time = 0;
-    double tau_locked = 0;      // worm preload: the largest motor torque wound in while blocked
+    double tau_locked = 0;  // worm preload: the largest motor torque wound in while blocked
   };
   double MotorTorque(double theta, double theta_dot, double q, double qdot, double limit) const;
 

@@ -6,8 +6,8 @@
 
 namespace wg::sim {
 
-GraspTrial RunGraspTrial(HandSimulation& hs, const grasp::GraspRecord& g, const Eigen::Vector3d& pull_O,
-                         const GraspTrialParams& p) {
+GraspTrial RunGraspTrial(HandSimulation& hs, const grasp::GraspRecord& g,
+                         const Eigen::Vector3d& pull_O, const GraspTrialParams& p) {
   GraspTrial trial;
   trial.grasp_id = g.id;
   const double dt = hs.model()->opt.timestep;

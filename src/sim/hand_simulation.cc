@@ -35,7 +35,8 @@ void HandSimulation::Init() {
   // E in the mount frame (the adapter), read from the compiled model
   const int mount = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
   core::Pose X_WM = core::Pose::Identity();
-  X_WM.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * mount);
+  X_WM.linear() =
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * mount);
   X_WM.translation() = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * mount);
   X_mount_E_ = X_WM.inverse() * SitePose(data_.get(), palm_site_);
 }
@@ -68,7 +69,8 @@ core::Pose HandSimulation::HandPose() const { return SitePose(data_.get(), palm_
 
 core::Pose HandSimulation::ObjectPose() const {
   core::Pose X = core::Pose::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * object_body_);
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat +
+                                                                              9 * object_body_);
   X.translation() = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * object_body_);
   return X;
 }

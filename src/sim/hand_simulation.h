@@ -18,11 +18,11 @@ namespace wg::sim {
 
 // A contact between the hand and the object, in the object frame O.
 struct HandObjectContact {
-  Eigen::Vector3d p_O;       // contact point
-  Eigen::Vector3d n_O;       // unit normal pointing into the object (the direction the finger pushes)
-  double normal_force = 0;   // [N]
-  double friction = 0;       // Coulomb coefficient of the pair
-  std::string hand_body;     // which link touches
+  Eigen::Vector3d p_O;  // contact point
+  Eigen::Vector3d n_O;  // unit normal pointing into the object (the direction the finger pushes)
+  double normal_force = 0;  // [N]
+  double friction = 0;      // Coulomb coefficient of the pair
+  std::string hand_body;    // which link touches
 };
 
 class HandSimulation {

@@ -21,15 +21,24 @@ void OnMujocoError(const char* msg) {
 
 const char* WarningName(int i) {
   switch (i) {
-    case mjWARN_INERTIA: return "inertia matrix is too close to singular";
-    case mjWARN_CONTACTFULL: return "too many contacts (nconmax exceeded)";
-    case mjWARN_CNSTRFULL: return "too many constraints (njmax exceeded)";
-    case mjWARN_VGEOMFULL: return "too many visual geoms";
-    case mjWARN_BADQPOS: return "NaN, Inf or huge value in QPOS (simulation diverged)";
-    case mjWARN_BADQVEL: return "NaN, Inf or huge value in QVEL (simulation diverged)";
-    case mjWARN_BADQACC: return "NaN, Inf or huge value in QACC (simulation diverged)";
-    case mjWARN_BADCTRL: return "NaN, Inf or huge value in CTRL";
-    default: return "unknown warning";
+    case mjWARN_INERTIA:
+      return "inertia matrix is too close to singular";
+    case mjWARN_CONTACTFULL:
+      return "too many contacts (nconmax exceeded)";
+    case mjWARN_CNSTRFULL:
+      return "too many constraints (njmax exceeded)";
+    case mjWARN_VGEOMFULL:
+      return "too many visual geoms";
+    case mjWARN_BADQPOS:
+      return "NaN, Inf or huge value in QPOS (simulation diverged)";
+    case mjWARN_BADQVEL:
+      return "NaN, Inf or huge value in QVEL (simulation diverged)";
+    case mjWARN_BADQACC:
+      return "NaN, Inf or huge value in QACC (simulation diverged)";
+    case mjWARN_BADCTRL:
+      return "NaN, Inf or huge value in CTRL";
+    default:
+      return "unknown warning";
   }
 }
 
@@ -59,7 +68,8 @@ ModelPtr CompileModel(const std::string& xml, const FileMap& files, const std::s
   char error[1024] = "";
   mjModel* m = mj_loadXML(main_name.c_str(), vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!m) throw core::InputError(source, "", std::string("MuJoCo could not compile the model: ") + error);
+  if (!m)
+    throw core::InputError(source, "", std::string("MuJoCo could not compile the model: ") + error);
   if (error[0]) spdlog::warn("MuJoCo compiler: {}", error);
   return ModelPtr(m);
 }

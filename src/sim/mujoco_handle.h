@@ -1,5 +1,6 @@
 // RAII ownership of MuJoCo models and data, model loading from in-memory files, and a process-wide
-// error/warning handler that turns MuJoCo's C callbacks into checkable state (never throwing across them).
+// error/warning handler that turns MuJoCo's C callbacks into checkable state (never throwing across
+// them).
 #pragma once
 
 #include <mujoco/mujoco.h>

@@ -58,10 +58,11 @@ XMLElement* Section(XMLDocument& doc, const char* name) {
   return root->InsertNewChildElement(name);
 }
 
-// Merges model `src` into `dst`: its worldbody bodies go under dst's body `attach_to`; its defaults,
-// assets, contacts, equalities, actuators and sensors are appended to dst's sections. Compiler,
-// option, size and visual stay those of dst.
-void Attach(XMLDocument& dst, const std::string& dst_source, const std::string& attach_to, XMLDocument& src) {
+// Merges model `src` into `dst`: its worldbody bodies go under dst's body `attach_to`; its
+// defaults, assets, contacts, equalities, actuators and sensors are appended to dst's sections.
+// Compiler, option, size and visual stay those of dst.
+void Attach(XMLDocument& dst, const std::string& dst_source, const std::string& attach_to,
+            XMLDocument& src) {
   XMLElement* target = FindBody(Section(dst, "worldbody"), attach_to);
   if (!target) throw core::InputError(dst_source, attach_to, "no body of that name to attach to");
   for (XMLElement* e = src.RootElement()->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -73,7 +74,9 @@ void Attach(XMLDocument& dst, const std::string& dst_source, const std::string& 
   }
 }
 
-XMLElement* Add(XMLElement* parent, const char* name) { return parent->InsertNewChildElement(name); }
+XMLElement* Add(XMLElement* parent, const char* name) {
+  return parent->InsertNewChildElement(name);
+}
 
 void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene, bool free_joint) {
   XMLElement* world = Section(doc, "worldbody");

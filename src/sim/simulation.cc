@@ -19,7 +19,8 @@ Simulation::Simulation(const core::Scenario& scenario)
   ArmCommand hold;
   hold.q_d = scenario.robot.q0;
   arm_->SetCommand(hold);
-  // a consistent state at t = 0: controls computed once, so the torque sensors read the holding torque
+  // a consistent state at t = 0: controls computed once, so the torque sensors read the holding
+  // torque
   mj_forward(model_.get(), data_.get());
   arm_->Update(model_.get(), data_.get());
   hand_->Update(data_.get(), 0.0);
@@ -63,7 +64,8 @@ core::Pose Simulation::BodyPose(const std::string& body) const {
 }
 
 core::Pose Simulation::ObjectPose(const std::string& name) const {
-  if (!scenario_.FindObject(name)) throw core::InputError(scenario_.file, "objects", "no object named " + name);
+  if (!scenario_.FindObject(name))
+    throw core::InputError(scenario_.file, "objects", "no object named " + name);
   return BodyPose(name);
 }
 
@@ -74,13 +76,16 @@ core::Wrench Simulation::WristWrenchE() const {
   const core::Pose X_WS = SitePose(data_.get(), ft_site_);
   const Eigen::Vector3d f_S(data_->sensordata[ft_force_adr_], data_->sensordata[ft_force_adr_ + 1],
                             data_->sensordata[ft_force_adr_ + 2]);
-  const Eigen::Vector3d t_S(data_->sensordata[ft_torque_adr_], data_->sensordata[ft_torque_adr_ + 1],
+  const Eigen::Vector3d t_S(data_->sensordata[ft_torque_adr_],
+                            data_->sensordata[ft_torque_adr_ + 1],
                             data_->sensordata[ft_torque_adr_ + 2]);
-  const Eigen::Vector3d g_S = X_WS.linear().transpose() * Eigen::Vector3d(0, 0, model_->opt.gravity[2]);
+  const Eigen::Vector3d g_S =
+      X_WS.linear().transpose() * Eigen::Vector3d(0, 0, model_->opt.gravity[2]);
   // the arm holds the hand's weight: f_hold = -m g, applied through the hand's centre of mass
   const Eigen::Vector3d f_weight_S = -hand_mass_ * g_S;
   // the hand's centre of mass moves with its fingers: take the current one
-  const Eigen::Vector3d com_W = Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * hand_mount_);
+  const Eigen::Vector3d com_W =
+      Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * hand_mount_);
   const Eigen::Vector3d t_weight_S = (X_WS.inverse() * com_W).cross(f_weight_S);
   // wrench the environment exerts on the hand = -(sensor - weight part), i.e. what the arm must add
   core::Wrench w_S;

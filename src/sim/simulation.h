@@ -1,6 +1,6 @@
 // The simulated hardware of a scenario: the composed workcell model stepped at 1 kHz with the
-// arm and hand controllers, tactile pads, the wrist force/torque sensor and the objects' true poses.
-// It knows nothing about plans: the agent's virtual effectors command it.
+// arm and hand controllers, tactile pads, the wrist force/torque sensor and the objects' true
+// poses. It knows nothing about plans: the agent's virtual effectors command it.
 #pragma once
 
 #include <memory>
@@ -31,8 +31,8 @@ class Simulation {
   // the hand at robot.hand_q0, the objects at their poses. Throws core::InputError for bad input.
   explicit Simulation(const core::Scenario& scenario);
 
-  // One 1 ms step: controllers, then physics. Throws SimulationError on divergence (NaN, instability)
-  // or contact/constraint overflow, naming the simulated time.
+  // One 1 ms step: controllers, then physics. Throws SimulationError on divergence (NaN,
+  // instability) or contact/constraint overflow, naming the simulated time.
   void Step();
   void StepFor(double seconds);
   double time() const { return data_->time; }
@@ -48,7 +48,8 @@ class Simulation {
   core::Pose ObjectPose(const std::string& name) const;
   core::Pose BodyPose(const std::string& body) const;
   // Wrench the hand exerts on the arm's flange, from the wrist F/T sensor, expressed in frame E
-  // about E's origin, with the hand's own weight removed (ground truth for the tool wrench estimate).
+  // about E's origin, with the hand's own weight removed (ground truth for the tool wrench
+  // estimate).
   core::Wrench WristWrenchE() const;
 
   const mjModel* model() const { return model_.get(); }

@@ -15,7 +15,8 @@ std::array<TactileCell, kCellsPerPad> MakeFingertipCells() {
   const double col_z[3] = {5.2, 0.0, -5.2};
   std::array<TactileCell, kCellsPerPad> cells{};
   for (int r = 0; r < 8; ++r) {
-    // the pad wraps round the tip: normals of the curved rows point from the tip's centre of curvature
+    // the pad wraps round the tip: normals of the curved rows point from the tip's centre of
+    // curvature
     Eigen::Vector3d normal(0, -1, 0);
     if (r >= 5) normal = Eigen::Vector3d(row_x[r] - 46.0, row_y[r], 0).normalized();
     for (int c = 0; c < 3; ++c) {
@@ -36,7 +37,8 @@ std::array<TactileCell, kCellsPerPad> MakePalmCells() {
   for (int r = 0; r < 4; ++r)
     for (int k = 0; k < row_n[r]; ++k) {
       const double x = (k - (row_n[r] - 1) / 2.0) * 11.0;
-      cells[i++] = {Eigen::Vector3d(x, row_y[r], 77.5) * 1e-3, Eigen::Vector3d::UnitZ(), 1.0 * 0.97};
+      cells[i++] = {Eigen::Vector3d(x, row_y[r], 77.5) * 1e-3, Eigen::Vector3d::UnitZ(),
+                    1.0 * 0.97};
     }
   return cells;
 }
@@ -55,13 +57,17 @@ const std::array<TactileCell, kCellsPerPad>& PalmCells() {
 TactileSensor::TactileSensor(const mjModel* m) {
   const char* pads[4] = {"palm", "f1", "f2", "f3"};
   for (int p = 0; p < 4; ++p) {
-    const std::string body = p == 0 ? "hand_palm_link" : std::string("hand_") + pads[p] + "_distal_link";
+    const std::string body =
+        p == 0 ? "hand_palm_link" : std::string("hand_") + pads[p] + "_distal_link";
     body_[p] = RequireId(m, mjOBJ_BODY, body);
-    touch_adr_[p] = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, std::string("hand_") + pads[p] + "_touch")];
+    touch_adr_[p] =
+        m->sensor_adr[RequireId(m, mjOBJ_SENSOR, std::string("hand_") + pads[p] + "_touch")];
     // the pad's extent is its touch site's box (an axis-aligned box in the body frame)
     const int site = RequireId(m, mjOBJ_SITE, std::string("hand_") + pads[p] + "_pad");
-    pad_center_[p] = Eigen::Vector3d(m->site_pos[3 * site], m->site_pos[3 * site + 1], m->site_pos[3 * site + 2]);
-    pad_half_[p] = Eigen::Vector3d(m->site_size[3 * site], m->site_size[3 * site + 1], m->site_size[3 * site + 2]);
+    pad_center_[p] = Eigen::Vector3d(m->site_pos[3 * site], m->site_pos[3 * site + 1],
+                                     m->site_pos[3 * site + 2]);
+    pad_half_[p] = Eigen::Vector3d(m->site_size[3 * site], m->site_size[3 * site + 1],
+                                   m->site_size[3 * site + 2]);
   }
 }
 

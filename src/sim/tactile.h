@@ -2,12 +2,12 @@
 // robot_facts.md 2.7, and how the simulation produces their pressures.
 //
 // Why not one MuJoCo touch site per cell: contact points are few and sit at geometric features
-// (box corners, capsule ends), not at the pressure centre, so 5 x 5 mm sites on a smooth finger miss
-// most contacts (shared mujoco_grasping.md). Instead each contact on a pad body is projected onto the
-// pad and its normal force is spread over the cells by a Gaussian kernel of width kSpreadSigma (the
-// elastomer's spreading), normalised so that the cells of a pad sum exactly to the normal force of the
-// contacts that land on it. One MuJoCo touch sensor per pad (a site covering the pad) measures the pad
-// total independently, as ground truth for tests.
+// (box corners, capsule ends), not at the pressure centre, so 5 x 5 mm sites on a smooth finger
+// miss most contacts (shared mujoco_grasping.md). Instead each contact on a pad body is projected
+// onto the pad and its normal force is spread over the cells by a Gaussian kernel of width
+// kSpreadSigma (the elastomer's spreading), normalised so that the cells of a pad sum exactly to
+// the normal force of the contacts that land on it. One MuJoCo touch sensor per pad (a site
+// covering the pad) measures the pad total independently, as ground truth for tests.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -19,7 +19,7 @@
 namespace wg::sim {
 
 constexpr int kCellsPerPad = 24;
-constexpr int kTactileCells = 96;  // order: palm, F1, F2, F3 (the pad index * 24 + cell)
+constexpr int kTactileCells = 96;             // order: palm, F1, F2, F3 (the pad index * 24 + cell)
 constexpr double kSpreadSigma = 0.0025;       // [m]
 constexpr double kPressureLsb = 1.0 / 256.0;  // [N/cm^2] per 12-bit count
 constexpr int kPressureMaxCount = 4095;
@@ -31,15 +31,16 @@ struct TactileCell {
 };
 
 // The 24 cells of a fingertip pad in the distal link frame (index = 3 * row + column) and of the
-// palm pad in the palm frame (rows y = +15.9, +5.3, -5.3, -15.9 mm with 5, 7, 7, 5 cells, x ascending).
+// palm pad in the palm frame (rows y = +15.9, +5.3, -5.3, -15.9 mm with 5, 7, 7, 5 cells, x
+// ascending).
 const std::array<TactileCell, kCellsPerPad>& FingertipCells();
 const std::array<TactileCell, kCellsPerPad>& PalmCells();
 
 struct TactileReading {
   Eigen::Matrix<double, kTactileCells, 1> pressure;  // [N/cm^2], 12-bit quantised
-  Eigen::Vector4d pad_force;       // [N] sum over each pad of pressure x area (before quantisation)
-  Eigen::Vector4d contact_force;   // [N] normal force of the contacts that landed on each pad
-  Eigen::Vector4d touch_sensor;    // [N] MuJoCo's touch sensor of each pad (independent)
+  Eigen::Vector4d pad_force;      // [N] sum over each pad of pressure x area (before quantisation)
+  Eigen::Vector4d contact_force;  // [N] normal force of the contacts that landed on each pad
+  Eigen::Vector4d touch_sensor;   // [N] MuJoCo's touch sensor of each pad (independent)
   int saturated_cells = 0;
 };
 

@@ -15,7 +15,8 @@ core::Image Tag36h11Image(int id, int pixels_per_cell = 12);
 // PNG bytes of an image (for MuJoCo textures in the virtual file system and for --save-model).
 std::vector<unsigned char> EncodePng(const core::Image& image);
 
-// Printed width of a tag whose black square has edge `tag_size` (AprilTag's tagsize = 8 of 10 cells).
+// Printed width of a tag whose black square has edge `tag_size` (AprilTag's tagsize = 8 of 10
+// cells).
 inline double PrintedTagWidth(double tag_size) { return tag_size * 10.0 / 8.0; }
 
 }  // namespace wg::sim

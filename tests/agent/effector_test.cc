@@ -41,10 +41,12 @@ TEST(GripperEffector, ProfileNeverExceedsTheMaximumVelocityAndEndsOnTime) {
     hand.Advance(kDt);
     t += kDt;
     const Eigen::Vector4d q = hand.Read().q;
-    for (int k = 0; k < 4; ++k) EXPECT_LE(std::abs(q(k) - previous(k)) / kDt, a.qdot(k) * 1.05 + 1e-9);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_LE(std::abs(q(k) - previous(k)) / kDt, a.qdot(k) * 1.05 + 1e-9);
     previous = q;
   }
-  // the slowest joint: F1, 2.0 rad at 1.0 rad/s with 8 rad/s^2: T = 2 + 1/8; then 0.1 s of stillness
+  // the slowest joint: F1, 2.0 rad at 1.0 rad/s with 8 rad/s^2: T = 2 + 1/8; then 0.1 s of
+  // stillness
   ASSERT_GT(t_done, 0);
   EXPECT_NEAR(t_done, 2.0 + 1.0 / 8.0 + 0.1, 0.01);
   EXPECT_NEAR((hand.Read().q - a.q).norm(), 0, 1e-9);
@@ -111,7 +113,8 @@ TEST(ManipulatorEffector, BlockedJointRaisesTheToleranceErrorAndStops) {
   e_man.StartJoint(a, 0.0);
   EffectorStatus s;
   double t = 0;
-  for (int i = 0; i < 3000 && s.state != EffectorState::kError; ++i) s = e_man.Step(t), arm.Advance(kDt), t += kDt;
+  for (int i = 0; i < 3000 && s.state != EffectorState::kError; ++i)
+    s = e_man.Step(t), arm.Advance(kDt), t += kDt;
   ASSERT_EQ(s.state, EffectorState::kError);
   EXPECT_NE(s.reason.find("joint 4 (arm_3_joint) tracking error"), std::string::npos) << s.reason;
   // it stopped commanding the motion: the setpoint holds where the arm is
@@ -126,10 +129,11 @@ TEST(ManipulatorEffector, EstimatesTheToolWrenchFromJointTorques) {
   // a Jacobian of full row rank; an external force F on E gives tau_ext = -J^T F... measured as
   // tau_measured - tau_model = -J^T F (the motors hold it)
   Eigen::Matrix<double, 6, 7> J;
-  J << 1, 0, 0, 0.2, 0, 0, 0.1, 0, 1, 0, 0, 0.3, 0, 0, 0, 0, 1, 0, 0, 0.5, 0, 0, 0, 0, 1, 0, 0, 0.2, 0.1, 0, 0, 0,
-      1, 0, 0, 0, 0.1, 0, 0, 0, 1, 0.3;
+  J << 1, 0, 0, 0.2, 0, 0, 0.1, 0, 1, 0, 0, 0.3, 0, 0, 0, 0, 1, 0, 0, 0.5, 0, 0, 0, 0, 1, 0, 0, 0.2,
+      0.1, 0, 0, 0, 1, 0, 0, 0, 0.1, 0, 0, 0, 1, 0.3;
   arm.reading().J_WE = J;
-  arm.reading().X_WE.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  arm.reading().X_WE.linear() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   core::Wrench F_W;
   F_W << 0, 0, -4.905, 0.1, 0, 0;  // the weight of 0.5 kg and a small moment, world frame
   arm.tau_ext_ = -J.transpose() * F_W;
@@ -171,7 +175,8 @@ TEST(PlanExecutor, RunsActionsInOrderAndReportsTheFailingAction) {
   }
   ASSERT_EQ(s.state, ExecutionState::kFailed);
   EXPECT_EQ(s.action, 2);
-  EXPECT_NE(s.reason.find("action 2 (Grasp): finger F3 has no contact"), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("action 2 (Grasp): finger F3 has no contact"), std::string::npos)
+      << s.reason;
   ASSERT_TRUE(exec.grasp().has_value());
   EXPECT_GT(t, 0.5);  // the MoveJoint and the MoveGripper ran first
 }

@@ -18,11 +18,13 @@ class FakeArm : public ArmInterface {
     if (setpoint_.mode == ArmControlMode::kJointImpedance) {
       const Vector7 before = reading_.q;
       reading_.q += (setpoint_.q_d - reading_.q) * std::min(1.0, dt / lag_);
-      if (blocked_joint_ >= 0) reading_.q(blocked_joint_) = std::min(reading_.q(blocked_joint_), wall_);
+      if (blocked_joint_ >= 0)
+        reading_.q(blocked_joint_) = std::min(reading_.q(blocked_joint_), wall_);
       reading_.qdot = (reading_.q - before) / dt;
     } else {
       core::Pose& X = reading_.X_WE;
-      X.translation() += (setpoint_.X_WE_d.translation() - X.translation()) * std::min(1.0, dt / lag_);
+      X.translation() +=
+          (setpoint_.X_WE_d.translation() - X.translation()) * std::min(1.0, dt / lag_);
       X.linear() = setpoint_.X_WE_d.linear();
     }
     reading_.tau_measured = tau_ext_ + reading_.tau_model;
@@ -47,8 +49,9 @@ class FakeHand : public HandInterface {
   void Command(const HandSetpoint& sp) override { setpoint_ = sp; }
   void Advance(double dt) {
     for (int k = 0; k < 4; ++k) {
-      const double step = std::clamp(setpoint_.target(k) - reading_.q(k), -setpoint_.max_velocity(k) * dt,
-                                     setpoint_.max_velocity(k) * dt);
+      const double step =
+          std::clamp(setpoint_.target(k) - reading_.q(k), -setpoint_.max_velocity(k) * dt,
+                     setpoint_.max_velocity(k) * dt);
       reading_.q(k) += step;
       if (k > 0 && reading_.q(k) > obstacle_(k - 1)) {
         reading_.q(k) = obstacle_(k - 1);

@@ -59,7 +59,8 @@ class FakeReceptor : public MarkerReceptor {
 
 // Two grasps: a three-finger force-closure grasp and a one-contact grasp that resists nothing
 // but a push (M = 0 under gravity pulling away from it).
-grasp::GraspRecord Record(int id, std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts) {
+grasp::GraspRecord Record(int id,
+                          std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts) {
   grasp::GraspRecord g;
   g.id = id;
   g.object = "box";
@@ -78,9 +79,12 @@ class FakeGrasps : public GraspSource {
     if (fail) return {core::Status::Fail("database refused"), {}, false};
     progress(1, 1);
     GraspSet set;
-    set.grasps.push_back(Record(1, {{{0, 0, 0.1}, {0, 0, -1}}}));  // pushes down on top: useless against gravity
+    set.grasps.push_back(
+        Record(1, {{{0, 0, 0.1}, {0, 0, -1}}}));  // pushes down on top: useless against gravity
     if (only_useless) return set;
-    set.grasps.push_back(Record(2, {{{0.03, 0, 0}, {-1, 0, 0}}, {{-0.03, 0.01, 0}, {1, 0, 0}}, {{-0.03, -0.01, 0}, {1, 0, 0}}}));
+    set.grasps.push_back(Record(2, {{{0.03, 0, 0}, {-1, 0, 0}},
+                                    {{-0.03, 0.01, 0}, {1, 0, 0}},
+                                    {{-0.03, -0.01, 0}, {1, 0, 0}}}));
     return set;
   }
   bool fail = false;
@@ -90,8 +94,8 @@ class FakeGrasps : public GraspSource {
 class FakePlanner : public TaskPlanner {
  public:
   planning::ManipulationResult Plan(const perception::EnvironmentModel& env,
-                                    const std::vector<planning::GraspCandidate>& grasps, const core::Vector7&,
-                                    const Eigen::Vector4d&) override {
+                                    const std::vector<planning::GraspCandidate>& grasps,
+                                    const core::Vector7&, const Eigen::Vector4d&) override {
     seen_grasps = grasps;
     seen_pose = env.Find("box")->X_WO;
     planning::ManipulationResult r;
@@ -143,7 +147,8 @@ TEST(Fsm, SuccessRunsEveryBehaviourInOrder) {
   Rig rig;
   rig.Run();
   ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason : "");
-  EXPECT_EQ(rig.Sequence(), (std::vector<std::string>{"B_env", "B_gengr", "B_plan", "B_tkex", "B_grver"}));
+  EXPECT_EQ(rig.Sequence(),
+            (std::vector<std::string>{"B_env", "B_gengr", "B_plan", "B_tkex", "B_grver"}));
   for (const auto& r : rig.c->history()) {
     EXPECT_EQ(r.status, "ok");
     EXPECT_GE(r.t_end, r.t_start);
@@ -175,7 +180,8 @@ TEST(Fsm, NoMarkerSeenFailsInBenv) {
   ASSERT_EQ(rig.c->state(), Behaviour::kFailure);
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kEnv);
-  EXPECT_NE(rig.c->failure()->reason.find("not localised"), std::string::npos) << rig.c->failure()->reason;
+  EXPECT_NE(rig.c->failure()->reason.find("not localised"), std::string::npos)
+      << rig.c->failure()->reason;
   EXPECT_EQ(rig.Sequence().size(), 1u);
 }
 
@@ -194,7 +200,8 @@ TEST(Fsm, PlannerFindingNoPlanFailsInBplan) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
-  EXPECT_NE(rig.c->failure()->reason.find("no plan for any of the 1 grasps of G_best"), std::string::npos)
+  EXPECT_NE(rig.c->failure()->reason.find("no plan for any of the 1 grasps of G_best"),
+            std::string::npos)
       << rig.c->failure()->reason;
   EXPECT_NE(rig.c->failure()->reason.find("no IK solution"), std::string::npos);
 }
@@ -205,7 +212,8 @@ TEST(Fsm, NoGraspResistingTheTaskFailsSelectionInBplan) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
-  EXPECT_NE(rig.c->failure()->reason.find("task-oriented selection"), std::string::npos) << rig.c->failure()->reason;
+  EXPECT_NE(rig.c->failure()->reason.find("task-oriented selection"), std::string::npos)
+      << rig.c->failure()->reason;
   EXPECT_TRUE(rig.planner.seen_grasps.empty());  // the planner is never asked
 }
 
@@ -215,7 +223,8 @@ TEST(Fsm, FingerWithoutContactFailsInBtkex) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kTaskExecution);
-  EXPECT_NE(rig.c->failure()->reason.find("action 1 (Grasp): finger F2 has no contact"), std::string::npos)
+  EXPECT_NE(rig.c->failure()->reason.find("action 1 (Grasp): finger F2 has no contact"),
+            std::string::npos)
       << rig.c->failure()->reason;
   EXPECT_GT(rig.c->failure()->t_end, 0.0);  // failed at the simulated time of the Grasp
 }

@@ -1,8 +1,6 @@
 // The command line end to end: exit codes, messages naming the file and field, video frame counts.
 #include <gtest/gtest.h>
 
-#include "common/run_command.h"
-
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -10,10 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/run_command.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
 
 struct CliRun {
   int code;
@@ -21,7 +20,8 @@ struct CliRun {
 };
 
 CliRun Exec(const std::string& args, bool merge_stderr = true) {
-  const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : ""));
+  const auto r =
+      wg::testing::RunCommand(std::string(WG_BINARY) + " " + args + (merge_stderr ? " 2>&1" : ""));
   return {r.code, r.output};
 }
 
@@ -61,10 +61,14 @@ TEST(Cli, BadScenariosExit2NamingTheFileAndTheField) {
   const Case cases[] = {
       {(d / "missing.yaml").string(), "missing.yaml: cannot open the scenario file"},
       {scenario("syntax.yaml", "name: [broken\n"), "syntax.yaml: YAML syntax error at line"},
-      {scenario("no_mass.yaml", DefaultWith("    mass: 0.5\n", "")), "objects[0].mass: missing required field"},
-      {scenario("typed.yaml", DefaultWith("mass: 0.5", "mass: heavy")), "objects[0].mass: has the wrong type"},
-      {scenario("face.yaml", DefaultWith("face: +z", "face: top")), "objects[0].markers[1].face: unknown face 'top'"},
-      {scenario("negative.yaml", DefaultWith("mass: 0.5", "mass: -0.5")), "objects[0].mass: must be a positive number"},
+      {scenario("no_mass.yaml", DefaultWith("    mass: 0.5\n", "")),
+       "objects[0].mass: missing required field"},
+      {scenario("typed.yaml", DefaultWith("mass: 0.5", "mass: heavy")),
+       "objects[0].mass: has the wrong type"},
+      {scenario("face.yaml", DefaultWith("face: +z", "face: top")),
+       "objects[0].markers[1].face: unknown face 'top'"},
+      {scenario("negative.yaml", DefaultWith("mass: 0.5", "mass: -0.5")),
+       "objects[0].mass: must be a positive number"},
   };
   for (const Case& c : cases) {
     const CliRun r = Exec("sim " + c.file + " --duration 0.01");
@@ -82,8 +86,10 @@ TEST(Cli, BadPlansExit2NamingTheActionAndField) {
   };
   const Case cases[] = {
       {"actions:\n  - Fly: {}\n", "actions[0]: unknown action 'Fly'"},
-      {"actions:\n  - MoveJoint: {s_q: [{q: [0, 0, 0], t: 1}]}\n", "actions[0].MoveJoint.s_q[0].q: must be a list of 7"},
-      {"actions:\n  - Grasp: {}\n  - MoveJoint: {s_q: [{q: [0,0,0,0,0,0,0], t: 1}, {q: [0,0,0,0,0,0,0], t: -1}]}\n",
+      {"actions:\n  - MoveJoint: {s_q: [{q: [0, 0, 0], t: 1}]}\n",
+       "actions[0].MoveJoint.s_q[0].q: must be a list of 7"},
+      {"actions:\n  - Grasp: {}\n  - MoveJoint: {s_q: [{q: [0,0,0,0,0,0,0], t: 1}, {q: "
+       "[0,0,0,0,0,0,0], t: -1}]}\n",
        "actions[1].MoveJoint.s_q[1].t: segment durations must be positive"},
       {"actions:\n  - MoveTask: {s_r: [{pose: [0.5, 0, 1, 0, 0, 0, 0], t: 1}]}\n",
        "actions[0].MoveTask.s_r[0].pose: quaternion has zero norm"},
@@ -100,19 +106,24 @@ TEST(Cli, BadPlansExit2NamingTheActionAndField) {
 
 TEST(Cli, ScriptOutcomeIsTheExitCode) {
   const fs::path d = TempDir();
-  const std::string in_air = Write(d, "air.yaml",
-                                   "actions:\n  - MoveGripper: {q: [0, 1, 1, 1], qdot: [2, 2, 2, 2]}\n  - Grasp: {}\n");
+  const std::string in_air =
+      Write(d, "air.yaml",
+            "actions:\n  - MoveGripper: {q: [0, 1, 1, 1], qdot: [2, 2, 2, 2]}\n  - Grasp: {}\n");
   const CliRun fail = Exec("sim " + kScenes + "lift_up.yaml --script " + in_air + " --hold 0.1");
   EXPECT_EQ(fail.code, 1) << fail.output;
-  EXPECT_NE(fail.output.find("action 1 (Grasp): finger F1 has no contact"), std::string::npos) << fail.output;
-  const std::string move = Write(d, "move.yaml", "actions:\n  - MoveGripper: {q: [0, 0.5, 0.5, 0.5], qdot: [2, 2, 2, 2]}\n");
+  EXPECT_NE(fail.output.find("action 1 (Grasp): finger F1 has no contact"), std::string::npos)
+      << fail.output;
+  const std::string move = Write(
+      d, "move.yaml", "actions:\n  - MoveGripper: {q: [0, 0.5, 0.5, 0.5], qdot: [2, 2, 2, 2]}\n");
   const std::string log = (d / "log.csv").string();
-  const CliRun ok = Exec("sim " + kScenes + "lift_up.yaml --script " + move + " --hold 0.2 --log " + log);
+  const CliRun ok =
+      Exec("sim " + kScenes + "lift_up.yaml --script " + move + " --hold 0.2 --log " + log);
   EXPECT_EQ(ok.code, 0) << ok.output;
   std::ifstream in(log);
   std::string header;
   std::getline(in, header);
-  for (const char* column : {"t,q0", "q_d6", "tracking_error", "hand_f3", "pad_palm", "est_fz", "true_tz", "obj_qz"})
+  for (const char* column :
+       {"t,q0", "q_d6", "tracking_error", "hand_f3", "pad_palm", "est_fz", "true_tz", "obj_qz"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
   fs::remove_all(d);
 }
@@ -123,8 +134,10 @@ TEST(Cli, SimVideoHasDurationTimesFpsFrames) {
   const CliRun r = Exec("sim " + kScenes + "lift_up.yaml --duration 1.5 --fps 20 --video " + video);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto probe = wg::testing::RunCommand(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height "
-      "-of csv=p=0 " + video + " 2>&1");
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height "
+      "-of csv=p=0 " +
+      video + " 2>&1");
   EXPECT_EQ(probe.output, "640,480,30\n");
   fs::remove_all(d);
 }
@@ -136,7 +149,9 @@ TEST(Cli, PlannedDefaultScenarioIsExecutedBySimScriptAndLiftsTheBox) {
   const CliRun p = Exec("plan " + kScenes + "lift_up.yaml --out " + plan);
   ASSERT_EQ(p.code, 0) << p.output;
   // --json: stdout is one JSON document and nothing else (logs go to stderr)
-  const CliRun r = Exec("sim " + kScenes + "lift_up.yaml --script " + plan + " --json 2>/dev/null > " + report, false);
+  const CliRun r =
+      Exec("sim " + kScenes + "lift_up.yaml --script " + plan + " --json 2>/dev/null > " + report,
+           false);
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(report);
   const nlohmann::json j = nlohmann::json::parse(in);  // throws (fails the test) on anything else
@@ -149,7 +164,8 @@ TEST(Cli, PlannedDefaultScenarioIsExecutedBySimScriptAndLiftsTheBox) {
 TEST(Cli, HelpExplainsEverySubcommand) {
   const CliRun r = Exec("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* sub : {"run", "sim", "render", "perceive", "gws", "grasps", "ik", "plan"}) EXPECT_NE(r.output.find(std::string("  ") + sub + " "), std::string::npos) << sub;
+  for (const char* sub : {"run", "sim", "render", "perceive", "gws", "grasps", "ik", "plan"})
+    EXPECT_NE(r.output.find(std::string("  ") + sub + " "), std::string::npos) << sub;
   const CliRun s = Exec("sim --help");
   EXPECT_NE(s.output.find("--script"), std::string::npos);
   EXPECT_EQ(Exec("no-such-command").code, 2);

@@ -1,7 +1,8 @@
+#include "core/plan.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "core/plan.h"
 
 namespace wg::core {
 namespace {
@@ -33,8 +34,11 @@ TEST(Plan, ParsesEveryActionAndRoundTripsThroughYamlAndJson) {
     const Plan q = ParsePlan(text, "roundtrip");
     ASSERT_EQ(q.actions.size(), 4u) << text;
     EXPECT_EQ(std::get<MoveJointAction>(q.actions[1]).s_q[0].q, mj.s_q[0].q);
-    EXPECT_LT(ComparePoses(std::get<MoveTaskAction>(q.actions[3]).s_r[0].X_WE, mt.s_r[0].X_WE).rotation, 1e-12);
-    EXPECT_EQ(std::get<MoveGripperAction>(q.actions[0]).q, std::get<MoveGripperAction>(p.actions[0]).q);
+    EXPECT_LT(
+        ComparePoses(std::get<MoveTaskAction>(q.actions[3]).s_r[0].X_WE, mt.s_r[0].X_WE).rotation,
+        1e-12);
+    EXPECT_EQ(std::get<MoveGripperAction>(q.actions[0]).q,
+              std::get<MoveGripperAction>(p.actions[0]).q);
   }
 }
 
@@ -49,16 +53,20 @@ std::string ErrorOf(const std::string& text) {
 
 TEST(Plan, BadPlansNameTheActionAndTheField) {
   EXPECT_EQ(ErrorOf("actions:\n  - Jump: {}\n"),
-            "bad.yaml: actions[0]: unknown action 'Jump' (use MoveJoint, MoveTask, MoveGripper or Grasp)");
-  EXPECT_NE(ErrorOf("actions:\n  - Grasp: {}\n  - MoveGripper: {q: [0, 1, 1]}\n").find("actions[1].MoveGripper.q: must be a list of 4"),
+            "bad.yaml: actions[0]: unknown action 'Jump' (use MoveJoint, MoveTask, MoveGripper or "
+            "Grasp)");
+  EXPECT_NE(ErrorOf("actions:\n  - Grasp: {}\n  - MoveGripper: {q: [0, 1, 1]}\n")
+                .find("actions[1].MoveGripper.q: must be a list of 4"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [{q: [0,0,0,0,0,0,0], t: 1}, {q: [0,0,0,0,0,0,0], t: 0}]}\n")
+  EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [{q: [0,0,0,0,0,0,0], t: 1}, {q: "
+                    "[0,0,0,0,0,0,0], t: 0}]}\n")
                 .find("actions[0].MoveJoint.s_q[1].t: segment durations must be positive"),
             std::string::npos);
   EXPECT_NE(ErrorOf("actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 0, 0, 0, 0], t: 1}]}\n")
                 .find("actions[0].MoveTask.s_r[0].pose: quaternion has zero norm"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("actions:\n  - MoveGripper: {q: [0, 2.6, 1, 1]}\n").find("actions[0].MoveGripper.q: element 1 outside the joint range"),
+  EXPECT_NE(ErrorOf("actions:\n  - MoveGripper: {q: [0, 2.6, 1, 1]}\n")
+                .find("actions[0].MoveGripper.q: element 1 outside the joint range"),
             std::string::npos);
   EXPECT_NE(ErrorOf("actions: [\n").find("syntax error"), std::string::npos);
   EXPECT_NE(ErrorOf("steps: []\n").find("actions: missing required field"), std::string::npos);

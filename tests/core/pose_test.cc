@@ -1,9 +1,9 @@
+#include "core/pose.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "core/pose.h"
 
 namespace wg::core {
 namespace {

@@ -1,7 +1,8 @@
+#include "core/scenario.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "core/scenario.h"
 
 namespace wg::core {
 namespace {
@@ -34,11 +35,13 @@ std::string With(const std::string& mass, const std::string& face) {
 }
 
 TEST(Scenario, MarkerFramesSitOnTheirFacesFacingOut) {
-  const Scenario s = ParseScenario(With("0.5", "+x"), std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
+  const Scenario s =
+      ParseScenario(With("0.5", "+x"), std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
   const MarkerSpec& m = s.objects[0].markers[0];
   EXPECT_NEAR((m.X_OM.translation() - Eigen::Vector3d(0.03, 0, 0)).norm(), 0, 1e-12);
   EXPECT_NEAR((m.X_OM.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
-  EXPECT_NEAR((m.X_OM.linear().col(1) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);  // tag up = object up
+  EXPECT_NEAR((m.X_OM.linear().col(1) - Eigen::Vector3d::UnitZ()).norm(), 0,
+              1e-12);  // tag up = object up
   EXPECT_NEAR(m.X_OM.linear().determinant(), 1.0, 1e-12);
   for (const char* face : {"-x", "+y", "-y", "+z", "-z"}) {
     const Pose X = MarkerPoseOnFace(face, Eigen::Vector3d(0.06, 0.06, 0.2), "", "");
@@ -48,7 +51,8 @@ TEST(Scenario, MarkerFramesSitOnTheirFacesFacingOut) {
 }
 
 TEST(Scenario, TaskPosesRotateAboutTheObjectCentreInWorldAxes) {
-  const Scenario s = ParseScenario(With("0.5", "+x"), std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
+  const Scenario s =
+      ParseScenario(With("0.5", "+x"), std::string(WG_SOURCE_DIR) + "/scenes/test.yaml");
   const auto poses = TaskObjectPoses(s.objects[0].X_WO, *s.task);
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_NEAR((poses[1].translation() - Eigen::Vector3d(0.6, 0, 0.9)).norm(), 0, 1e-12);
@@ -58,16 +62,23 @@ TEST(Scenario, TaskPosesRotateAboutTheObjectCentreInWorldAxes) {
 
 TEST(Scenario, BadInputNamesTheFileAndTheField) {
   const std::string file = std::string(WG_SOURCE_DIR) + "/scenes/test.yaml";
-  EXPECT_EQ(ErrorOf(With("-1", "+x")), file + ": objects[0].mass: must be a positive number, got -1.000000");
-  EXPECT_EQ(ErrorOf(With("0.5", "+w")),
-            file + ": objects[0].markers[0].face: unknown face '+w' (use +x, -x, +y, -y, +z or -z)");
-  EXPECT_EQ(ErrorOf(With("heavy", "+x")), file + ": objects[0].mass: has the wrong type (expected a number)");
-  EXPECT_EQ(ErrorOf("name: t\nobjects: [{name: b}]\n"), file + ": objects[0].size: missing required field");
+  EXPECT_EQ(ErrorOf(With("-1", "+x")),
+            file + ": objects[0].mass: must be a positive number, got -1.000000");
+  EXPECT_EQ(
+      ErrorOf(With("0.5", "+w")),
+      file + ": objects[0].markers[0].face: unknown face '+w' (use +x, -x, +y, -y, +z or -z)");
+  EXPECT_EQ(ErrorOf(With("heavy", "+x")),
+            file + ": objects[0].mass: has the wrong type (expected a number)");
+  EXPECT_EQ(ErrorOf("name: t\nobjects: [{name: b}]\n"),
+            file + ": objects[0].size: missing required field");
   EXPECT_NE(ErrorOf("name: [t\n").find("YAML syntax error at line"), std::string::npos);
   EXPECT_EQ(ErrorOf("seed: 1\n"), file + ": name: missing required field");
-  EXPECT_EQ(ErrorOf(With("0.5", "+x") + "planner: {gamma: 0}\n"), file + ": planner.gamma: must be within (0, 1]");
-  EXPECT_EQ(ErrorOf(With("0.5", "+x") + "planner: {gamma: .nan}\n"), file + ": planner.gamma: must be within (0, 1]");
-  EXPECT_NE(ErrorOf(With("0.5", "+x") + "robot: {hand_q0: [0, 3, 0, 0]}\n").find("robot.hand_q0: element 1 outside the joint range"),
+  EXPECT_EQ(ErrorOf(With("0.5", "+x") + "planner: {gamma: 0}\n"),
+            file + ": planner.gamma: must be within (0, 1]");
+  EXPECT_EQ(ErrorOf(With("0.5", "+x") + "planner: {gamma: .nan}\n"),
+            file + ": planner.gamma: must be within (0, 1]");
+  EXPECT_NE(ErrorOf(With("0.5", "+x") + "robot: {hand_q0: [0, 3, 0, 0]}\n")
+                .find("robot.hand_q0: element 1 outside the joint range"),
             std::string::npos);
 }
 

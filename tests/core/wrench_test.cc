@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "core/wrench.h"
+
+#include <gtest/gtest.h>
 
 namespace wg::core {
 namespace {

@@ -1,11 +1,12 @@
 // The contacts.json / wrenches.json parser: accepted documents and errors naming the field.
+#include "grasp/contacts_json.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 
 #include "core/error.h"
-#include "grasp/contacts_json.h"
 
 namespace wg::grasp {
 namespace {
@@ -98,8 +99,8 @@ TEST(ContactsJson, ErrorsNameTheField) {
 }
 
 TEST(ContactsJson, WrenchesAndFiles) {
-  const WrenchMatrix W =
-      ParseWrenches(json::parse(R"({"wrenches": [[0, 0, -4.9, 0, 0, 0], [1, 2, 3, 4, 5, 6]]})"), "w");
+  const WrenchMatrix W = ParseWrenches(
+      json::parse(R"({"wrenches": [[0, 0, -4.9, 0, 0, 0], [1, 2, 3, 4, 5, 6]]})"), "w");
   ASSERT_EQ(W.cols(), 2);
   EXPECT_EQ(W(5, 1), 6);
   EXPECT_THROW(ParseWrenches(json::parse(R"({"wrenches": [[0, 0, 1]]})"), "w"), core::InputError);

@@ -17,11 +17,11 @@ inline core::Wrench W6(double fx, double fy, double fz, double tx, double ty, do
 
 // Contacts at angles theta_k = 2 pi k / count on a circle of radius rho in the xy plane, com at
 // the origin, normals rotated by beta (in the plane) away from pointing at the centre:
-// n = -cos(beta) e_r - sin(beta) e_theta, first cone edge along t = sin(beta) e_r - cos(beta) e_theta
-// (in-plane tangent) unless `tangent_up`, which puts it along +z.
+// n = -cos(beta) e_r - sin(beta) e_theta, first cone edge along t = sin(beta) e_r - cos(beta)
+// e_theta (in-plane tangent) unless `tangent_up`, which puts it along +z.
 inline ContactSet RingGrasp(int count, double rho, double mu, double beta = 0,
-                            bool tangent_up = false, ContactModel model = ContactModel::kPointWithFriction,
-                            int edges = 8) {
+                            bool tangent_up = false,
+                            ContactModel model = ContactModel::kPointWithFriction, int edges = 8) {
   ContactSet set;
   set.params.model = model;
   set.params.mu = mu;
@@ -32,7 +32,8 @@ inline ContactSet RingGrasp(int count, double rho, double mu, double beta = 0,
     Contact c;
     c.p = rho * e_r;
     c.n = -std::cos(beta) * e_r - std::sin(beta) * e_t;
-    c.t = tangent_up ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(std::sin(beta) * e_r - std::cos(beta) * e_t);
+    c.t = tangent_up ? Eigen::Vector3d::UnitZ()
+                     : Eigen::Vector3d(std::sin(beta) * e_r - std::cos(beta) * e_t);
     set.contacts.push_back(c);
   }
   return set;

@@ -1,14 +1,14 @@
 // Runs the built `wrenchgrasp gws` on files in a temporary directory: exit codes and JSON fields.
 #include <gtest/gtest.h>
-
-#include "common/run_command.h"
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
+
+#include "common/run_command.h"
 
 namespace {
 
@@ -21,7 +21,6 @@ Result RunGws(const std::string& args) {
   const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " gws " + args + " 2>/dev/null");
   return {r.code, r.output};
 }
-
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/wg_gws_" + name;
@@ -37,7 +36,8 @@ const char* kTripod = R"({"model": "pcwf", "mu": 0.5, "com": [0, 0, 0.02],
 
 TEST(GwsCli, JsonOutputHasTheIssueFields) {
   const std::string c = Write("tripod.json", kTripod);
-  const std::string w = Write("w.json", R"({"wrenches": [[0, 0, -2, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0,0,0,0,0,0]]})");
+  const std::string w =
+      Write("w.json", R"({"wrenches": [[0, 0, -2, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0,0,0,0,0,0]]})");
   const Result r = RunGws("--contacts " + c + " --wrenches " + w + " --json --planes");
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);  // exactly one document
@@ -65,12 +65,12 @@ TEST(GwsCli, BadInputExitsTwo) {
   EXPECT_EQ(RunGws("--contacts /nonexistent/c.json").code, 2);
   EXPECT_EQ(RunGws("--contacts " + Write("bad.json", "{\"model\": ")).code, 2);
   EXPECT_EQ(RunGws("--contacts " + Write("nonunit.json",
-                                      R"({"model": "fpc", "com": [0, 0, 0],
+                                         R"({"model": "fpc", "com": [0, 0, 0],
                                           "contacts": [{"p": [0, 0, 0], "n": [0, 0, 2]}]})"))
                 .code,
             2);
   EXPECT_EQ(RunGws("--contacts " + Write("tripod3.json", kTripod) + " --wrenches " +
-                Write("w5.json", R"({"wrenches": [[1, 2, 3, 4, 5]]})"))
+                   Write("w5.json", R"({"wrenches": [[1, 2, 3, 4, 5]]})"))
                 .code,
             2);
   EXPECT_EQ(RunGws("").code, 2);  // --contacts is required

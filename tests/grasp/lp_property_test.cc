@@ -14,7 +14,6 @@
 namespace wg::grasp {
 namespace {
 
-
 TEST(QualityLp, RayShootingEqualsTheLpOptimumOnRandomGrasps) {
   std::mt19937 rng(2024);
   std::normal_distribution<double> g(0, 1);
@@ -45,7 +44,8 @@ TEST(QualityLp, RayShootingEqualsTheLpOptimumOnRandomGrasps) {
       positive += lp > 1e-6;
     }
   }
-  std::printf("force closure %d of 150, positive optima %d of %d\n", force_closure, positive, compared);
+  std::printf("force closure %d of 150, positive optima %d of %d\n", force_closure, positive,
+              compared);
   // the sample must exercise both kinds of grasp and both zero and positive optima
   EXPECT_GT(force_closure, 20);
   EXPECT_LT(force_closure, 130);

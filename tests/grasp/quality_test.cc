@@ -1,9 +1,10 @@
 // Invariances of WQ and M, and the batch evaluation against the single-wrench definition.
+#include "grasp/quality.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
 #include "tests/grasp/grasp_fixtures.h"
 
@@ -63,7 +64,8 @@ TEST(Quality, IndependentOfARigidMotionOfGraspAndWrenches) {
   std::mt19937 rng(12);
   const WrenchMatrix W = RandomWrenches(rng, 20);
   core::Pose X = core::Pose::Identity();
-  X.linear() = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  X.linear() =
+      Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   X.translation() << 0.4, -0.2, 1.3;
   for (ContactSet set : SampleGrasps(12, 2)) {
     // the default tangent follows the frame's axes: pin the cone orientation to the contacts
@@ -98,7 +100,8 @@ TEST(Quality, ScalesInverselyWithTheWrenchAndMIsTheMinimum) {
     EXPECT_EQ(M, min_wq);
     for (int j = 0; j < W.cols(); ++j) EXPECT_LE(M, WrenchQuality(gws, W.col(j)));
   }
-  EXPECT_TRUE(std::isinf(MinQuality(BuildWrenchSpace(RingGrasp(3, 0.05, 0.5)), WrenchMatrix(6, 0))));
+  EXPECT_TRUE(
+      std::isinf(MinQuality(BuildWrenchSpace(RingGrasp(3, 0.05, 0.5)), WrenchMatrix(6, 0))));
 }
 
 TEST(Quality, NonDecreasingInMuAndInTheConeEdgeCount) {
@@ -141,7 +144,8 @@ TEST(Quality, BatchEqualsTheSingleWrenchDefinition) {
   ContactSet bad = RingGrasp(3, 0.05, 0.5);
   bad.contacts[0].n *= 3;
   grasps.push_back(BuildWrenchSpace(bad));
-  grasps.push_back(BuildWrenchSpace(RingGrasp(2, 0.05, 0.0, 0, false, ContactModel::kFrictionless)));
+  grasps.push_back(
+      BuildWrenchSpace(RingGrasp(2, 0.05, 0.0, 0, false, ContactModel::kFrictionless)));
   int force_closure = 0;
   for (const auto& g : grasps) force_closure += g.force_closure;
   EXPECT_GT(force_closure, 5);

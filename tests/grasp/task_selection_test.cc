@@ -52,7 +52,8 @@ TEST(TaskWrenches, TiltingTheObjectChangesWhichGraspHolds) {
   tripod.params.mu = 0.5;
   for (int k = 0; k < 3; ++k) {
     const double th = 2 * M_PI * k / 3;
-    tripod.contacts.push_back(Contact{{0.05 * std::cos(th), 0.05 * std::sin(th), -0.03}, {0, 0, 1}, {}, {}});
+    tripod.contacts.push_back(
+        Contact{{0.05 * std::cos(th), 0.05 * std::sin(th), -0.03}, {0, 0, 1}, {}, {}});
   }
   const WrenchSpace gws = BuildWrenchSpace(tripod);
   const WrenchMatrix upright = GravityWrenches(0.5, {0, 0, -9.81}, {RotX(0)});

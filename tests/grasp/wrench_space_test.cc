@@ -1,11 +1,12 @@
 // Analytic and degenerate cases of the GWS construction and WQ.
+#include "grasp/wrench_space.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "grasp/quality.h"
-#include "grasp/wrench_space.h"
 #include "tests/grasp/grasp_fixtures.h"
 
 namespace wg::grasp {
@@ -29,8 +30,10 @@ TEST(ContactModel, ConeEdgesHaveUnitNormalComponentAndStartAtTheTangent) {
 }
 
 TEST(ContactModel, DefaultTangentUsesTheLeastAlignedAxis) {
-  EXPECT_NEAR((DefaultTangent(Eigen::Vector3d::UnitZ()) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-15);
-  EXPECT_NEAR((DefaultTangent(Eigen::Vector3d::UnitX()) - Eigen::Vector3d::UnitY()).norm(), 0, 1e-15);
+  EXPECT_NEAR((DefaultTangent(Eigen::Vector3d::UnitZ()) - Eigen::Vector3d::UnitX()).norm(), 0,
+              1e-15);
+  EXPECT_NEAR((DefaultTangent(Eigen::Vector3d::UnitX()) - Eigen::Vector3d::UnitY()).norm(), 0,
+              1e-15);
   const Eigen::Vector3d n = Eigen::Vector3d(0.1, 1, 0.3).normalized();
   EXPECT_NEAR(DefaultTangent(n).dot(n), 0, 1e-15);
   EXPECT_NEAR(DefaultTangent(n).norm(), 1, 1e-15);
@@ -115,7 +118,8 @@ ContactSet Tripod(double mu) {
   set.com = {0, 0, 0.02};
   for (int k = 0; k < 3; ++k) {
     const double th = 2 * M_PI * k / 3;
-    set.contacts.push_back(Contact{{0.05 * std::cos(th), 0.05 * std::sin(th), 0}, {0, 0, 1}, {}, {}});
+    set.contacts.push_back(
+        Contact{{0.05 * std::cos(th), 0.05 * std::sin(th), 0}, {0, 0, 1}, {}, {}});
   }
   return set;
 }

@@ -1,8 +1,6 @@
 // Runs the built `wrenchgrasp perceive`: one JSON document, the default box localised, the image,
 // seeded noise, exit codes.
 #include <gtest/gtest.h>
-
-#include "common/run_command.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -10,6 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "common/run_command.h"
 
 namespace {
 
@@ -19,10 +19,10 @@ struct Result {
 };
 
 Result RunPerceive(const std::string& args) {
-  const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " perceive " + args + " 2>/dev/null");
+  const auto r =
+      wg::testing::RunCommand(std::string(WG_BINARY) + " perceive " + args + " 2>/dev/null");
   return {r.code, r.output};
 }
-
 
 TEST(PerceiveCli, JsonReportOfTheDefaultScenario) {
   const std::string png = ::testing::TempDir() + "/wg_perceive.png";

@@ -1,5 +1,7 @@
 // The planner's collision world: the workcell read from MJCF, known free and colliding arm
 // configurations, the exact vs inflated objects, the attached object, thread safety.
+#include "planning/collision_world.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -7,7 +9,6 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
-#include "planning/collision_world.h"
 #include "planning/manipulation_planner.h"
 
 namespace wg::planning {
@@ -65,10 +66,11 @@ TEST(Workcell, AppliesDefaultsSkipsVisualAndMovingBodiesComposesPoses) {
 
 TEST(Workcell, BadInputThrowsNamingTheGeom) {
   const auto parse = [](const std::string& body) {
-    return ParseWorkcell("<mujoco><worldbody>" + body + "<body name=\"arm_mount\"/></worldbody></mujoco>",
-                         "inline");
+    return ParseWorkcell(
+        "<mujoco><worldbody>" + body + "<body name=\"arm_mount\"/></worldbody></mujoco>", "inline");
   };
-  EXPECT_THROW(parse(R"(<geom name="g" type="box" euler="0 0 1" size="1 1 1"/>)"), core::InputError);
+  EXPECT_THROW(parse(R"(<geom name="g" type="box" euler="0 0 1" size="1 1 1"/>)"),
+               core::InputError);
   try {
     parse(R"(<geom name="m" type="mesh" mesh="x"/>)");
     FAIL();
@@ -123,7 +125,8 @@ TEST_F(World, InflationChangesTheVerdictAtFiveMillimetres) {
   EXPECT_TRUE(v.collision);
   EXPECT_EQ(v.body_b, "cube");
   // with a 2 mm inflation the gap stays open
-  EXPECT_FALSE(Make({cube}, 0.002).Check(up, kOpen, {ObjectModel::kInflated, std::nullopt}).collision);
+  EXPECT_FALSE(
+      Make({cube}, 0.002).Check(up, kOpen, {ObjectModel::kInflated, std::nullopt}).collision);
 }
 
 TEST_F(World, AttachedObjectMovesWithTheHand) {
@@ -142,7 +145,8 @@ TEST_F(World, AttachedObjectMovesWithTheHand) {
   // attached so that it sits inside the table: the object itself is reported
   core::Pose X_W_table = X_W_air;
   X_W_table.translation() = Eigen::Vector3d(0.6, 0.3, 0.75);
-  const CollisionVerdict v = w.Check(q, kOpen, {ObjectModel::kExact, Attachment{0, X_WE.inverse() * X_W_table}});
+  const CollisionVerdict v =
+      w.Check(q, kOpen, {ObjectModel::kExact, Attachment{0, X_WE.inverse() * X_W_table}});
   EXPECT_TRUE(v.collision);
   EXPECT_EQ(v.body_a, "box");
   EXPECT_EQ(v.body_b, "table_top");

@@ -1,6 +1,8 @@
 // BiRRT in the workcell: a statistical success test on seeded random queries with every path
 // re-checked at a 4x finer resolution, determinism, a goal inside the table, and the timing's
 // velocity bound.
+#include "planning/joint_planner.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,7 +10,6 @@
 
 #include "core/scenario.h"
 #include "planning/collision_world.h"
-#include "planning/joint_planner.h"
 
 namespace wg::planning {
 namespace {
@@ -124,9 +125,8 @@ TEST_F(Planner, TimedPathIsCollisionFreeAsTheEffectorPlaysIt) {
     const TimedJointPath t =
         TimeAndCheck(p.waypoints, arm_.velocity_limits(), valid_, planner_.options().resolution);
     ASSERT_TRUE(t.status.ok) << t.status.reason;
-    bool all_valid = SampleJointTrajectory(
-        start, t.segments, planner_.options().resolution / 4,
-        [&](int, const core::Vector7& q) { return valid_(q); });
+    bool all_valid = SampleJointTrajectory(start, t.segments, planner_.options().resolution / 4,
+                                           [&](int, const core::Vector7& q) { return valid_(q); });
     EXPECT_TRUE(all_valid) << "query " << i << ", straightened " << t.straightened;
     ++checked;
   }

@@ -1,11 +1,12 @@
 // The manipulation planner (paper steps 1-5) on the default scenario with the default top grasp:
 // the action sequence, the approach and task poses reached by FK, per-grasp failures as values,
 // and the selection among grasps.
+#include "planning/manipulation_planner.h"
+
 #include <gtest/gtest.h>
 
 #include "core/plan.h"
 #include "core/scenario.h"
-#include "planning/manipulation_planner.h"
 
 namespace wg::planning {
 namespace {
@@ -82,8 +83,8 @@ TEST_F(Manipulation, DefaultScenarioWithTopGraspYieldsThePaperPlan) {
     EXPECT_LT(e.rotation, 1e-9);
   }
   ASSERT_GE(o.q_task.size(), 2u);
-  const core::PoseError end = core::ComparePoses(world_.HandPose(o.q_task.back()),
-                                                 X_WO_task.back() * g.X_OE);
+  const core::PoseError end =
+      core::ComparePoses(world_.HandPose(o.q_task.back()), X_WO_task.back() * g.X_OE);
   EXPECT_LT(end.position, 1e-6);
   EXPECT_LT(end.rotation, 1e-6);
   // the lift is 0.1 m at most 5 cm/s
@@ -127,8 +128,7 @@ TEST_F(Manipulation, FailingGraspsAreDiscardedWithStepAndReasonAndTheBestPlanWin
   // only the failing grasp: no plan, the reason names the grasp and the step
   const ManipulationResult none = planner_.Plan(ProblemFromScenario(scenario_, world_, {below}));
   EXPECT_FALSE(none.status.ok);
-  EXPECT_NE(none.status.reason.find("grasp 2: grasp_ik"), std::string::npos)
-      << none.status.reason;
+  EXPECT_NE(none.status.reason.find("grasp 2: grasp_ik"), std::string::npos) << none.status.reason;
   EXPECT_TRUE(none.plan.actions.empty());
 }
 
@@ -136,8 +136,7 @@ TEST_F(Manipulation, TaskPathThroughTheTableFailsAtStepFive) {
   core::Scenario s = scenario_;
   s.task->poses = {core::TaskPoseSpec{}};
   s.task->poses[0].translate << 0, 0, -0.05;  // push the box into the table
-  const ManipulationResult r =
-      planner_.Plan(ProblemFromScenario(s, world_, {TopGrasp(world_, 0)}));
+  const ManipulationResult r = planner_.Plan(ProblemFromScenario(s, world_, {TopGrasp(world_, 0)}));
   ASSERT_FALSE(r.status.ok);
   EXPECT_EQ(r.outcomes[0].failed_step, PlanStep::kTaskPath) << r.outcomes[0].status.reason;
   EXPECT_NE(r.outcomes[0].status.reason.find("table_top"), std::string::npos)

@@ -49,12 +49,14 @@ int main(int argc, char** argv) {
     failures += !ok;
   };
   const std::string outcome = r.at("outcome");
-  check(outcome == x.outcome, "outcome " + outcome + " (expected " + x.outcome + ")" +
-                                  (r.contains("reason") ? ": " + r["reason"].get<std::string>() : ""));
+  check(outcome == x.outcome,
+        "outcome " + outcome + " (expected " + x.outcome + ")" +
+            (r.contains("reason") ? ": " + r["reason"].get<std::string>() : ""));
   check(code == (x.outcome == "success" ? 0 : 1), "exit code " + std::to_string(code));
   if (!x.failed_behaviour.empty()) {
     const std::string b = r.value("failed_behaviour", "none");
-    check(b == x.failed_behaviour, "failed behaviour " + b + " (expected " + x.failed_behaviour + ")");
+    check(b == x.failed_behaviour,
+          "failed behaviour " + b + " (expected " + x.failed_behaviour + ")");
   }
   if (x.held) {
     const bool held = r.at("physics").at("held");
@@ -66,11 +68,15 @@ int main(int argc, char** argv) {
     if (chosen) {
       const std::string face = r["chosen_grasp"]["face"];
       const double d = r["chosen_grasp"]["com_distance"];
-      if (!x.grasp_face.empty()) check(face == x.grasp_face, "chosen grasp on face " + face + " (expected " + x.grasp_face + ")");
+      if (!x.grasp_face.empty())
+        check(face == x.grasp_face,
+              "chosen grasp on face " + face + " (expected " + x.grasp_face + ")");
       if (!x.grasp_face_not.empty())
-        check(face != x.grasp_face_not, "chosen grasp on face " + face + " (expected not " + x.grasp_face_not + ")");
+        check(face != x.grasp_face_not,
+              "chosen grasp on face " + face + " (expected not " + x.grasp_face_not + ")");
       if (x.max_grasp_com_distance)
-        check(d <= *x.max_grasp_com_distance, "grasp centre " + std::to_string(d) + " m from the centre of mass (max " +
+        check(d <= *x.max_grasp_com_distance, "grasp centre " + std::to_string(d) +
+                                                  " m from the centre of mass (max " +
                                                   std::to_string(*x.max_grasp_com_distance) + ")");
     }
   }

@@ -32,7 +32,8 @@ TEST(Execution, JointTrajectoryIsTrackedAndSettlesWithin2Mrad) {
   Vector7 d1, d2;
   d1 << 0.3, -0.2, 0.3, 0.3, -0.4, 0.3, 0.5;
   d2 << -0.2, 0.1, -0.2, 0.2, 0.3, -0.2, -0.4;
-  a.s_q = {{q0 + d1, (d2 - d1) * 0.2, 1.5}, {q0 + d2, Vector7::Zero(), 1.5}, {q0, Vector7::Zero(), 1.0}};
+  a.s_q = {
+      {q0 + d1, (d2 - d1) * 0.2, 1.5}, {q0 + d2, Vector7::Zero(), 1.5}, {q0, Vector7::Zero(), 1.0}};
   b.e_man.StartJoint(a, 0.0);
   double worst = 0;
   while (b.e_man.Step(b.sim.time()).state == agent::EffectorState::kRunning) {
@@ -62,7 +63,8 @@ TEST(Execution, CartesianLineIsFollowedWithTheOrientationHeld) {
     b.sim.Step();
     const core::Pose X = b.sim.arm_state().X_WE;
     const Eigen::Vector3d d = X.translation() - X0.translation();
-    off_line = std::max(off_line, Eigen::Vector2d(d.x(), d.z()).norm());  // distance from the y line
+    off_line =
+        std::max(off_line, Eigen::Vector2d(d.x(), d.z()).norm());  // distance from the y line
     rot = std::max(rot, core::RotationDistance(X.linear(), X0.linear()));
   }
   ASSERT_EQ(b.e_man.status().state, agent::EffectorState::kDone) << b.e_man.status().reason;
@@ -70,7 +72,8 @@ TEST(Execution, CartesianLineIsFollowedWithTheOrientationHeld) {
   // stated bounds: 3 mm off the line, 1 deg of rotation (1000 N/m, 300 Nm/rad)
   EXPECT_LT(off_line, 0.003);
   EXPECT_LT(rot, 1.0 * M_PI / 180);
-  std::printf("cartesian line: %.2f mm off the line, %.3f deg rotation\n", off_line * 1e3, rot * 180 / M_PI);
+  std::printf("cartesian line: %.2f mm off the line, %.3f deg rotation\n", off_line * 1e3,
+              rot * 180 / M_PI);
 }
 
 TEST(Execution, MotionBlockedByTheTableRaisesTheToleranceErrorAndStops) {
@@ -81,9 +84,11 @@ TEST(Execution, MotionBlockedByTheTableRaisesTheToleranceErrorAndStops) {
   X.translation().z() = 0.70;  // below the table top (0.75 m)
   a.s_r = {{X, 3.0}};
   b.e_man.StartTask(a, b.sim.time());
-  while (b.e_man.Step(b.sim.time()).state == agent::EffectorState::kRunning && b.sim.time() < 5) b.sim.Step();
+  while (b.e_man.Step(b.sim.time()).state == agent::EffectorState::kRunning && b.sim.time() < 5)
+    b.sim.Step();
   ASSERT_EQ(b.e_man.status().state, agent::EffectorState::kError);
-  EXPECT_NE(b.e_man.status().reason.find("hand position error"), std::string::npos) << b.e_man.status().reason;
+  EXPECT_NE(b.e_man.status().reason.find("hand position error"), std::string::npos)
+      << b.e_man.status().reason;
   EXPECT_NE(b.e_man.status().reason.find("world z"), std::string::npos) << b.e_man.status().reason;
   // it stops commanding the motion: the arm stays where it was stopped
   const Vector7 q_stop = b.sim.arm_state().q;
@@ -95,21 +100,25 @@ TEST(Execution, MotionBlockedByTheTableRaisesTheToleranceErrorAndStops) {
 TEST(Execution, GraspWithTheFingersInTheAirFailsNamingThem) {
   Bench b;
   core::Plan plan = core::ParsePlan(
-      "actions:\n  - MoveGripper: {q: [0, 1.2, 1.2, 1.2], qdot: [2, 2, 2, 2], current: [1, 1, 1, 1]}\n"
+      "actions:\n  - MoveGripper: {q: [0, 1.2, 1.2, 1.2], qdot: [2, 2, 2, 2], current: [1, 1, 1, "
+      "1]}\n"
       "  - Grasp: {}\n",
       "test");
   b.exec.Start(plan, 0);
-  while (b.exec.Step(b.sim.time()).state == agent::ExecutionState::kRunning && b.sim.time() < 5) b.sim.Step();
+  while (b.exec.Step(b.sim.time()).state == agent::ExecutionState::kRunning && b.sim.time() < 5)
+    b.sim.Step();
   ASSERT_EQ(b.exec.status().state, agent::ExecutionState::kFailed);
   EXPECT_EQ(b.exec.status().action, 1);
   for (const char* f : {"F1", "F2", "F3"})
-    EXPECT_NE(b.exec.status().reason.find(std::string("finger ") + f + " has no contact"), std::string::npos)
+    EXPECT_NE(b.exec.status().reason.find(std::string("finger ") + f + " has no contact"),
+              std::string::npos)
         << b.exec.status().reason;
 }
 
 TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
   Bench b;
-  const core::Plan plan = core::LoadPlan(std::string(WG_SOURCE_DIR) + "/scenes/lift_up_top_grasp.plan.yaml");
+  const core::Plan plan =
+      core::LoadPlan(std::string(WG_SOURCE_DIR) + "/scenes/lift_up_top_grasp.plan.yaml");
   const double m = b.scenario.objects[0].mass;
   const core::Pose X_WO0 = b.sim.ObjectPose("box");
   b.exec.Start(plan, 0);
@@ -150,12 +159,14 @@ TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
   EXPECT_NEAR(rise, m * 9.81, 0.15 * m * 9.81) << "hold " << f_hold.transpose();
   // and it is the weight: it pulls the hand down along world z
   const Eigen::Vector3d f_hold_W = b.sim.arm_state().X_WE.linear() * f_hold.head<3>();
-  EXPECT_NEAR(f_hold_W.z() - f_free_W.z() / std::max(1, n_free), -m * 9.81, 0.15 * m * 9.81) << f_hold_W.transpose();
+  EXPECT_NEAR(f_hold_W.z() - f_free_W.z() / std::max(1, n_free), -m * 9.81, 0.15 * m * 9.81)
+      << f_hold_W.transpose();
   // the wrist F/T sensor (the simulator's truth) agrees with the estimate while holding
   const core::Wrench truth = b.sim.WristWrenchE();
   EXPECT_NEAR((truth.head<3>() - f_hold.head<3>()).norm(), 0, 0.15 * m * 9.81) << truth.transpose();
-  std::printf("top grasp: lifted %.1f mm, drift %.2f mm / %.2f deg, force rise %.2f N (m g = %.2f N)\n",
-              lifted * 1e3, drift.position * 1e3, drift.rotation * 180 / M_PI, rise, m * 9.81);
+  std::printf(
+      "top grasp: lifted %.1f mm, drift %.2f mm / %.2f deg, force rise %.2f N (m g = %.2f N)\n",
+      lifted * 1e3, drift.position * 1e3, drift.rotation * 180 / M_PI, rise, m * 9.81);
 }
 
 }  // namespace

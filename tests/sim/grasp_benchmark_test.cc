@@ -1,8 +1,9 @@
 // The physics grasp benchmark: a generated top grasp of the paper's cuboid, pulled along gravity,
 // holds more than the cuboid's weight; with a tenth of the motor current it slips much earlier.
+#include "sim/grasp_benchmark.h"
+
 #include <gtest/gtest.h>
 
-#include "sim/grasp_benchmark.h"
 #include "sim/grasp_generator.h"
 
 namespace wg::sim {
@@ -47,8 +48,8 @@ TEST(GraspBenchmark, TopGraspHoldsTheWeightAndSlipsEarlierWithLessSqueeze) {
   EXPECT_LT(weak.normal_force, strong.normal_force);
   EXPECT_LT(weak.slip_force, strong.slip_force);
   std::printf("top grasp %lld: N %.1f / %.1f N, slip %.1f / %.1f N (predicted %.1f / %.1f N)\n",
-              (long long)top->id, strong.normal_force, weak.normal_force, strong.slip_force, weak.slip_force,
-              strong.predicted_force, weak.predicted_force);
+              (long long)top->id, strong.normal_force, weak.normal_force, strong.slip_force,
+              weak.slip_force, strong.predicted_force, weak.predicted_force);
 }
 
 }  // namespace

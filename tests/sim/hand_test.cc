@@ -1,5 +1,5 @@
-// The BarrettHand model: coupling, TorqueSwitch breakaway, worm brake, velocity limit, tactile pads.
-// Hand-only bench (no gravity, object fixed in the world), see sim/hand_simulation.h.
+// The BarrettHand model: coupling, TorqueSwitch breakaway, worm brake, velocity limit, tactile
+// pads. Hand-only bench (no gravity, object fixed in the world), see sim/hand_simulation.h.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,9 +59,10 @@ TEST(Hand, FreeClosingFollowsTheCouplingToTheProximalLimit) {
       EXPECT_FALSE(s.broken_away[k]);
     }
     for (int k = 1; k < 4; ++k)
-      fastest = std::max(fastest, std::abs(hs.data()->qvel[hs.model()->jnt_dofadr[mj_name2id(
-                                      hs.model(), mjOBJ_JOINT,
-                                      ("hand_f" + std::to_string(k) + "_proximal_joint").c_str())]]));
+      fastest =
+          std::max(fastest, std::abs(hs.data()->qvel[hs.model()->jnt_dofadr[mj_name2id(
+                                hs.model(), mjOBJ_JOINT,
+                                ("hand_f" + std::to_string(k) + "_proximal_joint").c_str())]]));
   }
   const HandState s = hs.hand_state();
   for (int k = 1; k < 4; ++k) EXPECT_NEAR(s.q(k), kProximalMax, 0.01);
@@ -119,7 +120,8 @@ TEST(Hand, CurrentLimitBoundsTheSqueezeAndTheWormHoldsWithoutCurrent) {
     for (int i = 0; i < 6000; ++i) hs.Step();
     squeeze[c] = hs.TotalContactForce();
     // blocked fingers: every motor at its current limit
-    for (int k = 1; k < 4; ++k) EXPECT_NEAR(hs.hand_state().torque(k), currents[c] * kTorquePerAmp, 1e-9);
+    for (int k = 1; k < 4; ++k)
+      EXPECT_NEAR(hs.hand_state().torque(k), currents[c] * kTorquePerAmp, 1e-9);
     if (c == 1) {
       // switch the current off: the non-back-drivable worm keeps the fingers closed
       const Eigen::Vector4d q_before = hs.hand_state().q;
@@ -179,7 +181,8 @@ TEST(Hand, PalmCellsUnderAPressedFaceReadAndFarCellsDoNot) {
     const Eigen::Vector3d c = PalmCells()[k].center * 1e3;  // mm
     double nearest = 1e9;
     for (double sx : {-15.0, 15.0})
-      for (double sy : {-15.0, 15.0}) nearest = std::min(nearest, std::hypot(c.x() - sx, c.y() - sy));
+      for (double sy : {-15.0, 15.0})
+        nearest = std::min(nearest, std::hypot(c.x() - sx, c.y() - sy));
     if (nearest > 12.0) {
       EXPECT_EQ(t.pressure(k), 0.0) << "far cell " << k;
       ++far;

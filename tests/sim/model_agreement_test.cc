@@ -14,7 +14,8 @@ namespace {
 
 ModelPtr LoadMjcf(const std::string& file) {
   char error[1000] = "";
-  ModelPtr m(mj_loadXML((std::string(WG_SOURCE_DIR) + "/models/" + file).c_str(), nullptr, error, sizeof(error)));
+  ModelPtr m(mj_loadXML((std::string(WG_SOURCE_DIR) + "/models/" + file).c_str(), nullptr, error,
+                        sizeof(error)));
   EXPECT_TRUE(m) << error;
   return m;
 }
@@ -28,9 +29,10 @@ core::Pose BodyPose(const mjModel* m, const mjData* d, const std::string& body) 
 }
 
 // Compares every URDF link that has a MuJoCo body of the same name over random configurations.
-void ExpectSameKinematics(const std::string& urdf, const std::string& mjcf, const std::string& root_link,
-                          int expected_bodies) {
-  const auto tree = robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/" + urdf);
+void ExpectSameKinematics(const std::string& urdf, const std::string& mjcf,
+                          const std::string& root_link, int expected_bodies) {
+  const auto tree =
+      robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/" + urdf);
   ModelPtr m = LoadMjcf(mjcf);
   ASSERT_TRUE(m);
   DataPtr d(mj_makeData(m.get()));
@@ -87,14 +89,16 @@ TEST(ModelAgreement, HandUrdfAndMjcfAgreeOn1000Configurations) {
 }
 
 TEST(ModelAgreement, FlangeAtTheDatasheetHeightAndMassesAsStated) {
-  const auto tree = robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/lwr4plus.urdf");
+  const auto tree =
+      robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/lwr4plus.urdf");
   const core::Pose X = tree.LinkPose(Eigen::VectorXd::Zero(7), "flange");
   // base to flange 1178.5 mm (robot_facts.md 1.1)
   EXPECT_NEAR(X.translation().z(), 1.1785, 1e-12);
   double arm_mass = 0;
   for (const auto& l : tree.links()) arm_mass += l.inertial ? l.inertial->mass : 0.0;
   EXPECT_NEAR(arm_mass, 16.0, 0.5);
-  const auto hand = robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/barrett_hand.urdf");
+  const auto hand =
+      robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/barrett_hand.urdf");
   double hand_mass = 0;
   for (const auto& l : hand.links()) hand_mass += l.inertial ? l.inertial->mass : 0.0;
   // 1.235 kg hand (robot_facts.md 2.1) + 0.25 kg adapter

@@ -55,7 +55,8 @@ TEST(Render, DefaultSceneIsNotBlankAndFacingMarkersAreDetected) {
     const double angle = std::acos(X_WM.linear().col(2).dot(to_cam)) * 180 / M_PI;
     if (angle < 60) {
       ++facing;
-      EXPECT_TRUE(seen.count(m.id)) << "marker " << m.id << " faces the camera at " << angle << " deg";
+      EXPECT_TRUE(seen.count(m.id))
+          << "marker " << m.id << " faces the camera at " << angle << " deg";
     } else if (angle > 90) {
       EXPECT_FALSE(seen.count(m.id)) << "marker " << m.id << " faces away but was detected";
     }
