@@ -28,9 +28,15 @@ if ((${#missing[@]})); then
 fi
 
 jobs="${WG_JOBS:-2}"
-if [ ! -f build/CMakeCache.txt ]; then
+# configure when there is no complete configuration (a failed configure leaves a cache but no Makefile)
+if [ ! -f build/CMakeCache.txt ] || [ ! -f build/Makefile ]; then
   echo "setup: configuring build/ (Release)"
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  mkdir -p build
+  if ! cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >build/configure.log 2>&1; then
+    cat build/configure.log
+    echo "setup: configuring failed (log: build/configure.log)" >&2
+    exit 1
+  fi
 fi
 # build quietly; show the log only when the build fails
 if ! cmake --build build -j"$jobs" >build/build.log 2>&1; then
