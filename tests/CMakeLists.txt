@@ -14,3 +14,7 @@ endfunction()
 foreach(dir core robot grasp planning perception sim agent app scenarios)
   add_subdirectory(${dir})
 endforeach()
+
+# Every C++ source matches .clang-format (clang-format --dry-run -Werror).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format_check PROPERTIES LABELS format)

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/known_keys.h"
 
 namespace wg::core {
 namespace {
@@ -20,6 +21,15 @@ class PlanReader {
 
   [[noreturn]] void Fail(const std::string& field, const std::string& msg) const {
     throw InputError(source_, field, msg);
+  }
+
+  // A map with only the keys in `known` (a misspelt key must not fall back to a default).
+  void Map(const YAML::Node& node, const std::string& path,
+           const std::vector<std::string>& known) const {
+    if (!node.IsMap()) Fail(path, "must be a map");
+    std::vector<std::string> present;
+    for (const auto& kv : node) present.push_back(kv.first.as<std::string>());
+    RejectUnknownKeys(present, known, source_, path);
   }
 
   Eigen::VectorXd Vec(const YAML::Node& parent, const std::string& key, int n,
@@ -86,9 +96,13 @@ class PlanReader {
     const std::string name = item.begin()->first.as<std::string>();
     const YAML::Node body = item.begin()->second;
     const std::string p = path + "." + name;
-    if (name == "Grasp") return GraspAction{};
+    if (name == "Grasp") {
+      if (!body.IsNull()) Map(body, p, {});
+      return GraspAction{};
+    }
     if (!body.IsMap()) Fail(p, "parameters must be a map");
     if (name == "MoveGripper") {
+      Map(body, p, {"q", "qdot", "current"});
       MoveGripperAction a;
       a.q = Vec(body, "q", 4, p);
       if (body["qdot"].IsDefined()) a.qdot = Vec(body, "qdot", 4, p);
@@ -105,10 +119,12 @@ class PlanReader {
       return a;
     }
     if (name == "MoveJoint") {
+      Map(body, p, {"s_q", "stiffness", "damping"});
       MoveJointAction a;
       const YAML::Node s = Segments(body, "s_q", p);
       for (size_t i = 0; i < s.size(); ++i) {
         const std::string sp = p + ".s_q[" + std::to_string(i) + "]";
+        Map(s[i], sp, {"q", "qdot", "t"});
         JointWaypoint w;
         w.q = Vec(s[i], "q", 7, sp);
         w.qdot = s[i]["qdot"].IsDefined() ? Vector7(Vec(s[i], "qdot", 7, sp)) : Vector7::Zero();
@@ -123,10 +139,12 @@ class PlanReader {
       return a;
     }
     if (name == "MoveTask") {
+      Map(body, p, {"s_r", "stiffness", "damping"});
       MoveTaskAction a;
       const YAML::Node s = Segments(body, "s_r", p);
       for (size_t i = 0; i < s.size(); ++i) {
         const std::string sp = p + ".s_r[" + std::to_string(i) + "]";
+        Map(s[i], sp, {"pose", "t"});
         const Vector7 v = Vec(s[i], "pose", 7, sp);
         if (v.tail<4>().norm() < 1e-9) Fail(sp + ".pose", "quaternion has zero norm");
         TaskWaypoint w;
@@ -223,6 +241,7 @@ Plan ParsePlan(const std::string& text, const std::string& source) {
     throw InputError(source, "actions", "missing required field");
   if (!root["actions"].IsSequence()) throw InputError(source, "actions", "must be a list");
   PlanReader reader(source);
+  reader.Map(root, "", {"actions"});
   Plan plan;
   for (size_t i = 0; i < root["actions"].size(); ++i)
     plan.actions.push_back(reader.Read(root["actions"][i], "actions[" + std::to_string(i) + "]"));

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/known_keys.h"
 
 namespace wg::core {
 namespace {
@@ -28,6 +29,13 @@ class Fields {
     throw InputError(source_, key.empty() ? path_ : Path(key), message);
   }
   YAML::Node Node(const std::string& key) const { return node_[key]; }
+  // Rejects any key of the map that is not in `known`, naming the closest known key.
+  const Fields& Known(const std::vector<std::string>& known) const {
+    std::vector<std::string> present;
+    for (const auto& kv : node_) present.push_back(kv.first.as<std::string>());
+    RejectUnknownKeys(present, known, source_, path_);
+    return *this;
+  }
 
   template <typename T>
   T Get(const std::string& key) const {
@@ -93,6 +101,7 @@ std::string Indexed(const std::string& key, size_t i) {
 }
 
 Pose ParsePoseField(const Fields& f) {
+  f.Known({"xyz", "rpy_deg", "quat"});
   const Eigen::Vector3d xyz = f.Vector("xyz", 3);
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
   if (f.Has("rpy_deg")) rpy_deg = f.Vector("rpy_deg", 3);
@@ -110,6 +119,7 @@ Pose ParsePoseField(const Fields& f) {
 }
 
 MarkerSpec ParseMarker(const Fields& f, const Eigen::Vector3d& object_size) {
+  f.Known({"id", "size", "face", "pose"});
   MarkerSpec m;
   m.id = f.Get<int>("id");
   if (m.id < 0 || m.id > 586) f.Fail("id", "tag36h11 ids run from 0 to 586");
@@ -126,6 +136,7 @@ MarkerSpec ParseMarker(const Fields& f, const Eigen::Vector3d& object_size) {
 }
 
 ObjectSpec ParseObject(const Fields& f) {
+  f.Known({"name", "size", "mass", "friction", "pose", "rgba", "markers"});
   ObjectSpec o;
   o.name = f.Get<std::string>("name");
   if (o.name.empty()) f.Fail("name", "must not be empty");
@@ -147,16 +158,19 @@ ObjectSpec ParseObject(const Fields& f) {
 }
 
 TaskSpec ParseTask(const Fields& f) {
+  f.Known({"object", "poses", "wrenches"});
   TaskSpec t;
   t.object = f.Get<std::string>("object");
   const YAML::Node poses = f.Node("poses");
   if (!poses.IsSequence() || poses.size() == 0) f.Fail("poses", "must be a non-empty list");
   for (size_t i = 0; i < poses.size(); ++i) {
     const Fields p(poses[i], f.source(), f.Path(Indexed("poses", i)));
+    p.Known({"translate", "rotate_deg", "duration"});
     TaskPoseSpec tp;
     if (p.Has("translate")) tp.translate = p.Vector("translate", 3);
     if (p.Has("rotate_deg")) {
       const Fields r = p.Sub("rotate_deg");
+      r.Known({"axis", "angle"});
       tp.axis = r.Vector("axis", 3);
       if (tp.axis.norm() < 1e-9) r.Fail("axis", "must not be zero");
       tp.axis.normalize();
@@ -180,6 +194,7 @@ TaskSpec ParseTask(const Fields& f) {
         w.gravity = true;
       } else {
         const Fields wf(ws[i], f.source(), field);
+        wf.Known({"force", "torque", "frame"});
         if (wf.Has("force")) w.wrench.head<3>() = wf.Vector("force", 3);
         if (wf.Has("torque")) w.wrench.tail<3>() = wf.Vector("torque", 3);
         w.frame = wf.Get<std::string>("frame", "world");
@@ -195,6 +210,8 @@ TaskSpec ParseTask(const Fields& f) {
 
 Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std::string& dir) {
   const Fields f(root, source, "");
+  f.Known({"name", "seed", "workcell", "robot", "camera", "objects", "task", "planner", "verify",
+           "expect"});
   Scenario s;
   s.file = source;
   s.name = f.Get<std::string>("name");
@@ -203,6 +220,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   if (!fs::exists(s.workcell)) f.Fail("workcell", "file not found: " + s.workcell);
   if (f.Has("robot")) {
     const Fields r = f.Sub("robot");
+    r.Known({"q0", "hand_q0"});
     if (r.Has("q0")) s.robot.q0 = r.Vector("q0", 7);
     if (r.Has("hand_q0")) {
       s.robot.hand_q0 = r.Vector("hand_q0", 4);
@@ -215,6 +233,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   }
   if (f.Has("camera")) {
     const Fields c = f.Sub("camera");
+    c.Known({"name", "width", "height"});
     s.camera.name = c.Get<std::string>("name", s.camera.name);
     s.camera.width = c.Get<int>("width", s.camera.width);
     s.camera.height = c.Get<int>("height", s.camera.height);
@@ -240,6 +259,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   }
   if (f.Has("planner")) {
     const Fields p = f.Sub("planner");
+    p.Known({"gamma", "free_joint", "free_joint_increment", "inflate"});
     s.planner.gamma = p.Get<double>("gamma", s.planner.gamma);
     if (!(s.planner.gamma > 0 && s.planner.gamma <= 1)) p.Fail("gamma", "must be within (0, 1]");
     s.planner.free_joint = p.Get<int>("free_joint", s.planner.free_joint);
@@ -250,9 +270,12 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     if (!(s.planner.inflate >= 0) || !std::isfinite(s.planner.inflate))
       p.Fail("inflate", "must be a finite number >= 0");
   }
-  if (f.Has("verify")) s.verify_d_max = f.Sub("verify").Positive("d_max", s.verify_d_max);
+  if (f.Has("verify"))
+    s.verify_d_max = f.Sub("verify").Known({"d_max"}).Positive("d_max", s.verify_d_max);
   if (f.Has("expect")) {
     const Fields e = f.Sub("expect");
+    e.Known({"outcome", "failed_behaviour", "held", "grasp_face", "grasp_face_not",
+             "max_grasp_com_distance"});
     ExpectSpec x;
     x.outcome = e.Get<std::string>("outcome");
     if (x.outcome != "success" && x.outcome != "failure")

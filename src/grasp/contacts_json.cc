@@ -1,10 +1,12 @@
 #include "grasp/contacts_json.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/known_keys.h"
 
 namespace wg::grasp {
 namespace {
@@ -30,6 +32,15 @@ class Reader {
     const double x = v.get<double>();
     if (!std::isfinite(x)) Fail(field, "not a finite number");
     return x;
+  }
+
+  // An object with only the keys in `known` (a misspelt key must not fall back to a default).
+  void Known(const json& obj, const std::string& field,
+             const std::vector<std::string>& known) const {
+    if (!obj.is_object()) Fail(field, "expected an object");
+    std::vector<std::string> present;
+    for (auto it = obj.begin(); it != obj.end(); ++it) present.push_back(it.key());
+    core::RejectUnknownKeys(present, known, source_, field);
   }
 
   Eigen::Vector3d Vector3(const json& v, const std::string& field) const {
@@ -62,6 +73,8 @@ json ToJson(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); 
 ContactSet ParseContacts(const json& doc, const std::string& source) {
   const Reader r(source);
   if (!doc.is_object()) r.Fail("", "expected a JSON object");
+  r.Known(doc, "",
+          {"model", "mu", "cone_edges", "torsion", "com", "torque_scale", "r_max", "contacts"});
   ContactSet set;
   const json& model = r.Required(doc, "model", "model");
   if (!model.is_string()) r.Fail("model", "expected a string");
@@ -77,8 +90,10 @@ ContactSet ParseContacts(const json& doc, const std::string& source) {
   if (doc.contains("cone_edges")) {
     const json& e = doc["cone_edges"];
     if (!e.is_number_integer()) r.Fail("cone_edges", "expected an integer");
-    set.params.cone_edges = e.get<int>();
-    if (set.params.cone_edges < 3) r.Fail("cone_edges", "must be >= 3");
+    // read wide: a value beyond int must not wrap around into the valid range
+    const std::int64_t edges = e.get<std::int64_t>();
+    if (edges < 3 || edges > 1000000) r.Fail("cone_edges", "must be within 3 .. 1000000");
+    set.params.cone_edges = int(edges);
   }
   if (doc.contains("torsion")) {
     set.params.torsion = r.Number(doc["torsion"], "torsion");
@@ -99,7 +114,7 @@ ContactSet ParseContacts(const json& doc, const std::string& source) {
   for (size_t i = 0; i < contacts.size(); ++i) {
     const std::string field = "contacts[" + std::to_string(i) + "]";
     const json& c = contacts[i];
-    if (!c.is_object()) r.Fail(field, "expected an object");
+    r.Known(c, field, {"p", "n", "t", "mu"});
     Contact contact;
     contact.p = r.Vector3(r.Required(c, "p", field + ".p"), field + ".p");
     contact.n = r.Vector3(r.Required(c, "n", field + ".n"), field + ".n");
@@ -124,6 +139,7 @@ ContactSet ParseContacts(const json& doc, const std::string& source) {
 WrenchMatrix ParseWrenches(const json& doc, const std::string& source) {
   const Reader r(source);
   if (!doc.is_object()) r.Fail("", "expected a JSON object");
+  r.Known(doc, "", {"wrenches"});
   const json& list = r.Required(doc, "wrenches", "wrenches");
   if (!list.is_array()) r.Fail("wrenches", "expected an array");
   WrenchMatrix W(6, list.size());

@@ -72,5 +72,26 @@ TEST(Plan, BadPlansNameTheActionAndTheField) {
   EXPECT_NE(ErrorOf("steps: []\n").find("actions: missing required field"), std::string::npos);
 }
 
+TEST(Plan, UnknownKeysAndNonMapsAreErrorsNamingTheKey) {
+  EXPECT_NE(ErrorOf("actions:\n  - MoveGripper: {q: [0, 1, 1, 1], qdott: [1, 1, 1, 1]}\n")
+                .find("actions[0].MoveGripper.qdott: unknown key 'qdott' (did you mean 'qdot'?)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [{q: [0,0,0,0,0,0,0], t: 1, tt: 2}]}\n")
+                .find("actions[0].MoveJoint.s_q[0].tt: unknown key 'tt' (did you mean 't'?)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 1, 0, 0, 0], t: 1}], "
+                    "stifness: [1, 1, 1, 1, 1, 1]}\n")
+                .find("actions[0].MoveTask.stifness: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("actions: []\nactoins: []\n").find("actoins: unknown key"), std::string::npos);
+  EXPECT_NE(
+      ErrorOf("actions:\n  - Grasp: {force: 1}\n").find("actions[0].Grasp.force: unknown key"),
+      std::string::npos);
+  // a segment that is a scalar, not a map, is bad input, not an internal error
+  EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [1, 2]}\n")
+                .find("actions[0].MoveJoint.s_q[0]: must be a map"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace wg::core

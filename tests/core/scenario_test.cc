@@ -60,6 +60,43 @@ TEST(Scenario, TaskPosesRotateAboutTheObjectCentreInWorldAxes) {
   EXPECT_NEAR((poses[1].linear().col(2) - Eigen::Vector3d(0, -1, 0)).norm(), 0, 1e-12);
 }
 
+TEST(Scenario, UnknownKeysAreErrorsNamingTheClosestKnownKey) {
+  std::string typo = With("0.5", "+x");
+  typo.replace(typo.find("    mass:"), 4, "    frictoin: 0.05\n   ");
+  EXPECT_NE(ErrorOf(typo).find("objects[0].frictoin: unknown key 'frictoin' (did you mean "
+                               "'friction'?)"),
+            std::string::npos)
+      << ErrorOf(typo);
+  EXPECT_NE(ErrorOf(With("0.5", "+x") + "robot: {a: 1}\n").find("robot.a: unknown key 'a'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(With("0.5", "+x") + "planer: {gamma: 0.5}\n")
+                .find("planer: unknown key 'planer' (did you mean 'planner'?)"),
+            std::string::npos);
+  std::string pose_typo = With("0.5", "+x");
+  pose_typo.replace(pose_typo.find("rpy_deg"), 7, "rpy_degs");
+  EXPECT_NE(ErrorOf(pose_typo).find("objects[0].pose.rpy_degs: unknown key"), std::string::npos)
+      << ErrorOf(pose_typo);
+  std::string marker_typo = With("0.5", "+x");
+  marker_typo.replace(marker_typo.find("face:"), 5, "fase:");
+  EXPECT_NE(ErrorOf(marker_typo)
+                .find("objects[0].markers[0].fase: unknown key 'fase' (did you "
+                      "mean 'face'?)"),
+            std::string::npos)
+      << ErrorOf(marker_typo);
+  std::string task_typo = With("0.5", "+x");
+  task_typo.replace(task_typo.find("angle:"), 6, "angel:");
+  EXPECT_NE(ErrorOf(task_typo).find("task.poses[1].rotate_deg.angel: unknown key"),
+            std::string::npos)
+      << ErrorOf(task_typo);
+}
+
+TEST(Scenario, EveryShippedScenarioLoads) {
+  // the known keys of the reader cover every key the shipped files use
+  for (const char* name : {"lift_up", "lift_rotate", "lift_up_push", "out_of_reach", "no_marker",
+                           "too_heavy", "too_slippery"})
+    EXPECT_NO_THROW(LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/" + name + ".yaml")) << name;
+}
+
 TEST(Scenario, BadInputNamesTheFileAndTheField) {
   const std::string file = std::string(WG_SOURCE_DIR) + "/scenes/test.yaml";
   EXPECT_EQ(ErrorOf(With("-1", "+x")),

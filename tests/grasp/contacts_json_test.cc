@@ -70,6 +70,18 @@ TEST(ContactsJson, ErrorsNameTheField) {
   doc["cone_edges"] = 2;
   EXPECT_NE(ErrorOf(doc).find("cone_edges"), std::string::npos);
   doc = Good();
+  doc["cone_edges"] = 4294967299;  // would wrap to 3 if read as an int
+  EXPECT_NE(ErrorOf(doc).find("cone_edges: must be within"), std::string::npos) << ErrorOf(doc);
+  doc = Good();
+  doc["cone_egdes"] = 8;
+  EXPECT_NE(ErrorOf(doc).find("cone_egdes: unknown key 'cone_egdes' (did you mean 'cone_edges'?)"),
+            std::string::npos)
+      << ErrorOf(doc);
+  doc = Good();
+  doc["contacts"][0]["normal"] = {0, 0, 1};
+  EXPECT_NE(ErrorOf(doc).find("contacts[0].normal: unknown key"), std::string::npos)
+      << ErrorOf(doc);
+  doc = Good();
   doc["cone_edges"] = 8.5;
   EXPECT_NE(ErrorOf(doc).find("cone_edges: expected an integer"), std::string::npos);
   doc = Good();
