@@ -18,3 +18,8 @@ endforeach()
 # Every C++ source matches .clang-format (clang-format --dry-run -Werror).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(format_check PROPERTIES LABELS format)
+
+# Deleting a listed source, test or benchmark is a configure error that names it.
+add_test(NAME build_missing_source COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/missing_source_test.sh
+                                           ${PROJECT_SOURCE_DIR})
+set_tests_properties(build_missing_source PROPERTIES LABELS build TIMEOUT 300)
