@@ -37,17 +37,20 @@ std::string ClosestName(const std::string& name, const std::vector<std::string>&
   return best;
 }
 
-void RejectUnknownKeys(const std::vector<std::string>& present,
-                       const std::vector<std::string>& known, const std::string& source,
-                       const std::string& path) {
-  for (const std::string& key : present) {
+void CheckKeys(const std::vector<std::string>& present, const std::vector<std::string>& known,
+               const std::string& source, const std::string& path) {
+  for (size_t i = 0; i < present.size(); ++i) {
+    const std::string& key = present[i];
+    const std::string field = path.empty() ? key : path + "." + key;
+    if (std::find(present.begin(), present.begin() + i, key) != present.begin() + i)
+      throw InputError(source, field, "duplicate key '" + key + "'");
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
     std::string message = "unknown key '" + key + "'";
     const std::string closest = ClosestName(key, known);
     if (!closest.empty()) message += " (did you mean '" + closest + "'?)";
     message += "; known keys: ";
     for (size_t i = 0; i < known.size(); ++i) message += (i ? ", " : "") + known[i];
-    throw InputError(source, path.empty() ? key : path + "." + key, message);
+    throw InputError(source, field, message);
   }
 }
 

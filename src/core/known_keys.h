@@ -14,9 +14,9 @@ namespace wg::core {
 std::string ClosestName(const std::string& name, const std::vector<std::string>& candidates);
 
 // Throws InputError(source, path.key, "unknown key 'key' (did you mean 'known'?); known keys:
-// ...") for the first of `present` that is not in `known`.
-void RejectUnknownKeys(const std::vector<std::string>& present,
-                       const std::vector<std::string>& known, const std::string& source,
-                       const std::string& path);
+// ...") for the first of `present` that is not in `known`, and "duplicate key" for a key present
+// twice (YAML parsers keep one of the two values silently).
+void CheckKeys(const std::vector<std::string>& present, const std::vector<std::string>& known,
+               const std::string& source, const std::string& path);
 
 }  // namespace wg::core

@@ -29,7 +29,7 @@ class PlanReader {
     if (!node.IsMap()) Fail(path, "must be a map");
     std::vector<std::string> present;
     for (const auto& kv : node) present.push_back(kv.first.as<std::string>());
-    RejectUnknownKeys(present, known, source_, path);
+    CheckKeys(present, known, source_, path);
   }
 
   Eigen::VectorXd Vec(const YAML::Node& parent, const std::string& key, int n,

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +35,7 @@ class Fields {
   const Fields& Known(const std::vector<std::string>& known) const {
     std::vector<std::string> present;
     for (const auto& kv : node_) present.push_back(kv.first.as<std::string>());
-    RejectUnknownKeys(present, known, source_, path_);
+    CheckKeys(present, known, source_, path_);
     return *this;
   }
 
@@ -96,6 +98,30 @@ class Fields {
   std::string path_;
 };
 
+// Physically sensible bounds of a cuboid on the workcell's table: anything outside is a typo or an
+// unfinished edit, not an experiment (the hand spans about 0.3 m, the arm reaches about 1.2 m).
+constexpr double kMinEdge = 0.005, kMaxEdge = 1.0;  // [m]
+constexpr double kMaxMass = 50.0;                   // [kg]
+constexpr double kMaxFriction = 5.0;
+constexpr double kMaxDistanceFromOrigin = 5.0;  // [m], the workcell is 3 m across
+constexpr int kMaxTagId = 586;                  // tag36h11 has 587 codes
+constexpr size_t kMaxNameLength = 64;
+
+// Names end up in file names (grasp databases) and MuJoCo body names: a plain identifier.
+void CheckName(const Fields& f, const std::string& key, const std::string& name, bool spaces) {
+  if (name.empty()) f.Fail(key, "must not be empty");
+  if (name.size() > kMaxNameLength)
+    f.Fail(key, "is " + std::to_string(name.size()) + " characters long (at most " +
+                    std::to_string(kMaxNameLength) + "; an unclosed quote?)");
+  for (const char c : name) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+                    c == '.' || (spaces && c == ' ');
+    if (!ok)
+      f.Fail(key, "'" + name + "' may hold only letters, digits, '_', '-' and '.'" +
+                      (spaces ? std::string(" and spaces") : std::string()));
+  }
+}
+
 std::string Indexed(const std::string& key, size_t i) {
   return key + "[" + std::to_string(i) + "]";
 }
@@ -122,11 +148,18 @@ MarkerSpec ParseMarker(const Fields& f, const Eigen::Vector3d& object_size) {
   f.Known({"id", "size", "face", "pose"});
   MarkerSpec m;
   m.id = f.Get<int>("id");
-  if (m.id < 0 || m.id > 586) f.Fail("id", "tag36h11 ids run from 0 to 586");
+  if (m.id < 0 || m.id > kMaxTagId) f.Fail("id", "tag36h11 ids run from 0 to 586");
   m.size = f.Positive("size");
   if (f.Has("face")) {
     m.face = f.Get<std::string>("face");
     m.X_OM = MarkerPoseOnFace(m.face, object_size, f.source(), f.Path("face"));
+    // the printed tag (10/8 of the black square, for its white border) must fit on the face
+    const int axis = m.face[1] - 'x';
+    const double face_side = std::min(object_size((axis + 1) % 3), object_size((axis + 2) % 3));
+    if (m.size * 10.0 / 8.0 > face_side + 1e-9)
+      f.Fail("size", "the printed tag (" + std::to_string(m.size * 10.0 / 8.0) +
+                         " m with its border) is larger than the face (" +
+                         std::to_string(face_side) + " m)");
   } else if (f.Has("pose")) {
     m.X_OM = ParsePoseField(f.Sub("pose"));
   } else {
@@ -139,13 +172,24 @@ ObjectSpec ParseObject(const Fields& f) {
   f.Known({"name", "size", "mass", "friction", "pose", "rgba", "markers"});
   ObjectSpec o;
   o.name = f.Get<std::string>("name");
-  if (o.name.empty()) f.Fail("name", "must not be empty");
+  CheckName(f, "name", o.name, false);
   o.size = f.Vector("size", 3);
   for (int i = 0; i < 3; ++i)
-    if (!(o.size(i) > 0)) f.Fail("size", "edge lengths must be positive");
+    if (!(o.size(i) >= kMinEdge && o.size(i) <= kMaxEdge))
+      f.Fail("size", "edge lengths must be within " + std::to_string(kMinEdge) + " .. " +
+                         std::to_string(kMaxEdge) + " m, got " + std::to_string(o.size(i)));
   o.mass = f.Positive("mass");
+  if (o.mass > kMaxMass)
+    f.Fail("mass",
+           "must be at most " + std::to_string(kMaxMass) + " kg, got " + std::to_string(o.mass));
   o.friction = f.Positive("friction", 0.8);
+  if (o.friction > kMaxFriction)
+    f.Fail("friction", "must be at most " + std::to_string(kMaxFriction) + ", got " +
+                           std::to_string(o.friction));
   o.X_WO = ParsePoseField(f.Sub("pose"));
+  if (o.X_WO.translation().norm() > kMaxDistanceFromOrigin)
+    f.Fail("pose", "the object is " + std::to_string(o.X_WO.translation().norm()) +
+                       " m from the world origin, outside the workcell");
   if (f.Has("rgba")) o.rgba = f.Vector("rgba", 4);
   if (f.Has("markers")) {
     const YAML::Node ms = f.Node("markers");
@@ -208,6 +252,20 @@ TaskSpec ParseTask(const Fields& f) {
   return t;
 }
 
+// The camera cannot tell two markers of the same id apart, so ids are unique across the scene.
+void CheckMarkerIdsUnique(const std::vector<ObjectSpec>& objects, const std::string& source) {
+  const size_t last = objects.size() - 1;
+  for (size_t k = 0; k < objects[last].markers.size(); ++k) {
+    const int id = objects[last].markers[k].id;
+    for (size_t i = 0; i <= last; ++i)
+      for (size_t j = 0; j < objects[i].markers.size(); ++j)
+        if ((i < last || j < k) && objects[i].markers[j].id == id)
+          throw InputError(source, Indexed("objects", last) + "." + Indexed("markers", k) + ".id",
+                           "marker id " + std::to_string(id) + " is already used by " +
+                               Indexed("objects", i) + "." + Indexed("markers", j));
+  }
+}
+
 Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std::string& dir) {
   const Fields f(root, source, "");
   f.Known({"name", "seed", "workcell", "robot", "camera", "objects", "task", "planner", "verify",
@@ -215,7 +273,9 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   Scenario s;
   s.file = source;
   s.name = f.Get<std::string>("name");
+  CheckName(f, "name", s.name, true);
   s.seed = f.Get<int>("seed", 1);
+  if (s.seed < 0) f.Fail("seed", "must not be negative");
   s.workcell = ResolvePath(f.Get<std::string>("workcell", "scenes/workcell.xml"), dir);
   if (!fs::exists(s.workcell)) f.Fail("workcell", "file not found: " + s.workcell);
   if (f.Has("robot")) {
@@ -241,15 +301,17 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
         s.camera.height > 960)
       c.Fail("width", "image size must be within 16x16 .. 1280x960");
   }
-  if (f.Has("objects")) {
+  {
     const YAML::Node objs = f.Node("objects");
-    if (!objs.IsSequence()) f.Fail("objects", "must be a list");
+    if (!objs.IsDefined() || !objs.IsSequence() || objs.size() == 0)
+      f.Fail("objects", "must be a non-empty list of cuboids");
     for (size_t i = 0; i < objs.size(); ++i) {
       s.objects.push_back(ParseObject(Fields(objs[i], source, Indexed("objects", i))));
       for (size_t j = 0; j < i; ++j)
         if (s.objects[j].name == s.objects[i].name)
           throw InputError(source, Indexed("objects", i) + ".name",
                            "duplicate name " + s.objects[i].name);
+      CheckMarkerIdsUnique(s.objects, source);
     }
   }
   if (f.Has("task")) {

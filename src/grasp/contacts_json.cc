@@ -40,7 +40,7 @@ class Reader {
     if (!obj.is_object()) Fail(field, "expected an object");
     std::vector<std::string> present;
     for (auto it = obj.begin(); it != obj.end(); ++it) present.push_back(it.key());
-    core::RejectUnknownKeys(present, known, source_, field);
+    core::CheckKeys(present, known, source_, field);
   }
 
   Eigen::Vector3d Vector3(const json& v, const std::string& field) const {
@@ -114,7 +114,7 @@ ContactSet ParseContacts(const json& doc, const std::string& source) {
   for (size_t i = 0; i < contacts.size(); ++i) {
     const std::string field = "contacts[" + std::to_string(i) + "]";
     const json& c = contacts[i];
-    r.Known(c, field, {"p", "n", "t", "mu"});
+    r.Known(c, field, {"p", "n", "t", "mu", "part", "normal_force"});
     Contact contact;
     contact.p = r.Vector3(r.Required(c, "p", field + ".p"), field + ".p");
     contact.n = r.Vector3(r.Required(c, "n", field + ".n"), field + ".n");

@@ -12,8 +12,11 @@
 //    "contacts": [{"p": [x, y, z],          required
 //                  "n": [x, y, z],          required, unit (|n| within 1e-6 of 1), into the object
 //                  "t": [x, y, z],          optional, first cone edge direction, not parallel to n
-//                  "mu": 0.5}]}             optional per-contact friction override
-//   Unknown keys are ignored, so writers may add fields (e.g. a finger name per contact).
+//                  "mu": 0.5,               optional per-contact friction override
+//                  "part": "f1",            optional annotation: the hand part (palm, f1, f2, f3)
+//                  "normal_force": 3.2}]}   optional annotation: normal force at stall [N]
+//   Unknown keys are errors naming the closest known key: a misspelt optional field ("cone_egdes")
+//   must not fall back to its default silently. The annotations are read by the grasp database.
 //   Without torque_scale and r_max the torque scale is 1 / (largest |p - com|) (TorqueScale).
 // wrenches.json: {"wrenches": [[fx, fy, fz, tx, ty, tz], ...]} in the contacts' frame, torques
 //   about com.

@@ -19,7 +19,7 @@ TEST(KnownKeys, ClosestNameFindsTyposAndRefusesFarNames) {
 
 TEST(KnownKeys, RejectNamesTheFieldTheKeyAndTheSuggestion) {
   try {
-    RejectUnknownKeys({"name", "frictoin"}, {"name", "friction"}, "a.yaml", "objects[0]");
+    CheckKeys({"name", "frictoin"}, {"name", "friction"}, "a.yaml", "objects[0]");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "objects[0].frictoin");
@@ -27,8 +27,14 @@ TEST(KnownKeys, RejectNamesTheFieldTheKeyAndTheSuggestion) {
               "a.yaml: objects[0].frictoin: unknown key 'frictoin' (did you mean 'friction'?); "
               "known keys: name, friction");
   }
-  EXPECT_NO_THROW(RejectUnknownKeys({"name"}, {"name", "friction"}, "a.yaml", ""));
-  EXPECT_THROW(RejectUnknownKeys({"a"}, {}, "a.yaml", ""), InputError);
+  EXPECT_NO_THROW(CheckKeys({"name"}, {"name", "friction"}, "a.yaml", ""));
+  EXPECT_THROW(CheckKeys({"a"}, {}, "a.yaml", ""), InputError);
+  try {
+    CheckKeys({"name", "mass", "name"}, {"name", "mass"}, "a.yaml", "objects[1]");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "a.yaml: objects[1].name: duplicate key 'name'");
+  }
 }
 
 }  // namespace

@@ -87,6 +87,8 @@ TEST(Plan, UnknownKeysAndNonMapsAreErrorsNamingTheKey) {
   EXPECT_NE(
       ErrorOf("actions:\n  - Grasp: {force: 1}\n").find("actions[0].Grasp.force: unknown key"),
       std::string::npos);
+  EXPECT_NE(ErrorOf("actions: []\nactions: [Grasp]\n").find("actions: duplicate key"),
+            std::string::npos);
   // a segment that is a scalar, not a map, is bad input, not an internal error
   EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [1, 2]}\n")
                 .find("actions[0].MoveJoint.s_q[0]: must be a map"),

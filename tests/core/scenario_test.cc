@@ -90,6 +90,50 @@ TEST(Scenario, UnknownKeysAreErrorsNamingTheClosestKnownKey) {
       << ErrorOf(task_typo);
 }
 
+TEST(Scenario, DuplicateKeysAreErrors) {
+  std::string dup = With("0.5", "+x");
+  dup.replace(dup.find("    mass:"), 4, "    mass: 0.7\n   ");
+  EXPECT_NE(ErrorOf(dup).find("objects[0].mass: duplicate key 'mass'"), std::string::npos)
+      << ErrorOf(dup);
+  EXPECT_NE(ErrorOf("name: a\n" + With("0.5", "+x")).find("name: duplicate key"),
+            std::string::npos);
+}
+
+// The first error of a scenario edited from the base: `from` replaced by `to`.
+std::string ErrorOfEdit(const std::string& from, const std::string& to) {
+  std::string text = With("0.5", "+x");
+  const size_t at = text.find(from);
+  if (at == std::string::npos) return "the edit does not apply";
+  text.replace(at, from.size(), to);
+  return ErrorOf(text);
+}
+
+TEST(Scenario, PhysicallyAbsurdOrAmbiguousScenesAreRejected) {
+  auto has = [](const std::string& error, const std::string& part) {
+    return error.find(part) != std::string::npos;
+  };
+  EXPECT_TRUE(has(ErrorOfEdit("mass: 0.5", "mass: 1e308"), "objects[0].mass: must be at most"));
+  EXPECT_TRUE(has(ErrorOfEdit("size: [0.06", "size: [1e-5"), "objects[0].size: edge lengths"));
+  EXPECT_TRUE(has(ErrorOfEdit("xyz: [0.6", "xyz: [1e6"), "objects[0].pose: the object is"));
+  EXPECT_TRUE(
+      has(ErrorOfEdit("size: 0.04", "size: 0.055"), "objects[0].markers[0].size: the printed tag"));
+  EXPECT_TRUE(has(ErrorOfEdit("name: box", "name: \"box: x\""), "objects[0].name: 'box: x'"));
+  // an unclosed quote swallows the rest of the file into the name
+  EXPECT_TRUE(has(ErrorOfEdit("name: t", "name: \"t"), "name: is "));
+  EXPECT_TRUE(has(ErrorOf("name: t\n"), "objects: must be a non-empty list"));
+  EXPECT_TRUE(has(ErrorOf(With("0.5", "+x") + "seed: -1\n"), "seed: must not be negative"));
+  // two objects with the same marker id: the camera could not tell them apart
+  std::string two = With("0.5", "+x");
+  const size_t task = two.find("task:");
+  two.insert(task,
+             "  - name: other\n    size: [0.06, 0.06, 0.2]\n    mass: 0.5\n"
+             "    pose: {xyz: [0.4, 0.2, 0.85]}\n    markers: [{id: 3, size: 0.04, face: +y}]\n");
+  EXPECT_TRUE(has(ErrorOf(two),
+                  "objects[1].markers[0].id: marker id 3 is already used by "
+                  "objects[0].markers[0]"))
+      << ErrorOf(two);
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   // the known keys of the reader cover every key the shipped files use
   for (const char* name : {"lift_up", "lift_rotate", "lift_up_push", "out_of_reach", "no_marker",

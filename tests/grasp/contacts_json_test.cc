@@ -14,7 +14,7 @@ using nlohmann::json;
 
 json Good() {
   return json::parse(R"({"model": "pcwf", "mu": 0.8, "cone_edges": 6, "com": [0, 0, 0.1],
-    "contacts": [{"p": [0.05, 0, 0.1], "n": [-1, 0, 0], "t": [0, 0, 1], "finger": "f1"},
+    "contacts": [{"p": [0.05, 0, 0.1], "n": [-1, 0, 0], "t": [0, 0, 1], "part": "f1"},
                  {"p": [-0.05, 0, 0.1], "n": [1, 0, 0], "mu": 0.3}]})");
 }
 
