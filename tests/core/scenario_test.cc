@@ -62,7 +62,7 @@ TEST(Scenario, TaskPosesRotateAboutTheObjectCentreInWorldAxes) {
 
 TEST(Scenario, UnknownKeysAreErrorsNamingTheClosestKnownKey) {
   std::string typo = With("0.5", "+x");
-  typo.replace(typo.find("    mass:"), 4, "    frictoin: 0.05\n   ");
+  typo.insert(typo.find("    mass:"), "    frictoin: 0.05\n");
   EXPECT_NE(ErrorOf(typo).find("objects[0].frictoin: unknown key 'frictoin' (did you mean "
                                "'friction'?)"),
             std::string::npos)
@@ -92,7 +92,7 @@ TEST(Scenario, UnknownKeysAreErrorsNamingTheClosestKnownKey) {
 
 TEST(Scenario, DuplicateKeysAreErrors) {
   std::string dup = With("0.5", "+x");
-  dup.replace(dup.find("    mass:"), 4, "    mass: 0.7\n   ");
+  dup.insert(dup.find("    mass:"), "    mass: 0.7\n");
   EXPECT_NE(ErrorOf(dup).find("objects[0].mass: duplicate key 'mass'"), std::string::npos)
       << ErrorOf(dup);
   EXPECT_NE(ErrorOf("name: a\n" + With("0.5", "+x")).find("name: duplicate key"),

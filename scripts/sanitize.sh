@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Builds the unit tests with AddressSanitizer and UndefinedBehaviorSanitizer (gcc) in build-asan/
+# and runs them; any sanitizer report fails the run. The long physics scenarios are left out: they
+# take minutes even without instrumentation and exercise the same code as the unit tests.
+#   scripts/sanitize.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-asan
+unit_tests=(core_test robot_test grasp_test grasp_database_test perception_test ik_test
+  collision_world_test joint_planner_test manipulation_planner_test agent_test sim_hand_test
+  sim_xml_test)
+if [ ! -f "$build/Makefile" ]; then
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWG_SANITIZE=address,undefined \
+    -DWG_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+fi
+cmake --build "$build" -j"${WG_JOBS:-2}" --target "${unit_tests[@]}" >"$build.log" 2>&1 ||
+  { tail -n 40 "$build.log"; exit 1; }
+failed=()
+for t in "${unit_tests[@]}"; do
+  binary="$(find "$build/tests" -type f -name "$t" -perm -u+x | head -n 1)"
+  [ -n "$binary" ] || { echo "sanitize: $t was not built" >&2; failed+=("$t"); continue; }
+  if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$binary" >"$build/$t.log" 2>&1; then
+    echo "ok: $t: $(grep -m1 'PASSED' "$build/$t.log" | sed 's/^\[ *PASSED *\] *//')"
+  else
+    echo "FAIL: $t"
+    tail -n 30 "$build/$t.log"
+    failed+=("$t")
+  fi
+done
+[ "${#failed[@]}" -eq 0 ] && echo "sanitize: ${#unit_tests[@]} unit test programs clean under ASan+UBSan"
+[ "${#failed[@]}" -eq 0 ]
