@@ -27,3 +27,17 @@ foreach(file ${scenario_files})
     set_tests_properties(scenario_${name} PROPERTIES FIXTURES_REQUIRED box_grasps)
   endif()
 endforeach()
+
+# Determinism: two runs of a scenario give identical reports once wall-clock fields are set aside.
+add_executable(report_compare report_compare.cc)
+target_link_libraries(report_compare PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(report_compare PRIVATE ${WG_WARNINGS})
+foreach(name lift_up lift_up_push)
+  add_test(NAME determinism_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:wrenchgrasp>
+                   $<TARGET_FILE:report_compare> ${PROJECT_SOURCE_DIR}/scenes/${name}.yaml
+                   ${scenario_db} ${scenario_out}/determinism_${name}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(determinism_${name} PROPERTIES LABELS scenario TIMEOUT 300
+                       FIXTURES_REQUIRED box_grasps)
+endforeach()
