@@ -9,7 +9,11 @@
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" impratio="10" noslip_iterations="5"
           solver="Newton" iterations="50" tolerance="1e-8"/>
-  <size njmax="3000" nconmax="500"/>
+  <!-- MuJoCo 2.2 allocates and clears its buffers for the declared maxima (njmax 3000 cost 0.97 s
+       and 112 MiB per model). The shipped scenarios peak at 8 contacts and 36 constraint rows
+       (Simulation::peak_contacts and peak_constraint_rows); these maxima leave a margin of more
+       than 10x, and an overflow stops the run with an error naming the buffer. -->
+  <size njmax="500" nconmax="100"/>
   <visual>
     <global offwidth="1280" offheight="960" fovy="45"/>
     <quality shadowsize="2048" offsamples="0"/>

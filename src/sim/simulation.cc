@@ -1,5 +1,6 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -42,6 +43,8 @@ void Simulation::Step() {
   arm_->Update(m, d);
   hand_->Update(d, m->opt.timestep);
   mj_step2(m, d);
+  peak_contacts_ = std::max(peak_contacts_, d->ncon);
+  peak_constraint_rows_ = std::max(peak_constraint_rows_, d->nefc);
   const std::string warning = TakeWarning(d);
   if (!warning.empty()) {
     std::ostringstream msg;

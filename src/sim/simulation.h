@@ -37,6 +37,11 @@ class Simulation {
   void StepFor(double seconds);
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
+  // The largest number of contacts and of constraint rows any step has needed so far, against the
+  // model's nconmax and njmax (MuJoCo 2.2 allocates and clears buffers for the declared maximum, so
+  // the maxima are sized from these peaks with a margin).
+  int peak_contacts() const { return peak_contacts_; }
+  int peak_constraint_rows() const { return peak_constraint_rows_; }
 
   ArmController& arm() { return *arm_; }
   BarrettHandController& hand() { return *hand_; }
@@ -70,6 +75,7 @@ class Simulation {
   int ft_force_adr_ = -1, ft_torque_adr_ = -1, ft_site_ = -1, palm_site_ = -1;
   double hand_mass_ = 0;
   int hand_mount_ = -1;
+  int peak_contacts_ = 0, peak_constraint_rows_ = 0;
 };
 
 }  // namespace wg::sim

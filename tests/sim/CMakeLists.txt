@@ -9,3 +9,4 @@ target_compile_definitions(sim_grasp_generator_test PRIVATE WG_BINARY="$<TARGET_
 add_dependencies(sim_grasp_generator_test wrenchgrasp)
 wg_test(sim_grasp_benchmark_test SOURCES grasp_benchmark_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_xml_test SOURCES xml_wellformed_test.cc LIBS wg_sim tinyxml2 LABELS sim)
+wg_test(sim_buffers_test SOURCES buffers_test.cc LIBS wg_sim LABELS sim)
