@@ -28,7 +28,10 @@ class PlanReader {
            const std::vector<std::string>& known) const {
     if (!node.IsMap()) Fail(path, "must be a map");
     std::vector<std::string> present;
-    for (const auto& kv : node) present.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) Fail(path, "keys must be plain names, not lists or maps");
+      present.push_back(kv.first.Scalar());
+    }
     CheckKeys(present, known, source_, path);
   }
 
@@ -93,7 +96,9 @@ class PlanReader {
     if (!item.IsMap() || item.size() != 1)
       Fail(path,
            "an action is a map with exactly one key: MoveJoint, MoveTask, MoveGripper or Grasp");
-    const std::string name = item.begin()->first.as<std::string>();
+    if (!item.begin()->first.IsScalar())
+      Fail(path, "the action's name must be MoveJoint, MoveTask, MoveGripper or Grasp");
+    const std::string name = item.begin()->first.Scalar();
     const YAML::Node body = item.begin()->second;
     const std::string p = path + "." + name;
     if (name == "Grasp") {

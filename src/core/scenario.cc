@@ -34,7 +34,10 @@ class Fields {
   // Rejects any key of the map that is not in `known`, naming the closest known key.
   const Fields& Known(const std::vector<std::string>& known) const {
     std::vector<std::string> present;
-    for (const auto& kv : node_) present.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar()) Fail("", "keys must be plain names, not lists or maps");
+      present.push_back(kv.first.Scalar());
+    }
     CheckKeys(present, known, source_, path_);
     return *this;
   }

@@ -89,6 +89,10 @@ TEST(Plan, UnknownKeysAndNonMapsAreErrorsNamingTheKey) {
       std::string::npos);
   EXPECT_NE(ErrorOf("actions: []\nactions: [Grasp]\n").find("actions: duplicate key"),
             std::string::npos);
+  EXPECT_NE(ErrorOf("actions:\n  - {[MoveGripper]: {}}\n").find("actions[0]: the action's name"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("actions: []\n[a, b]: 1\n").find("keys must be plain names"),
+            std::string::npos);
   // a segment that is a scalar, not a map, is bad input, not an internal error
   EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [1, 2]}\n")
                 .find("actions[0].MoveJoint.s_q[0]: must be a map"),

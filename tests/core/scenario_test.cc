@@ -134,6 +134,12 @@ TEST(Scenario, PhysicallyAbsurdOrAmbiguousScenesAreRejected) {
       << ErrorOf(two);
 }
 
+TEST(Scenario, KeysThatAreNotNamesAreErrors) {
+  // found by fuzzing: a list as a map key threw yaml-cpp's bad conversion (an internal error)
+  EXPECT_NE(ErrorOf(With("0.5", "+x") + "[a]: 1\n").find("keys must be plain names"),
+            std::string::npos);
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   // the known keys of the reader cover every key the shipped files use
   for (const char* name : {"lift_up", "lift_rotate", "lift_up_push", "out_of_reach", "no_marker",
