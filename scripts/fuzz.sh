@@ -7,15 +7,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-build=build-fuzz
+build="${WG_FUZZ_BUILD:-build/fuzz}"
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is not installed (apt install clang)" >&2; exit 1; }
 if [ ! -f "$build/Makefile" ]; then
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DWG_FUZZ=ON -DWG_BUILD_TESTS=OFF -DWG_BUILD_BENCH=OFF \
-    >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+    >"$build-configure.log" 2>&1 || { cat "$build-configure.log"; exit 1; }
 fi
-cmake --build "$build" -j"${WG_JOBS:-2}" --target fuzz_scenario fuzz_plan fuzz_contacts >"$build.log" 2>&1 ||
-  { tail -n 40 "$build.log"; exit 1; }
+cmake --build "$build" -j"${WG_JOBS:-2}" --target fuzz_scenario fuzz_plan fuzz_contacts >"$build-build.log" 2>&1 ||
+  { tail -n 40 "$build-build.log"; exit 1; }
 failed=0
 for harness in scenario plan contacts; do
   work="$(mktemp -d)"

@@ -5,16 +5,16 @@
 #   scripts/sanitize.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=build-asan
+build="${WG_ASAN_BUILD:-build/asan}"
 unit_tests=(core_test robot_test grasp_test grasp_database_test perception_test ik_test
   collision_world_test joint_planner_test manipulation_planner_test agent_test sim_hand_test
   sim_xml_test)
 if [ ! -f "$build/Makefile" ]; then
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWG_SANITIZE=address,undefined \
-    -DWG_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+    -DWG_BUILD_BENCH=OFF >"$build-configure.log" 2>&1 || { cat "$build-configure.log"; exit 1; }
 fi
-cmake --build "$build" -j"${WG_JOBS:-2}" --target "${unit_tests[@]}" >"$build.log" 2>&1 ||
-  { tail -n 40 "$build.log"; exit 1; }
+cmake --build "$build" -j"${WG_JOBS:-2}" --target "${unit_tests[@]}" >"$build-build.log" 2>&1 ||
+  { tail -n 40 "$build-build.log"; exit 1; }
 failed=()
 for t in "${unit_tests[@]}"; do
   binary="$(find "$build/tests" -type f -name "$t" -perm -u+x | head -n 1)"
