@@ -1,4 +1,4 @@
-// Grasp generation throughput (issue 5) on the paper's 0.06 x 0.06 x 0.20 m cuboid with the default
+// Grasp generation throughput on the paper's 0.06 x 0.06 x 0.20 m cuboid with the default
 // generator parameters (0.03 m rays, 4 rolls, 3 preshapes, 2 standoffs: 1344 candidates).
 //   BM_SimulateCandidate/v: one generator on one thread, closing at v / 10 rad/s, candidates taken
 //   evenly over the whole grid

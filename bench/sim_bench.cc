@@ -1,4 +1,4 @@
-// Simulation and rendering speed of the default scenario (issue 2's figures):
+// Simulation and rendering speed of the default scenario:
 // real-time factor of physics + controllers headless, and 640x480 render frames/s with and
 // without shadows. Run: build/bench/sim_bench
 #include <benchmark/benchmark.h>

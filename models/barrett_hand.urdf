@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- BarrettHand BH8-280 from primitives, frames of RCPRG barrett_hand_defs (shared robot_facts.md 2.1),
+<!-- BarrettHand BH8-280 from primitives, frames of RCPRG barrett_hand_defs (barret_hand.urdf.xacro, from RE2),
      mounted inline on the LWR flange through a 0.035 m adapter (flange plate + wrist F/T sensor).
      hand_palm_link is the hand frame E (z = approach); hand_grasp_link is the grasp point 0.12 m along z.
      Distal joints are coupled (distal = proximal / 3) by the hand controller, not by the URDF. -->

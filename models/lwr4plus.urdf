@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- KUKA LWR 4+ from primitives, RCPRG lwr_defs kinematic convention (see shared robot_facts.md 1.1).
+<!-- KUKA LWR 4+ from primitives, RCPRG lwr_defs kinematic convention (kuka_lwr_arm_defs.xml).
      Source of truth for the kinematics; models/lwr4plus.xml must agree (tests/sim/model_agreement_test.cc).
      Capsules are written as cylinder + two end spheres, which is exactly a capsule. -->
 <robot name="lwr4plus">

@@ -1,4 +1,4 @@
-// A whole run as one struct: the scenario file (YAML) of DESIGN.md, loaded and validated.
+// A whole run as one struct: the scenario file (YAML, docs/architecture.md), loaded and validated.
 // Pure data: no MuJoCo. The simulator composes its model from it, the planner and the agent read
 // it.
 #pragma once

@@ -15,7 +15,7 @@ namespace wg::perception {
 
 // Acceptance and fusion settings. Defaults: the outlier bounds of the paper's code (0.04 m /
 // 15 deg); the grazing limit where libapriltag's pose error on our renders leaves the millimetre
-// range (toolchain.md: 0.1-2 mm within ~35 deg, 15-22 mm at 76-82 deg).
+// range (AprilTag pose error measured here: 0.1-2 mm within ~35 deg, 15-22 mm at 76-82 deg).
 struct FusionConfig {
   double max_viewing_angle_deg = 65;  // markers seen more obliquely are rejected ("grazing")
   double min_decision_margin = 20;    // lower margins are rejected (libapriltag's units)

@@ -28,7 +28,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// The one place where OMPL states are cast to and from joint vectors (DESIGN.md: raw OMPL state
+// The one place where OMPL states are cast to and from joint vectors (raw OMPL state
 // casts stay inside one adapter).
 class OmplAdapter {
  public:

@@ -3,8 +3,8 @@
 // preshape at the stored pose with the real gripper model, then a force through the object's
 // centre of mass, along a direction fixed in the object frame, rises at a constant rate until the
 // object slips in the hand. The GWS predicts the breakaway force: WQ of the unit force (sum of
-// normal forces <= 1 N) times the total normal force the hand applies at stall (DESIGN.md, units
-// of quality).
+// normal forces <= 1 N) times the total normal force the hand applies at stall (the L1 GWS bounds
+// the sum of normal forces to 1 N, so WQ has units of a multiplier per newton of squeeze).
 #pragma once
 
 #include <string>

@@ -9,7 +9,7 @@ namespace wg::sim {
 namespace {
 
 std::array<TactileCell, kCellsPerPad> MakeFingertipCells() {
-  // robot_facts.md 2.7 (RCPRG tactile_geometry.h), mm in the distal (KnuckleThree) frame
+  // RCPRG barrett_hand_tactile/src/tactile_geometry.h, mm in the distal (KnuckleThree) frame
   const double row_x[8] = {22.25, 28.25, 34.25, 40.23, 46.19, 51.08, 53.81, 55.42};
   const double row_y[8] = {-9.5, -9.5, -9.41, -9.06, -8.36, -7.19, -5.14, -2.13};
   const double col_z[3] = {5.2, 0.0, -5.2};

@@ -1,9 +1,11 @@
-// The BarrettHand's tactile pads (palm + three fingertips, 24 cells each = 96), shared
-// robot_facts.md 2.7, and how the simulation produces their pressures.
+// The BarrettHand's tactile pads (palm + three fingertips, 24 cells each = 96; 12-bit cells at
+// 1/256 N/cm^2 as in libbarrett's TactilePuck, cell geometry of RCPRG's tactile_geometry.h), and
+// how the simulation produces their pressures.
 //
 // Why not one MuJoCo touch site per cell: contact points are few and sit at geometric features
 // (box corners, capsule ends), not at the pressure centre, so 5 x 5 mm sites on a smooth finger
-// miss most contacts (shared mujoco_grasping.md). Instead each contact on a pad body is projected
+// miss most contacts (a 5.5 x 4.7 mm site at mid-link read 0 N while the link pressed with
+// 15 N; one over a capsule end read 50 %). Instead each contact on a pad body is projected
 // onto the pad and its normal force is spread over the cells by a Gaussian kernel of width
 // kSpreadSigma (the elastomer's spreading), normalised so that the cells of a pad sum exactly to
 // the normal force of the contacts that land on it. One MuJoCo touch sensor per pad (a site

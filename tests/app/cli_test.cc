@@ -143,7 +143,7 @@ TEST(Cli, SimVideoHasDurationTimesFpsFrames) {
 }
 
 TEST(Cli, PlannedDefaultScenarioIsExecutedBySimScriptAndLiftsTheBox) {
-  // issue 6: `plan` with the true object pose and the default top grasp, executed open-loop
+  // `plan` with the true object pose and the default top grasp, executed open-loop
   const fs::path d = TempDir();
   const std::string plan = (d / "plan.yaml").string(), report = (d / "sim.json").string();
   const CliRun p = Exec("plan " + kScenes + "lift_up.yaml --out " + plan);

@@ -20,8 +20,8 @@ namespace wg {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kPosTol = 0.005;       // issue 7: 5 mm
-constexpr double kRotTol = 2.0 * kDeg;  // issue 7: 2 deg
+constexpr double kPosTol = 0.005;       // the localisation goal: 5 mm
+constexpr double kRotTol = 2.0 * kDeg;  // ... and 2 deg
 
 core::Scenario DefaultScenario() { return core::LoadScenario("scenes/lift_up.yaml"); }
 

@@ -56,7 +56,7 @@ TEST(ArmModel, TreeOrderLimitsAndPrimitivesFromTheUrdf) {
   EXPECT_EQ(t.DofNames(), expected);
   EXPECT_EQ(arm.chain().joint_names(), expected);
   EXPECT_EQ(t.links().front().name, "arm_base_link");
-  // 170 / 120 deg limits, KUKA velocity and torque tables (robot_facts 1.4-1.6)
+  // +-170 / +-120 deg limits as in every public LWR URDF; KUKA's velocity and torque tables
   EXPECT_NEAR(arm.upper()(0), 170 * M_PI / 180, 1e-8);
   EXPECT_NEAR(arm.lower()(3), -120 * M_PI / 180, 1e-8);
   EXPECT_NEAR(arm.velocity_limits()(4), 204 * M_PI / 180, 1e-5);

@@ -92,7 +92,7 @@ TEST(ModelAgreement, FlangeAtTheDatasheetHeightAndMassesAsStated) {
   const auto tree =
       robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/lwr4plus.urdf");
   const core::Pose X = tree.LinkPose(Eigen::VectorXd::Zero(7), "flange");
-  // base to flange 1178.5 mm (robot_facts.md 1.1)
+  // base to flange 1178.5 mm (RCPRG lwr_defs: 0.11 + 0.2005 + 0.2 + 0.2 + 0.2 + 0.19 + 0.078)
   EXPECT_NEAR(X.translation().z(), 1.1785, 1e-12);
   double arm_mass = 0;
   for (const auto& l : tree.links()) arm_mass += l.inertial ? l.inertial->mass : 0.0;
@@ -101,7 +101,7 @@ TEST(ModelAgreement, FlangeAtTheDatasheetHeightAndMassesAsStated) {
       robot::KinematicTree::FromUrdfFile(std::string(WG_SOURCE_DIR) + "/models/barrett_hand.urdf");
   double hand_mass = 0;
   for (const auto& l : hand.links()) hand_mass += l.inertial ? l.inertial->mass : 0.0;
-  // 1.235 kg hand (robot_facts.md 2.1) + 0.25 kg adapter
+  // 1.235 kg hand (BH8-280 URDF link masses) + 0.25 kg adapter
   EXPECT_NEAR(hand_mass, 1.235 + 0.25, 0.01);
 }
 
