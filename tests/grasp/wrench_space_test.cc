@@ -125,9 +125,10 @@ ContactSet Tripod(double mu) {
 }
 
 TEST(WrenchSpace, OneSidedContactsResistAPushIntoThemButNotAPullAway) {
-  // The sign convention (the GWS holds the wrenches the grasp applies). Equal weights 1/24 on the 24 cone edges apply [0 0 1; 0 0 0]
-  // (the tangential parts cancel per contact, the torques cancel by symmetry about the com's
-  // vertical), and f_z <= sum of normal forces <= 1, so WQ(-z) = 1 exactly.
+  // The sign convention (the GWS holds the wrenches the grasp applies). Equal weights 1/24 on the
+  // 24 cone edges apply [0 0 1; 0 0 0] (the tangential parts cancel per contact, the torques cancel
+  // by symmetry about the com's vertical), and f_z <= sum of normal forces <= 1, so WQ(-z) = 1
+  // exactly.
   const WrenchSpace gws = BuildWrenchSpace(Tripod(0.5));
   ASSERT_TRUE(gws.status.ok) << gws.status.reason;
   EXPECT_EQ(gws.rank, 6);
