@@ -30,7 +30,11 @@ class Fields {
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
     throw InputError(source_, key.empty() ? path_ : Path(key), message);
   }
-  YAML::Node Node(const std::string& key) const { return node_[key]; }
+  // A present field (yaml-cpp throws its own InvalidNode on the node of a missing key).
+  YAML::Node Node(const std::string& key) const {
+    if (!Has(key)) Fail(key, "missing required field");
+    return node_[key];
+  }
   // Rejects any key of the map that is not in `known`, naming the closest known key.
   const Fields& Known(const std::vector<std::string>& known) const {
     std::vector<std::string> present;
@@ -305,8 +309,9 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
       c.Fail("width", "image size must be within 16x16 .. 1280x960");
   }
   {
+    if (!f.Has("objects")) f.Fail("objects", "must be a non-empty list of cuboids");
     const YAML::Node objs = f.Node("objects");
-    if (!objs.IsDefined() || !objs.IsSequence() || objs.size() == 0)
+    if (!objs.IsSequence() || objs.size() == 0)
       f.Fail("objects", "must be a non-empty list of cuboids");
     for (size_t i = 0; i < objs.size(); ++i) {
       s.objects.push_back(ParseObject(Fields(objs[i], source, Indexed("objects", i))));

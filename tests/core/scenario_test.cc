@@ -134,6 +134,14 @@ TEST(Scenario, PhysicallyAbsurdOrAmbiguousScenesAreRejected) {
       << ErrorOf(two);
 }
 
+TEST(Scenario, MissingTaskPosesAreBadInput) {
+  // found by fuzzing: yaml-cpp's InvalidNode escaped as an internal error
+  EXPECT_NE(ErrorOf("name: t\nobjects: [{name: b, size: [0.06, 0.06, 0.2], mass: 0.5, pose: {xyz: "
+                    "[0.6, 0, 0.85]}}]\ntask: {object: b}\n")
+                .find("task.poses: missing required field"),
+            std::string::npos);
+}
+
 TEST(Scenario, KeysThatAreNotNamesAreErrors) {
   // found by fuzzing: a list as a map key threw yaml-cpp's bad conversion (an internal error)
   EXPECT_NE(ErrorOf(With("0.5", "+x") + "[a]: 1\n").find("keys must be plain names"),
