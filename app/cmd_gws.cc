@@ -8,6 +8,8 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
+#include "core/error.h"
 #include "grasp/contacts_json.h"
 #include "grasp/quality.h"
 #include "grasp/wrench_space.h"
@@ -23,6 +25,7 @@ struct GwsArgs {
   double merge = 0;
   bool json = false;
   bool planes = false;
+  long long max_primitives = 2000;
 };
 
 // Where the torque scale came from (the precedence of grasp::TorqueScale).
@@ -37,6 +40,16 @@ nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : 
 
 int Run(const GwsArgs& args) {
   const grasp::ContactSet set = grasp::ReadContactsFile(args.contacts);
+  // the hull's cost grows steeply with its points (400 contacts x 8 edges took 48 s): refuse up
+  // front instead of running for hours
+  const long long primitives = (long long)set.contacts.size() * set.params.cone_edges;
+  if (primitives > args.max_primitives)
+    throw core::InputError(
+        args.contacts, "contacts",
+        std::to_string(set.contacts.size()) + " contacts x " +
+            std::to_string(set.params.cone_edges) + " cone edges = " + std::to_string(primitives) +
+            " primitive wrenches, more than " + "--max-primitives " +
+            std::to_string(args.max_primitives) + " (raise it to build this hull anyway)");
   grasp::WrenchMatrix W(6, 0);
   if (!args.wrenches.empty()) W = grasp::ReadWrenchesFile(args.wrenches);
 
@@ -125,9 +138,14 @@ void RegisterGws(CLI::App& root, Registry& registry) {
   sub->add_option("--norm", args->norm, "l1 (default) or linf")
       ->check(CLI::IsMember({"l1", "linf"}));
   sub->add_option("--prune", args->prune, "merge scaled wrenches closer than this (default 1e-6)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteIn(0, 1));
   sub->add_option("--merge", args->merge, "qhull facet-merge radius, scaled units (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteIn(0, 1));
+  sub->add_option("--max-primitives", args->max_primitives,
+                  "refuse hulls of more primitive wrenches (contacts x cone edges); a grasp has "
+                  "under 100, 2000 take about a second")
+      ->capture_default_str()
+      ->check(IntegerIn(1, 1000000));
   sub->add_flag("--json", args->json, "print one JSON document on stdout");
   sub->add_flag("--planes", args->planes, "also print the hull planes (n, d) with n.s <= d inside");
   registry.emplace_back(sub, [args] { return Run(*args); });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/error.h"
 #include "core/number_list.h"
 #include "core/pose.h"
@@ -126,8 +127,9 @@ void RegisterIk(CLI::App& root, Registry& registry) {
                   "arm base pose in the world X_WB \"x y z qw qx qy qz\" for --in world; the "
                   "workcell does not supply it yet (default identity)");
   sub->add_option("--free-increment", args->free_increment, "free-joint step [rad] (default 0.01)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--free-value", args->free_value, "solve at this arm_2_joint value only [rad]");
+      ->check(FiniteAbove(0, 1));
+  sub->add_option("--free-value", args->free_value, "solve at this arm_2_joint value only [rad]")
+      ->check(FiniteIn(-M_PI, M_PI));
   sub->add_flag("--json", args->json, "print one JSON document on stdout");
   registry.emplace_back(sub, [args] { return Run(*args); });
 }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "perception/environment_model.h"
@@ -205,11 +206,16 @@ void RegisterPerceive(CLI::App& root, Registry& registry) {
   sub->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   sub->add_flag("--json", o->json, "Print one JSON document on stdout");
   sub->add_option("--image", o->image,
-                  "Write the camera image with detections and object frames (PNG)");
-  sub->add_option("--noise", o->noise, "Gaussian pixel noise sigma [grey levels] (default 0)");
-  sub->add_option("--seed", o->seed, "Noise seed (default: the scenario's seed)");
+                  "Write the camera image with detections and object frames (PNG)")
+      ->check(OutputFile({".png"}));
+  sub->add_option("--noise", o->noise, "Gaussian pixel noise sigma [grey levels] (default 0)")
+      ->check(FiniteIn(0, 255));
+  sub->add_option("--seed", o->seed, "Noise seed (default: the scenario's seed)")
+      ->check(IntegerIn(0, kMaxSeed));
   sub->add_option("--decimate", o->decimate,
-                  "libapriltag quad_decimate (default 1: full resolution)");
+                  "libapriltag quad_decimate (default 1: full resolution; at most 8, beyond which "
+                  "a 640 x 480 image has too few pixels left for a tag)")
+      ->check(FiniteIn(1, 8));
   registry.emplace_back(sub, [o] { return RunPerceive(*o); });
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "render/scene_renderer.h"
@@ -42,9 +43,10 @@ void RegisterRender(CLI::App& root, Registry& registry) {
       root.add_subcommand("render", "Render a scenario's initial state from a camera to a PNG.");
   sub->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   sub->add_option("--camera", o->camera, "Camera name (default: the scenario's camera)");
-  sub->add_option("--out", o->out, "Output PNG")->required();
-  sub->add_option("--width", o->width, "Image width (default: the scenario camera's)");
-  sub->add_option("--height", o->height, "Image height");
+  sub->add_option("--out", o->out, "Output PNG")->required()->check(OutputFile({".png"}));
+  sub->add_option("--width", o->width, "Image width (default: the scenario camera's)")
+      ->check(IntegerIn(16, kMaxImageWidth));
+  sub->add_option("--height", o->height, "Image height")->check(IntegerIn(16, kMaxImageHeight));
   sub->add_flag("--shadows", o->shadows, "Render shadows");
   registry.emplace_back(sub, [o] { return RunRender(*o); });
 }

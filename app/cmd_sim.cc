@@ -15,6 +15,7 @@
 #include "agent/manipulator_effector.h"
 #include "agent/plan_executor.h"
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/error.h"
 #include "core/plan.h"
 #include "core/scenario.h"
@@ -274,25 +275,38 @@ void RegisterSim(CLI::App& root, Registry& registry) {
   sub->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   sub->add_option("--duration", o->duration,
                   "Simulated seconds (default 5; with --script: until the plan ends + --hold)")
+      ->check(FiniteAbove(0, 3600))
       ->each([o](const std::string&) { o->duration_given = true; });
   sub->add_option("--script", o->script,
                   "Plan to execute (YAML or JSON, the format of core/plan.h)");
   sub->add_option("--hold", o->hold, "With --script: seconds to keep simulating after the plan")
-      ->capture_default_str();
-  sub->add_option("--video", o->video, "Write an H.264 MP4 of the run");
+      ->capture_default_str()
+      ->check(FiniteIn(0, 600));
+  sub->add_option("--video", o->video, "Write an H.264 MP4 of the run")
+      ->check(OutputFile({".mp4"}));
   sub->add_option("--video-camera", o->video_camera,
                   "Camera of the video (default: the scenario's camera)");
-  sub->add_option("--fps", o->fps, "Video frames per simulated second")->capture_default_str();
-  sub->add_option("--width", o->width, "Video width")->capture_default_str();
-  sub->add_option("--height", o->height, "Video height")->capture_default_str();
+  sub->add_option("--fps", o->fps, "Video frames per simulated second")
+      ->capture_default_str()
+      ->check(FiniteAbove(0, 1000));
+  sub->add_option("--width", o->width, "Video width")
+      ->capture_default_str()
+      ->check(IntegerIn(16, kMaxImageWidth));
+  sub->add_option("--height", o->height, "Video height")
+      ->capture_default_str()
+      ->check(IntegerIn(16, kMaxImageHeight));
   sub->add_flag("--shadows", o->shadows, "Render shadows (slower)");
   sub->add_option("--save-model", o->save_model,
-                  "Save the composed MJCF (and its textures beside it)");
+                  "Save the composed MJCF (and its textures beside it)")
+      ->check(OutputFile({".xml"}));
   sub->add_option("--log", o->log,
-                  "CSV log: t, q, q_d, tracking error, hand q, pad sums, wrenches, object pose");
+                  "CSV log: t, q, q_d, tracking error, hand q, pad sums, wrenches, object pose")
+      ->check(OutputFile({".csv"}));
   sub->add_option("--log-rate", o->log_rate, "Log samples per simulated second")
-      ->capture_default_str();
-  sub->add_option("--plot", o->plot, "PNG plot of the estimated tool force over time");
+      ->capture_default_str()
+      ->check(FiniteAbove(0, 1000));
+  sub->add_option("--plot", o->plot, "PNG plot of the estimated tool force over time")
+      ->check(OutputFile({".png"}));
   sub->add_flag("--json", o->json, "Print the run summary as one JSON document on stdout");
   registry.emplace_back(sub, [o] { return RunSim(*o); });
 }
