@@ -18,6 +18,7 @@
 #include "app/progress.h"
 #include "core/error.h"
 #include "core/scenario.h"
+#include "core/statistics.h"
 #include "grasp/contacts_json.h"
 #include "grasp/grasp_database.h"
 #include "grasp/quality.h"
@@ -344,35 +345,6 @@ struct BenchmarkArgs {
   bool json = false;
 };
 
-// Spearman's rank correlation (average ranks for ties).
-double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  auto ranks = [](const std::vector<double>& v) {
-    std::vector<int> idx(v.size());
-    for (size_t i = 0; i < v.size(); ++i) idx[i] = int(i);
-    std::sort(idx.begin(), idx.end(), [&](int x, int y) { return v[x] < v[y]; });
-    std::vector<double> r(v.size());
-    for (size_t i = 0; i < idx.size();) {
-      size_t j = i;
-      while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
-      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j);
-      i = j + 1;
-    }
-    return r;
-  };
-  const std::vector<double> ra = ranks(a), rb = ranks(b);
-  const double n = double(a.size());
-  if (n < 3) return 0;
-  double ma = 0, mb = 0;
-  for (size_t i = 0; i < a.size(); ++i) ma += ra[i] / n, mb += rb[i] / n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    sab += (ra[i] - ma) * (rb[i] - mb);
-    saa += (ra[i] - ma) * (ra[i] - ma);
-    sbb += (rb[i] - mb) * (rb[i] - mb);
-  }
-  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
-}
-
 int RunBenchmark(const BenchmarkArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
@@ -422,9 +394,9 @@ int RunBenchmark(const BenchmarkArgs& a) {
     if (!trials[k].held_to_max && trials[k].predicted_force > 0.1)
       ratio.push_back(trials[k].slip_force / trials[k].predicted_force);
   }
-  std::sort(ratio.begin(), ratio.end());
-  const double median_ratio = ratio.empty() ? 0 : ratio[ratio.size() / 2];
-  const double rho_m = Spearman(m_valid, slip_valid), rho_pred = Spearman(pred_valid, slip_valid);
+  const double median_ratio = core::UpperMedian(ratio);
+  const double rho_m = core::SpearmanCorrelation(m_valid, slip_valid),
+               rho_pred = core::SpearmanCorrelation(pred_valid, slip_valid);
   json out;
   out["db"] = a.db;
   out["scenario"] = scenario.name;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/scenario.h"
+#include "core/statistics.h"
 #include "planning/manipulation_planner.h"
 
 namespace wg::planning {
@@ -31,13 +32,6 @@ const Setup& Get() {
   return *s;
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 void BM_PlanDefaultScenario(benchmark::State& state) {
   const Setup& s = Get();
   const ManipulationProblem problem = ProblemFromScenario(s.scenario, s.world, {s.grasp});
@@ -57,12 +51,12 @@ void BM_PlanDefaultScenario(benchmark::State& state) {
     rrt_checks.push_back(r.time.rrt_checks);
     checks.push_back(r.time.checks);
   }
-  state.counters["median_total_ms"] = 1e3 * Median(total);
+  state.counters["median_total_ms"] = 1e3 * core::Median(total);
   state.counters["max_total_ms"] = 1e3 * *std::max_element(total.begin(), total.end());
-  state.counters["median_ik_ms"] = 1e3 * Median(ik);
-  state.counters["median_rrt_ms"] = 1e3 * Median(rrt);
-  state.counters["median_rrt_checks_ms"] = 1e3 * Median(rrt_checks);
-  state.counters["median_checks_ms"] = 1e3 * Median(checks);
+  state.counters["median_ik_ms"] = 1e3 * core::Median(ik);
+  state.counters["median_rrt_ms"] = 1e3 * core::Median(rrt);
+  state.counters["median_rrt_checks_ms"] = 1e3 * core::Median(rrt_checks);
+  state.counters["median_checks_ms"] = 1e3 * core::Median(checks);
   state.counters["failures"] = failures;
 }
 BENCHMARK(BM_PlanDefaultScenario)->Iterations(30)->Unit(benchmark::kMillisecond);

@@ -1,3 +1,3 @@
 wg_module(core
-  SOURCES pose.cc error.cc image.cc scenario.cc plan.cc interpolation.cc number_list.cc
+  SOURCES pose.cc error.cc image.cc scenario.cc plan.cc interpolation.cc number_list.cc statistics.cc
   DEPS Eigen3::Eigen spdlog::spdlog yaml-cpp nlohmann_json::nlohmann_json)

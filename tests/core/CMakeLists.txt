@@ -1,1 +1,1 @@
-wg_test(core_test SOURCES pose_test.cc wrench_test.cc plan_test.cc scenario_test.cc LIBS wg_core)
+wg_test(core_test SOURCES pose_test.cc wrench_test.cc plan_test.cc scenario_test.cc statistics_test.cc LIBS wg_core)

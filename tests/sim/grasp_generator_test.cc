@@ -13,12 +13,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <optional>
 #include <sstream>
 #include <thread>
 
 #include "core/error.h"
+#include "core/statistics.h"
 #include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
 
@@ -296,33 +296,6 @@ TEST_F(GraspGeneration, AStoredSetMadeWithOtherParametersIsRefused) {
   }
 }
 
-// Spearman rank correlation (average ranks for ties).
-double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  auto ranks = [](const std::vector<double>& v) {
-    std::vector<int> idx(v.size());
-    std::iota(idx.begin(), idx.end(), 0);
-    std::sort(idx.begin(), idx.end(), [&](int a, int b) { return v[a] < v[b]; });
-    std::vector<double> r(v.size());
-    for (size_t i = 0; i < idx.size();) {
-      size_t j = i;
-      while (j + 1 < idx.size() && std::abs(v[idx[j + 1]] - v[idx[i]]) < 1e-12) ++j;
-      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j);
-      i = j + 1;
-    }
-    return r;
-  };
-  const auto rx = ranks(x), ry = ranks(y);
-  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / rx.size();
-  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / ry.size();
-  double sxy = 0, sxx = 0, syy = 0;
-  for (size_t i = 0; i < rx.size(); ++i) {
-    sxy += (rx[i] - mx) * (ry[i] - my);
-    sxx += (rx[i] - mx) * (rx[i] - mx);
-    syy += (ry[i] - my) * (ry[i] - my);
-  }
-  return sxy / std::sqrt(sxx * syy);
-}
-
 std::vector<double> TaskM(const std::vector<grasp::GraspRecord>& grasps,
                           const std::vector<core::TaskPoseSpec>& poses) {
   core::TaskSpec task;
@@ -365,8 +338,8 @@ TEST_F(GraspGeneration, PaperResultLiftUpScoresMostGraspsHighAndRotationFavoursT
     for (const auto& ct : g.contacts.contacts) c += ct.p;
     dist.push_back((c / g.contacts.contacts.size()).norm());
   }
-  const double rho_rot = Spearman(dist, m_rot);
-  const double rho_up = Spearman(dist, m_up);
+  const double rho_rot = core::SpearmanCorrelation(dist, m_rot);
+  const double rho_up = core::SpearmanCorrelation(dist, m_up);
   std::printf(
       "force-closure grasps: %zu; lift-up: %d with M >= 0.5 M_best; Spearman(distance, M): "
       "lift-up %.3f, lift + 90 deg rotation %.3f\n",
