@@ -24,8 +24,7 @@
 #include "grasp/quality.h"
 #include "grasp/selection.h"
 #include "grasp/task_wrenches.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
+#include "render/grasp_quality_plot.h"
 #include "sim/grasp_benchmark.h"
 #include "sim/grasp_generator.h"
 
@@ -246,24 +245,9 @@ struct EvaluateArgs {
 };
 void WritePlot(const core::ObjectSpec& object, const std::vector<grasp::GraspRecord>& grasps,
                const std::vector<double>& M, double m_best, const EvaluateArgs& a) {
-  std::vector<sim::PlotSphere> spheres;
-  for (size_t i = 0; i < grasps.size(); ++i) {
-    const double r = m_best > 0 && std::isfinite(m_best) ? std::clamp(M[i] / m_best, 0.0, 1.0) : 0;
-    sim::PlotSphere s;
-    s.p_O = grasps[i].X_OE.translation();
-    // radius and colour by M / M_best: small blue (weak) to large red (best)
-    s.radius = 0.002 + 0.010 * r;
-    s.rgba << r, 0.2, 1 - r, 1;
-    spheres.push_back(s);
-  }
-  sim::ModelPtr model =
-      sim::ComposeGraspPlotModel(object, spheres, Eigen::Vector3d(1, -1.3, 0.9), a.width, a.height);
-  sim::DataPtr data(mj_makeData(model.get()));
-  mj_forward(model.get(), data.get());
-  render::SceneRenderer renderer(model.get(), a.width, a.height);
-  render::RenderOptions ro;
-  ro.overlay = "M / M_best: sphere size and colour (blue 0 .. red 1)";
-  render::WritePng(renderer.Render(data.get(), "plot_cam", ro), a.plot);
+  std::vector<Eigen::Vector3d> p_OE;
+  for (const auto& g : grasps) p_OE.push_back(g.X_OE.translation());
+  render::WriteGraspQualityPlot(object, p_OE, M, m_best, a.width, a.height, a.plot);
 }
 
 int RunEvaluate(const EvaluateArgs& a) {

@@ -23,7 +23,7 @@ int RunRender(const RenderCmdOptions& o) {
   const core::Scenario scenario = core::LoadScenario(o.scenario);
   sim::Simulation sim(scenario);
   const std::string camera = o.camera.empty() ? scenario.camera.name : o.camera;
-  if (mj_name2id(sim.model(), mjOBJ_CAMERA, camera.c_str()) < 0)
+  if (!sim.HasCamera(camera))
     throw core::InputError("--camera", "", "the model has no camera named " + camera);
   const int w = o.width > 0 ? o.width : scenario.camera.width;
   const int h = o.height > 0 ? o.height : scenario.camera.height;

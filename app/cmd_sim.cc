@@ -18,7 +18,7 @@
 #include "core/error.h"
 #include "core/plan.h"
 #include "core/scenario.h"
-#include "render/plot.h"
+#include "render/tool_force_plot.h"
 #include "render/video_recorder.h"
 #include "sim/agent_hardware.h"
 #include "sim/simulation.h"
@@ -77,26 +77,14 @@ void WriteLog(const std::vector<Sample>& samples, const std::string& path) {
 
 void WritePlot(const std::vector<Sample>& samples,
                const std::vector<std::pair<double, std::string>>& events, const std::string& path) {
-  render::LinePlot p;
-  p.title = "Force on the tool in E: from joint torques (solid), wrist F/T sensor (dashed)";
-  p.x_label = "t [s]";
-  p.y_label = "F [N]";
-  const int colours[3][3] = {{220, 50, 50}, {40, 160, 40}, {40, 80, 220}};
-  for (int c = 0; c < 3; ++c) {
-    render::PlotSeries est{
-        std::string("est f") + "xyz" [c], {}, colours[c][2], colours[c][1], colours[c][0], false};
-    render::PlotSeries tru{
-        std::string("F/T f") + "xyz" [c], {}, colours[c][2], colours[c][1], colours[c][0], true};
-    for (const Sample& s : samples) {
-      est.y.push_back(s.estimated(c));
-      tru.y.push_back(s.truth(c));
-    }
-    p.series.push_back(est);
-    p.series.push_back(tru);
+  std::vector<double> t;
+  std::vector<core::Wrench> estimated, measured;
+  for (const Sample& s : samples) {
+    t.push_back(s.t);
+    estimated.push_back(s.estimated);
+    measured.push_back(s.truth);
   }
-  for (const Sample& s : samples) p.x.push_back(s.t);
-  p.markers = events;
-  render::SavePlot(p, path);
+  render::SaveToolForcePlot(t, estimated, measured, events, path);
 }
 
 int RunSim(const SimOptions& o) {

@@ -28,15 +28,6 @@ Fixture& Shared() {
   return f;
 }
 
-void SetObjectPose(sim::Simulation& sim, const core::Pose& X_WO) {
-  const int j = mj_name2id(sim.model(), mjOBJ_JOINT, "box_joint");
-  double* q = sim.data()->qpos + sim.model()->jnt_qposadr[j];
-  const Eigen::Quaterniond r(X_WO.linear());
-  for (int i = 0; i < 3; ++i) q[i] = X_WO.translation()(i);
-  q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
-  mj_forward(sim.model(), sim.data());
-}
-
 // The box stands on the table at points along the table-plane projection of the camera's view
 // direction, at every 15 deg of yaw; errors by camera distance.
 void LocalisationSweep(double noise) {
@@ -59,7 +50,7 @@ void LocalisationSweep(double noise) {
       core::Pose X_WO = core::Pose::Identity();
       X_WO.linear() = core::RotationFromRpy(0, 0, (15.0 * k + 3) * kDeg);
       X_WO.translation() = p0 + s * dir;
-      SetObjectPose(f.sim, X_WO);
+      f.sim.SetObjectPose(f.scenario.objects[0].name, X_WO);
       const render::CameraFrame frame = receptor.Sense(f.sim.data());
       const perception::EnvironmentModel env =
           perception::EstimateEnvironment(f.scenario.objects, frame.scan.markers);
@@ -79,7 +70,7 @@ void LocalisationSweep(double noise) {
     std::printf("%8.3f %3d/%2d %10.3f %10.3f %10.3f %10.3f %8.2f\n", dist, localised, n,
                 sum_p / d * 1e3, max_p * 1e3, sum_r / d / kDeg, max_r / kDeg, double(used) / d);
   }
-  SetObjectPose(f.sim, f.scenario.objects[0].X_WO);
+  f.sim.SetObjectPose(f.scenario.objects[0].name, f.scenario.objects[0].X_WO);
 }
 
 void BM_Render(benchmark::State& state) {

@@ -69,6 +69,24 @@ core::Pose Simulation::ObjectPose(const std::string& name) const {
   return BodyPose(name);
 }
 
+void Simulation::SetObjectPose(const std::string& name, const core::Pose& X_WO) {
+  if (!scenario_.FindObject(name))
+    throw core::InputError(scenario_.file, "objects", "no object named " + name);
+  const int j = RequireId(model_.get(), mjOBJ_JOINT, name + "_joint");
+  double* q = data_->qpos + model_->jnt_qposadr[j];
+  double* v = data_->qvel + model_->jnt_dofadr[j];
+  // MuJoCo's free joint: position, then the quaternion as (w, x, y, z)
+  const Eigen::Quaterniond r(X_WO.linear());
+  for (int i = 0; i < 3; ++i) q[i] = X_WO.translation()(i);
+  q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
+  for (int i = 0; i < 6; ++i) v[i] = 0;
+  mj_forward(model_.get(), data_.get());
+}
+
+bool Simulation::HasCamera(const std::string& name) const {
+  return mj_name2id(model_.get(), mjOBJ_CAMERA, name.c_str()) >= 0;
+}
+
 core::Wrench Simulation::WristWrenchE() const {
   // MuJoCo's force/torque sensors give the force and torque the parent (arm) exerts on the child
   // subtree (the hand), in the sensor site's frame. The environment's wrench on the hand is that

@@ -47,6 +47,11 @@ class Simulation {
   // True pose of a scenario object (its centre of mass frame O) in the world.
   core::Pose ObjectPose(const std::string& name) const;
   core::Pose BodyPose(const std::string& body) const;
+  // Places a free scenario object at X_WO at rest and recomputes the derived state (positions,
+  // contacts, sensors) without advancing time. Throws core::InputError for an unknown object.
+  void SetObjectPose(const std::string& name, const core::Pose& X_WO);
+  // Whether the model has a camera of this name.
+  bool HasCamera(const std::string& name) const;
   // Wrench the hand exerts on the arm's flange, from the wrist F/T sensor, expressed in frame E
   // about E's origin, with the hand's own weight removed (ground truth for the tool wrench
   // estimate).
