@@ -57,7 +57,7 @@ function(wg_module name)
   target_compile_definitions(wg_${name} PUBLIC WG_SOURCE_DIR="${WG_SOURCE_DIR}")
 endfunction()
 
-foreach(module core robot grasp planning perception sim agent)
+foreach(module core robot grasp planning perception sim agent episode)
   add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(render)

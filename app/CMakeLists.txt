@@ -1,4 +1,4 @@
-set(app_sources main.cc progress.cc run_services.cc cmd_grasps.cc cmd_gws.cc cmd_ik.cc cmd_perceive.cc
+set(app_sources main.cc progress.cc cmd_grasps.cc cmd_gws.cc cmd_ik.cc cmd_perceive.cc
     cmd_plan.cc cmd_render.cc cmd_run.cc cmd_sim.cc)
 wg_require_sources("wrenchgrasp" ${app_sources})
 add_executable(wrenchgrasp ${app_sources})

@@ -1,4 +1,4 @@
-#include "app/run_services.h"
+#include "episode/run_services.h"
 
 #include <filesystem>
 #include <functional>
@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "planning/manipulation_planner.h"
 
-namespace wg::app {
+namespace wg::episode {
 
 std::vector<perception::MarkerObservation> SimMarkerReceptor::Sense() {
   last_ = receptor_.Sense(sim_.data());
@@ -116,4 +116,4 @@ planning::ManipulationResult EnvironmentTaskPlanner::Plan(
   return planner.Plan(problem);
 }
 
-}  // namespace wg::app
+}  // namespace wg::episode

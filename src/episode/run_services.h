@@ -1,5 +1,6 @@
 // Wiring of the agent's services to the simulator, the grasp database and the planner for
-// `wrenchgrasp run`: the agent (src/agent) sees only the interfaces of agent/services.h.
+// a run of the agent (RunEpisode): the agent (src/agent) sees only the interfaces of
+// agent/services.h.
 #pragma once
 
 #include <memory>
@@ -14,7 +15,7 @@
 #include "sim/grasp_generator.h"
 #include "sim/simulation.h"
 
-namespace wg::app {
+namespace wg::episode {
 
 // r_cam on the simulated camera: renders the scenario's camera and detects the markers.
 class SimMarkerReceptor : public agent::MarkerReceptor {
@@ -76,4 +77,4 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
   unsigned seed_;
 };
 
-}  // namespace wg::app
+}  // namespace wg::episode

@@ -1,0 +1,112 @@
+#include "episode/episode.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "core/error.h"
+#include "episode/run_services.h"
+#include "render/video_recorder.h"
+#include "sim/agent_hardware.h"
+
+namespace wg::episode {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::unique_ptr<render::VideoRecorder> MakeVideo(const sim::Simulation& sim,
+                                                 const EpisodeOptions& o) {
+  if (o.video.empty()) return nullptr;
+  return std::make_unique<render::VideoRecorder>(
+      sim.model(), o.video, o.video_camera.empty() ? sim.scenario().camera.name : o.video_camera,
+      o.width, o.height, o.fps);
+}
+
+void RecordFrame(render::VideoRecorder* video, const sim::Simulation& sim,
+                 const agent::ControlSubsystem& c) {
+  if (!video) return;
+  char text[160];
+  std::snprintf(text, sizeof(text), "%s   t = %.2f s", agent::BehaviourName(c.state()), sim.time());
+  video->Record(sim.data(), sim.time(), text);
+}
+
+EpisodeOutcome Outcome(const agent::ControlSubsystem& c, double max_time) {
+  EpisodeOutcome out;
+  out.success = c.succeeded();
+  out.finished = c.finished();
+  if (const agent::BehaviourRecord* f = c.failure()) {
+    out.failed_behaviour = agent::BehaviourName(f->behaviour);
+    out.reason = f->reason;
+    out.failure_time = f->t_end;
+  } else if (!c.finished()) {
+    out.failed_behaviour = agent::BehaviourName(c.state());
+    out.reason = "did not finish within " + std::to_string(max_time) + " s of simulated time";
+  }
+  return out;
+}
+
+}  // namespace
+
+EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o) {
+  if (!scenario.task)
+    throw core::InputError(scenario.file, "task", "a scenario for run needs a task");
+  if (!(o.hold >= 0)) throw core::InputError("--hold", "", "must not be negative");
+  const auto wall_start = Clock::now();
+  sim::Simulation sim(scenario);
+  sim::SimArm arm(sim);
+  sim::SimHand hand(sim);
+  agent::ManipulatorEffector e_man(arm);
+  agent::GripperEffector e_gr(hand);
+  render::CameraReceptorConfig cam_config;
+  cam_config.noise_sigma = o.noise;
+  cam_config.seed = std::uint64_t(scenario.seed);
+  SimMarkerReceptor r_cam(sim, cam_config);
+  DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, o.progress);
+  EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
+  agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr);
+  std::unique_ptr<render::VideoRecorder> video = MakeVideo(sim, o);
+
+  EpisodeResult r;
+  r.scenario = scenario;
+  const std::string object = scenario.task->object;
+  for (const auto& ob : scenario.objects) r.X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
+  HandDriftMonitor drift;
+  double t_finished = -1, physics_seconds = 0;
+  // lockstep: one control step of the agent, then one physics step
+  while (sim.time() < o.max_time) {
+    c.Step(sim.time());
+    drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
+    if (c.finished() && t_finished < 0) t_finished = sim.time();
+    if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9) break;
+    RecordFrame(video.get(), sim, c);
+    const auto t0 = Clock::now();
+    sim.Step();
+    physics_seconds += SecondsSince(t0);
+  }
+  if (video) video->Close();
+  r.timings.total_wall_seconds = SecondsSince(wall_start);
+  r.timings.simulated_seconds = sim.time();
+  r.timings.physics_real_time_factor = physics_seconds > 0 ? sim.time() / physics_seconds : 0.0;
+  if (!c.finished()) {
+    // the FSM is still in B_tkex at the time limit: a failure of the run, not of the input
+    spdlog::error("the run did not finish within {} s of simulated time", o.max_time);
+  }
+
+  r.outcome = Outcome(c, o.max_time);
+  r.history = c.history();
+  r.memory = c.memory();
+  r.grasp_database = grasps.DatabasePath(*scenario.FindObject(object));
+  const core::Pose& X_WO_true0 = r.X_WO_initial.at(object);
+  const core::Pose X_WO_goal = core::TaskObjectPoses(X_WO_true0, *scenario.task).back();
+  r.physics = JudgePhysics(drift, X_WO_true0, sim.ObjectPose(object), X_WO_goal);
+  if (video) r.video = VideoSummary{o.video, video->frames()};
+  return r;
+}
+
+}  // namespace wg::episode

@@ -1,0 +1,72 @@
+// One run of the embodied agent on the simulated workcell: the scenario's objects, camera, arm
+// and hand in MuJoCo, the agent's FSM wired to them, the grasp database and the planner, stepped
+// in lockstep (one control step per physics step) until the FSM ends and the object has been
+// held for a while; the verdict comes from the simulator's truth, not the agent's belief.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/control_subsystem.h"
+#include "core/pose.h"
+#include "core/scenario.h"
+#include "episode/physics_verdict.h"
+#include "sim/grasp_generator.h"
+
+namespace wg::episode {
+
+struct EpisodeOptions {
+  std::string grasp_db_dir = "out/grasps";  // one grasp database file per object
+  int jobs = 2;                             // threads for grasp generation
+  double hold = 1.0;       // simulated seconds after the FSM ends, for the physics verdict
+  double max_time = 90.0;  // simulated-time limit [s]
+  double noise = 0;        // Gaussian pixel noise of the camera [grey levels]
+  // The video: none when `video` is empty; the scenario's camera when `video_camera` is empty.
+  std::string video, video_camera;
+  double fps = 30;
+  int width = 640, height = 480;
+  // Called while a missing grasp set is generated (the caller's progress bar); may be empty.
+  sim::ProgressFn progress;
+};
+
+// How the FSM ended. A run that did not finish within max_time is a failure of the behaviour it
+// was in.
+struct EpisodeOutcome {
+  bool success = false;
+  bool finished = false;         // the FSM reached success or failure within max_time
+  std::string failed_behaviour;  // empty on success
+  std::string reason;
+  std::optional<double> failure_time;  // simulated [s], when a behaviour failed
+};
+
+struct EpisodeTimings {
+  double total_wall_seconds = 0;
+  double simulated_seconds = 0;
+  double physics_real_time_factor = 0;  // simulated time over the wall time of physics steps
+};
+
+struct VideoSummary {
+  std::string path;
+  int frames = 0;
+};
+
+struct EpisodeResult {
+  core::Scenario scenario;  // as run
+  EpisodeOutcome outcome;
+  std::vector<agent::BehaviourRecord> history;
+  agent::Memory memory;                            // the agent's internal memory at the end
+  std::string grasp_database;                      // the database file of the task's object
+  std::map<std::string, core::Pose> X_WO_initial;  // every object's true pose at t = 0
+  PhysicsVerdict physics;
+  EpisodeTimings timings;
+  std::optional<VideoSummary> video;
+};
+
+// Throws core::InputError when the scenario has no task, options.hold < 0, the video camera is
+// unknown or the grasp database is foreign or unreadable; std::runtime_error when no encoder can
+// write the video. Expected failures of the run (nothing seen, no plan, slipped) are outcomes.
+EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& options);
+
+}  // namespace wg::episode

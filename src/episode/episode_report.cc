@@ -1,0 +1,146 @@
+#include "episode/episode_report.h"
+
+#include <cmath>
+
+namespace wg::episode {
+namespace {
+
+using nlohmann::json;
+
+json PoseJson(const core::Pose& X) {
+  const core::Vector7 v = core::Vector7FromPose(X);
+  return {{"xyz", {v(0), v(1), v(2)}}, {"quat_wxyz", {v(3), v(4), v(5), v(6)}}};
+}
+json ErrorJson(const core::PoseError& e) {
+  return {{"m", e.position}, {"deg", e.rotation * 180 / M_PI}};
+}
+json ErrorJson(const core::Pose& a, const core::Pose& b) {
+  return ErrorJson(core::ComparePoses(a, b));
+}
+
+void AddOutcome(const EpisodeOutcome& o, json& r) {
+  r["outcome"] = o.success ? "success" : "failure";
+  if (o.failed_behaviour.empty()) return;
+  r["failed_behaviour"] = o.failed_behaviour;
+  r["reason"] = o.reason;
+  if (o.failure_time) r["failure_time"] = *o.failure_time;
+}
+
+void AddBehaviours(const EpisodeResult& e, json& r) {
+  json seq = json::array(), timings = json::object();
+  for (const auto& b : e.history) {
+    seq.push_back({{"behaviour", agent::BehaviourName(b.behaviour)},
+                   {"t_start", b.t_start},
+                   {"t_end", b.t_end},
+                   {"status", b.status.empty() ? "running" : b.status},
+                   {"reason", b.reason},
+                   {"wall_seconds", b.wall_seconds}});
+    timings[agent::BehaviourName(b.behaviour)] = b.wall_seconds;
+  }
+  r["behaviours"] = seq;
+  r["timings"] = {{"behaviours_wall_seconds", timings},
+                  {"total_wall_seconds", e.timings.total_wall_seconds},
+                  {"simulated_seconds", e.timings.simulated_seconds},
+                  {"physics_real_time_factor", e.timings.physics_real_time_factor}};
+}
+
+// perception: estimated vs true
+json PerceptionJson(const EpisodeResult& e) {
+  json perception = json::array();
+  for (const auto& ob : e.memory.environment.objects) {
+    json j = {{"object", ob.name}, {"localised", ob.localised()}, {"markers_used", ob.UsedIds()}};
+    if (ob.localised()) {
+      j["estimated"] = PoseJson(ob.X_WO);
+      j["true"] = PoseJson(e.X_WO_initial.at(ob.name));
+      j["error"] = ErrorJson(ob.X_WO, e.X_WO_initial.at(ob.name));
+    } else {
+      j["reason"] = ob.status.reason;
+    }
+    perception.push_back(j);
+  }
+  return perception;
+}
+
+json ChosenGraspJson(const agent::Memory& m) {
+  const grasp::GraspRecord& g = m.G[m.chosen];
+  const planning::GraspOutcome& out = m.planning.outcomes[m.planning.best];
+  // the grasp's centre: the mean of its contact points, and its distance from the centre of mass
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& ct : g.contacts.contacts) centre += ct.p;
+  if (!g.contacts.contacts.empty()) centre /= double(g.contacts.contacts.size());
+  return {{"id", g.id},
+          {"M", m.M[m.chosen]},
+          {"ik_cost", out.ik_cost},
+          {"face", grasp::FaceName(g.candidate.face)},
+          {"approach_z_O", {g.X_OE.linear()(0, 2), g.X_OE.linear()(1, 2), g.X_OE.linear()(2, 2)}},
+          {"X_OE", PoseJson(g.X_OE)},
+          {"contact_centre_O", {centre.x(), centre.y(), centre.z()}},
+          {"com_distance", centre.norm()},
+          {"force_closure", g.gws.force_closure}};
+}
+
+json PlanningJson(const agent::Memory& m) {
+  json outcomes = json::array();
+  for (const auto& out : m.planning.outcomes)
+    outcomes.push_back({{"grasp_id", out.grasp_id},
+                        {"M", out.M},
+                        {"ok", out.status.ok},
+                        {"ik_cost", out.ik_cost},
+                        {"failed_step", planning::StepName(out.failed_step)},
+                        {"reason", out.status.reason}});
+  return {{"outcomes", outcomes}};
+}
+
+json PlanJson(const core::Plan& P) {
+  json actions = json::array();
+  for (const auto& a : P.actions) actions.push_back(core::ActionName(a));
+  return {{"actions", actions}, {"document", json::parse(core::PlanToJson(P))}};
+}
+
+json VerificationJson(const agent::Memory& m, double d_max) {
+  json v = {{"alpha", std::vector<double>(m.alpha->data(), m.alpha->data() + 96)},
+            {"alpha_time", m.alpha_time},
+            {"d_max", d_max}};
+  if (m.beta) {
+    v["beta"] = std::vector<double>(m.beta->data(), m.beta->data() + 96);
+    v["distance"] = m.tactile_distance;
+    v["passed"] = m.tactile_distance < d_max;
+  }
+  return v;
+}
+
+json PhysicsJson(const PhysicsVerdict& p) {
+  return {{"held", p.held},
+          {"grasped", p.grasped},
+          {"object_to_hand_drift", {{"m", p.drift_m}, {"deg", p.drift_deg}}},
+          {"final_pose_error", ErrorJson(p.final_pose_error)},
+          {"object_final", PoseJson(p.X_WO_final)},
+          {"lifted_m", p.lifted_m}};
+}
+
+}  // namespace
+
+json EpisodeReportJson(const EpisodeResult& e) {
+  const agent::Memory& m = e.memory;
+  json r;
+  r["scenario"] = e.scenario.name;
+  r["file"] = e.scenario.file;
+  r["seed"] = e.scenario.seed;
+  AddOutcome(e.outcome, r);
+  AddBehaviours(e, r);
+  r["perception"] = PerceptionJson(e);
+  r["grasps"] = {{"G", m.G.size()},
+                 {"G_best", m.G_best.size()},
+                 {"M_best", m.M_best},
+                 {"generated", m.grasps_generated},
+                 {"database", e.grasp_database}};
+  if (m.chosen >= 0) r["chosen_grasp"] = ChosenGraspJson(m);
+  r["planning"] = PlanningJson(m);
+  r["plan"] = PlanJson(m.P);
+  if (m.alpha) r["verification"] = VerificationJson(m, e.scenario.verify_d_max);
+  r["physics"] = PhysicsJson(e.physics);
+  if (e.video) r["video"] = {{"path", e.video->path}, {"frames", e.video->frames}};
+  return r;
+}
+
+}  // namespace wg::episode

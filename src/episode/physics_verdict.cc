@@ -1,0 +1,29 @@
+#include "episode/physics_verdict.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wg::episode {
+
+void HandDriftMonitor::Update(bool grasped, const core::Pose& X_WE, const core::Pose& X_WO) {
+  if (grasped && !X_EO_grasp_) X_EO_grasp_ = X_WE.inverse() * X_WO;
+  if (!X_EO_grasp_) return;
+  const core::PoseError e = core::ComparePoses(*X_EO_grasp_, X_WE.inverse() * X_WO);
+  worst_m_ = std::max(worst_m_, e.position);
+  worst_deg_ = std::max(worst_deg_, e.rotation * 180 / M_PI);
+}
+
+PhysicsVerdict JudgePhysics(const HandDriftMonitor& drift, const core::Pose& X_WO_initial,
+                            const core::Pose& X_WO_final, const core::Pose& X_WO_goal) {
+  PhysicsVerdict v;
+  v.grasped = drift.grasped();
+  v.drift_m = drift.worst_m();
+  v.drift_deg = drift.worst_deg();
+  v.final_pose_error = core::ComparePoses(X_WO_final, X_WO_goal);
+  v.X_WO_final = X_WO_final;
+  v.lifted_m = X_WO_final.translation().z() - X_WO_initial.translation().z();
+  v.held = v.grasped && v.drift_m < 0.01 && v.drift_deg < 10 && v.final_pose_error.position < 0.03;
+  return v;
+}
+
+}  // namespace wg::episode
