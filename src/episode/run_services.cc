@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "planning/manipulation_planner.h"
+#include "planning/reach.h"
 
 namespace wg::episode {
 
@@ -80,17 +81,13 @@ std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(
   UpdateWorld(environment);
   const core::Pose X_WO = world_.objects().at(world_.FindObject(object)).X_WO;
   std::vector<core::Status> out;
-  // the arm's workspace: the wrist centre within the shoulder-wrist reach (upper arm + forearm)
-  const core::Pose X_WS = world_.X_WB() * core::Pose(Eigen::Translation3d(0, 0, 0.3105));
-  constexpr double kReach = 0.40 + 0.39, kFlangeToWrist = 0.078;
+  // the arm's workspace first: a hand pose beyond the wrist's reach needs no collision check
+  const core::Pose X_BW = world_.X_WB().inverse();
   for (const auto& g : grasps) {
     const core::Pose X_WE = X_WO * g.X_OE;
-    const core::Pose X_WF = X_WE * arm_.X_FE().inverse();
-    const Eigen::Vector3d wrist = X_WF.translation() - kFlangeToWrist * X_WF.linear().col(2);
-    const double reach = (wrist - X_WS.translation()).norm();
-    if (reach > kReach) {
-      out.push_back(core::Status::Fail("out of reach: wrist " + std::to_string(reach) +
-                                       " m from the shoulder"));
+    const core::Status reach = planning::WithinReach(ik_, X_BW * X_WE);
+    if (!reach.ok) {
+      out.push_back(reach);
       continue;
     }
     planning::CollisionVerdict v = world_.CheckHandInWorkcell(X_WE, g.q_pre);
