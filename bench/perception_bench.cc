@@ -2,7 +2,6 @@
 // and distance from the camera, printed as a table before (2) the timings per 640x480 frame of the
 // render, the detection (+ pose estimation) at quad_decimate 1 and 2, and both together.
 #include <benchmark/benchmark.h>
-#include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
