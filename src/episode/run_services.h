@@ -1,6 +1,5 @@
-// Wiring of the agent's services to the simulator, the grasp database and the planner for
-// a run of the agent (RunEpisode): the agent (src/agent) sees only the interfaces of
-// agent/services.h.
+// Wiring of the agent's services to the simulator, the grasp database and the planner for a run
+// of the agent (RunEpisode): the agent (src/agent) sees only the interfaces of agent/services.h.
 #pragma once
 
 #include <memory>

@@ -2,4 +2,5 @@
 # (scenario_lift_up sets up the box_grasps fixture in build/scenario_grasps).
 wg_test(episode_test SOURCES episode_test.cc LIBS wg_episode LABELS episode
         PROPERTIES FIXTURES_REQUIRED box_grasps TIMEOUT 300)
-target_compile_definitions(episode_test PRIVATE WG_SCENARIO_GRASPS="${PROJECT_BINARY_DIR}/scenario_grasps")
+target_compile_definitions(episode_test
+                           PRIVATE WG_SCENARIO_GRASPS="${PROJECT_BINARY_DIR}/scenario_grasps")
