@@ -18,13 +18,13 @@
 #include "app/progress.h"
 #include "core/error.h"
 #include "core/scenario.h"
+#include "core/statistics.h"
 #include "grasp/contacts_json.h"
 #include "grasp/grasp_database.h"
 #include "grasp/quality.h"
 #include "grasp/selection.h"
 #include "grasp/task_wrenches.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
+#include "render/grasp_quality_plot.h"
 #include "sim/grasp_benchmark.h"
 #include "sim/grasp_generator.h"
 
@@ -245,24 +245,9 @@ struct EvaluateArgs {
 };
 void WritePlot(const core::ObjectSpec& object, const std::vector<grasp::GraspRecord>& grasps,
                const std::vector<double>& M, double m_best, const EvaluateArgs& a) {
-  std::vector<sim::PlotSphere> spheres;
-  for (size_t i = 0; i < grasps.size(); ++i) {
-    const double r = m_best > 0 && std::isfinite(m_best) ? std::clamp(M[i] / m_best, 0.0, 1.0) : 0;
-    sim::PlotSphere s;
-    s.p_O = grasps[i].X_OE.translation();
-    // radius and colour by M / M_best: small blue (weak) to large red (best)
-    s.radius = 0.002 + 0.010 * r;
-    s.rgba << r, 0.2, 1 - r, 1;
-    spheres.push_back(s);
-  }
-  sim::ModelPtr model =
-      sim::ComposeGraspPlotModel(object, spheres, Eigen::Vector3d(1, -1.3, 0.9), a.width, a.height);
-  sim::DataPtr data(mj_makeData(model.get()));
-  mj_forward(model.get(), data.get());
-  render::SceneRenderer renderer(model.get(), a.width, a.height);
-  render::RenderOptions ro;
-  ro.overlay = "M / M_best: sphere size and colour (blue 0 .. red 1)";
-  render::WritePng(renderer.Render(data.get(), "plot_cam", ro), a.plot);
+  std::vector<Eigen::Vector3d> p_OE;
+  for (const auto& g : grasps) p_OE.push_back(g.X_OE.translation());
+  render::WriteGraspQualityPlot(object, p_OE, M, m_best, a.width, a.height, a.plot);
 }
 
 int RunEvaluate(const EvaluateArgs& a) {
@@ -344,35 +329,6 @@ struct BenchmarkArgs {
   bool json = false;
 };
 
-// Spearman's rank correlation (average ranks for ties).
-double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  auto ranks = [](const std::vector<double>& v) {
-    std::vector<int> idx(v.size());
-    for (size_t i = 0; i < v.size(); ++i) idx[i] = int(i);
-    std::sort(idx.begin(), idx.end(), [&](int x, int y) { return v[x] < v[y]; });
-    std::vector<double> r(v.size());
-    for (size_t i = 0; i < idx.size();) {
-      size_t j = i;
-      while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
-      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j);
-      i = j + 1;
-    }
-    return r;
-  };
-  const std::vector<double> ra = ranks(a), rb = ranks(b);
-  const double n = double(a.size());
-  if (n < 3) return 0;
-  double ma = 0, mb = 0;
-  for (size_t i = 0; i < a.size(); ++i) ma += ra[i] / n, mb += rb[i] / n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    sab += (ra[i] - ma) * (rb[i] - mb);
-    saa += (ra[i] - ma) * (ra[i] - ma);
-    sbb += (rb[i] - mb) * (rb[i] - mb);
-  }
-  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
-}
-
 int RunBenchmark(const BenchmarkArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
@@ -422,9 +378,9 @@ int RunBenchmark(const BenchmarkArgs& a) {
     if (!trials[k].held_to_max && trials[k].predicted_force > 0.1)
       ratio.push_back(trials[k].slip_force / trials[k].predicted_force);
   }
-  std::sort(ratio.begin(), ratio.end());
-  const double median_ratio = ratio.empty() ? 0 : ratio[ratio.size() / 2];
-  const double rho_m = Spearman(m_valid, slip_valid), rho_pred = Spearman(pred_valid, slip_valid);
+  const double median_ratio = core::UpperMedian(ratio);
+  const double rho_m = core::SpearmanCorrelation(m_valid, slip_valid),
+               rho_pred = core::SpearmanCorrelation(pred_valid, slip_valid);
   json out;
   out["db"] = a.db;
   out["scenario"] = scenario.name;
