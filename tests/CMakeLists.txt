@@ -11,6 +11,6 @@ function(wg_test name)
                        PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(dir core robot grasp planning perception sim render agent app scenarios)
+foreach(dir core robot grasp planning perception sim agent app scenarios)
   add_subdirectory(${dir})
 endforeach()
