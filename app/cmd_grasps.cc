@@ -21,7 +21,7 @@
 #include "grasp/contacts_json.h"
 #include "grasp/grasp_database.h"
 #include "grasp/quality.h"
-#include "grasp/selection.h"
+#include "grasp/task_selection.h"
 #include "grasp/task_wrenches.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
@@ -274,17 +274,15 @@ int RunEvaluate(const EvaluateArgs& a) {
   const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
   const grasp::WrenchMatrix W =
       grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
-  grasp::GwsBatch batch;
-  for (const auto& g : grasps) batch.Add(g.gws);
-  const Eigen::VectorXd Mv = grasps.empty() ? Eigen::VectorXd() : batch.MinQuality(W);
-  const std::vector<double> M(Mv.data(), Mv.data() + Mv.size());
-  const grasp::Selection sel = grasp::SelectGrasps(M, scenario.planner.gamma);
+  // the database's view: no workcell, so every grasp takes part
+  const grasp::TaskSelection sel = grasp::SelectForTask(grasps, W, scenario.planner.gamma, {});
+  const std::vector<double>& M = sel.M;
   std::vector<int> order(grasps.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return M[x] > M[y]; });
   std::vector<bool> selected(grasps.size(), false);
-  for (int i : sel.indices) selected[i] = true;
-  if (!a.plot.empty()) WritePlot(object, grasps, M, sel.m_best, a);
+  for (int i : sel.G_best) selected[i] = true;
+  if (!a.plot.empty()) WritePlot(object, grasps, M, sel.M_best, a);
   if (a.json) {
     json out;
     out["db"] = a.db;
@@ -295,10 +293,10 @@ int RunEvaluate(const EvaluateArgs& a) {
     json wj = json::array();
     for (int j = 0; j < W.cols(); ++j) wj.push_back(Vec(W.col(j)));
     out["wrenches"] = wj;
-    out["m_best"] = Number(sel.m_best);
+    out["m_best"] = Number(sel.M_best);
     out["status"] = sel.status.ok ? "ok" : sel.status.reason;
     json best = json::array();
-    for (int i : sel.indices) best.push_back(grasps[i].id);
+    for (int i : sel.G_best) best.push_back(grasps[i].id);
     out["g_best"] = best;
     json rows = json::array();
     for (int i : order) {
@@ -317,9 +315,9 @@ int RunEvaluate(const EvaluateArgs& a) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << object.name << ": " << grasps.size() << " grasps, " << W.cols()
-              << " task wrenches, M_best " << sel.m_best << ", |G_best| (gamma "
-              << scenario.planner.gamma << ") = " << sel.indices.size() << "\n";
-    if (!sel.status) std::cout << "selection: " << sel.status.reason << "\n";
+              << " task wrenches, M_best " << sel.M_best << ", |G_best| (gamma "
+              << scenario.planner.gamma << ") = " << sel.G_best.size() << "\n";
+    if (!sel.status) std::cout << sel.status.reason << "\n";
     const int n = std::min<int>(a.top, static_cast<int>(order.size()));
     for (int k = 0; k < n; ++k) {
       const auto& g = grasps[order[k]];
@@ -384,8 +382,7 @@ int RunBenchmark(const BenchmarkArgs& a) {
   const grasp::WrenchMatrix W =
       grasp::ScenarioTaskWrenches(*scenario.task, object.mass, object.X_WO);
   // the grasps ranked by M; samples evenly spaced over the ranking
-  std::vector<double> M;
-  for (const auto& g : grasps) M.push_back(grasp::MinQuality(g.gws, W));
+  const std::vector<double> M = grasp::SelectForTask(grasps, W, scenario.planner.gamma, {}).M;
   std::vector<int> order(grasps.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return M[x] > M[y]; });

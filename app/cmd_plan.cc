@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "agent/services.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/number_list.h"
 #include "core/plan.h"
 #include "core/scenario.h"
 #include "grasp/grasp_database.h"
-#include "grasp/quality.h"
-#include "grasp/selection.h"
+#include "grasp/task_selection.h"
 #include "grasp/task_wrenches.h"
 #include "planning/collision_world.h"
 #include "planning/ik_lwr.h"
@@ -56,31 +56,30 @@ json Vec(const Eigen::VectorXd& v) {
 
 json Num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-// G_best from the database: every stored grasp evaluated (M = min WQ over W), those with
-// M >= gamma M_best kept, best first, at most max_grasps.
-std::vector<planning::GraspCandidate> GraspsFromDatabase(const PlanArgs& a, const core::Scenario& s,
-                                                         const core::ObjectSpec& o) {
+// G_best from the database by the task-oriented selection `run` makes (grasps whose hand would be
+// in the workcell or out of reach take no part), best first, at most max_grasps.
+std::vector<planning::SelectedGrasp> GraspsFromDatabase(const PlanArgs& a, const core::Scenario& s,
+                                                        const core::ObjectSpec& o,
+                                                        const planning::CollisionWorld& world) {
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(o.name, o.size, o.friction);
   const std::vector<grasp::GraspRecord> records = db.LoadGrasps(o.name);
-  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*s.task, o.mass, o.X_WO);
-  std::vector<double> M;
-  for (const grasp::GraspRecord& r : records) M.push_back(grasp::MinQuality(r.gws, W));
-  const grasp::Selection sel = grasp::SelectGrasps(M, s.planner.gamma);
+  const core::Pose& X_WO = world.objects().at(world.FindObject(o.name)).X_WO;
+  const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*s.task, o.mass, X_WO);
+  const grasp::FeasibilityCheck feasibility = [&](const std::vector<grasp::GraspRecord>& G) {
+    std::vector<core::Status> out;
+    for (const grasp::GraspRecord& g : G)
+      out.push_back(planning::CheckGraspInWorkcell(world, X_WO, agent::PlannerGrasp(g, 0)));
+    return out;
+  };
+  const grasp::TaskSelection sel = grasp::SelectForTask(records, W, s.planner.gamma, feasibility);
   spdlog::info("{}: {} grasps of '{}', G_best: {} with M >= {} x {:.4g}{}", a.db, records.size(),
-               o.name, sel.indices.size(), s.planner.gamma, sel.m_best,
+               o.name, sel.G_best.size(), s.planner.gamma, sel.M_best,
                sel.status.ok ? "" : " (" + sel.status.reason + ")");
-  std::vector<planning::GraspCandidate> out;
-  for (int i : sel.indices) {
+  std::vector<planning::SelectedGrasp> out;
+  for (int i : sel.G_best) {
     if (static_cast<int>(out.size()) >= a.max_grasps) break;
-    const grasp::GraspRecord& r = records[i];
-    planning::GraspCandidate g;
-    g.id = static_cast<int>(r.id);
-    g.X_OE = r.X_OE;
-    g.q_pre = r.q_pre;
-    g.q_gr = r.q_gr;
-    g.M = M[i];
-    out.push_back(g);
+    out.push_back(agent::PlannerGrasp(records[i], sel.M[i]));
   }
   return out;
 }
@@ -107,16 +106,16 @@ int Run(const PlanArgs& a) {
   const planning::LwrIk ik(arm, ik_options);
   const int obj = world.FindObject(object->name);
 
-  std::vector<planning::GraspCandidate> grasps;
+  std::vector<planning::SelectedGrasp> grasps;
   std::string grasp_source;
   if (!a.db.empty()) {
-    grasps = GraspsFromDatabase(a, scenario, *object);
+    grasps = GraspsFromDatabase(a, scenario, *object, world);
     grasp_source = "database";
   } else if (!a.grasp.empty()) {
     const std::vector<double> v = core::ParseNumberList(a.grasp, "--grasp", "", 7);
     const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
     if (!(q.norm() > 1e-9)) throw core::InputError("--grasp", "", "quaternion has zero norm");
-    planning::GraspCandidate g;
+    planning::SelectedGrasp g;
     g.X_OE = core::MakePose({v[0], v[1], v[2]}, q);
     g.q_pre << 0, 0.3, 0.3, 0.3;
     if (!a.q_pre.empty()) g.q_pre = ParseHand(a.q_pre, "--q-pre");
@@ -125,7 +124,7 @@ int Run(const PlanArgs& a) {
     grasps.push_back(g);
     grasp_source = "command line";
   } else {
-    planning::GraspCandidate g = planning::TopGrasp(world, obj);
+    planning::SelectedGrasp g = planning::TopGrasp(world, obj);
     if (!a.q_pre.empty()) {
       g.q_pre = ParseHand(a.q_pre, "--q-pre");
       g.q_gr = planning::ClosingContact(world, obj, g.X_OE, g.q_pre);

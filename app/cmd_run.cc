@@ -113,7 +113,7 @@ int RunAgent(const RunOptions& o) {
   r["outcome"] = c.succeeded() ? "success" : "failure";
   if (const agent::BehaviourRecord* f = c.failure()) {
     r["failed_behaviour"] = agent::BehaviourName(f->behaviour);
-    r["reason"] = f->reason;
+    r["reason"] = f->reason();
     r["failure_time"] = f->t_end;
   } else if (!c.finished()) {
     r["failed_behaviour"] = agent::BehaviourName(c.state());
@@ -124,8 +124,8 @@ int RunAgent(const RunOptions& o) {
     seq.push_back({{"behaviour", agent::BehaviourName(b.behaviour)},
                    {"t_start", b.t_start},
                    {"t_end", b.t_end},
-                   {"status", b.status.empty() ? "running" : b.status},
-                   {"reason", b.reason},
+                   {"status", b.StatusName()},
+                   {"reason", b.reason()},
                    {"wall_seconds", b.wall_seconds}});
     timings[agent::BehaviourName(b.behaviour)] = b.wall_seconds;
   }

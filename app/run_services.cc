@@ -76,35 +76,17 @@ void EnvironmentTaskPlanner::UpdateWorld(const perception::EnvironmentModel& env
 
 std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(
     const perception::EnvironmentModel& environment, const std::string& object,
-    const std::vector<planning::GraspCandidate>& grasps) {
+    const std::vector<planning::SelectedGrasp>& grasps) {
   UpdateWorld(environment);
   const core::Pose X_WO = world_.objects().at(world_.FindObject(object)).X_WO;
   std::vector<core::Status> out;
-  // the arm's workspace: the wrist centre within the shoulder-wrist reach (upper arm + forearm)
-  const core::Pose X_WS = world_.X_WB() * core::Pose(Eigen::Translation3d(0, 0, 0.3105));
-  constexpr double kReach = 0.40 + 0.39, kFlangeToWrist = 0.078;
-  for (const auto& g : grasps) {
-    const core::Pose X_WE = X_WO * g.X_OE;
-    const core::Pose X_WF = X_WE * arm_.X_FE().inverse();
-    const Eigen::Vector3d wrist = X_WF.translation() - kFlangeToWrist * X_WF.linear().col(2);
-    const double reach = (wrist - X_WS.translation()).norm();
-    if (reach > kReach) {
-      out.push_back(core::Status::Fail("out of reach: wrist " + std::to_string(reach) +
-                                       " m from the shoulder"));
-      continue;
-    }
-    planning::CollisionVerdict v = world_.CheckHandInWorkcell(X_WE, g.q_pre);
-    if (!v.collision) v = world_.CheckHandInWorkcell(X_WE, g.q_gr);
-    out.push_back(v.collision
-                      ? core::Status::Fail("hand in the workcell at the grasp: " + v.Describe())
-                      : core::Status::Ok());
-  }
+  for (const auto& g : grasps) out.push_back(planning::CheckGraspInWorkcell(world_, X_WO, g));
   return out;
 }
 
 planning::ManipulationResult EnvironmentTaskPlanner::Plan(
     const perception::EnvironmentModel& environment,
-    const std::vector<planning::GraspCandidate>& grasps, const core::Vector7& q_now,
+    const std::vector<planning::SelectedGrasp>& grasps, const core::Vector7& q_now,
     const Eigen::Vector4d& hand_now) {
   UpdateWorld(environment);
   planning::ManipulationProblem problem = planning::ProblemFromScenario(scenario_, world_, grasps);

@@ -60,12 +60,12 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
  public:
   EnvironmentTaskPlanner(const core::Scenario& scenario, unsigned seed);
   planning::ManipulationResult Plan(const perception::EnvironmentModel& environment,
-                                    const std::vector<planning::GraspCandidate>& grasps,
+                                    const std::vector<planning::SelectedGrasp>& grasps,
                                     const core::Vector7& q_now,
                                     const Eigen::Vector4d& hand_now) override;
   std::vector<core::Status> CheckGrasps(
       const perception::EnvironmentModel& environment, const std::string& object,
-      const std::vector<planning::GraspCandidate>& grasps) override;
+      const std::vector<planning::SelectedGrasp>& grasps) override;
 
  private:
   void UpdateWorld(const perception::EnvironmentModel& environment);

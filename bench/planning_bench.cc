@@ -23,7 +23,7 @@ struct Setup {
   }();
   CollisionWorld world = CollisionWorld::FromScenario(arm, scenario);
   LwrIk ik{arm};
-  GraspCandidate grasp = TopGrasp(world, 0);
+  SelectedGrasp grasp = TopGrasp(world, 0);
 };
 
 const Setup& Get() {

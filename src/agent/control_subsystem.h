@@ -17,6 +17,7 @@
 #include "agent/plan_executor.h"
 #include "agent/services.h"
 #include "core/scenario.h"
+#include "core/status.h"
 #include "grasp/wrench_space.h"
 
 namespace wg::agent {
@@ -35,10 +36,13 @@ const char* BehaviourName(Behaviour b);
 
 struct BehaviourRecord {
   Behaviour behaviour;
-  double t_start = 0, t_end = 0;  // simulated [s]
-  double wall_seconds = 0;        // wall clock spent in its transition functions
-  std::string status;             // "ok" or "error"
-  std::string reason;
+  double t_start = 0, t_end = 0;       // simulated [s]; t_end < 0 while it runs
+  double wall_seconds = 0;             // wall clock spent in its transition functions
+  std::optional<core::Status> status;  // how it ended; none while it runs
+  // "running", "ok" or "error"
+  const char* StatusName() const;
+  // Why it failed; empty while it runs or when it ended ok.
+  const std::string& reason() const;
 };
 
 // The internal memory c_c_V.
@@ -81,18 +85,21 @@ class ControlSubsystem {
   // The behaviour that failed and why (when state() == kFailure).
   const BehaviourRecord* failure() const;
   const PlanExecutor& executor() const { return executor_; }
-  // Called with (done, total) while a missing grasp set is generated.
-  void SetProgress(std::function<void(int, int)> progress) { progress_ = std::move(progress); }
 
  private:
-  // transition functions; each returns true when its terminal condition holds
-  bool EnvironmentModelBehaviour();
-  bool GraspGenerationBehaviour();
-  bool PlanningBehaviour();
-  bool TaskExecutionBehaviour(double t_now);
-  bool GraspVerificationBehaviour();
+  // A behaviour's transition function returns its status once its terminal condition holds (ok:
+  // on to the next behaviour; a failure: to the failure state), nothing while it goes on.
+  using Outcome = std::optional<core::Status>;
+  Outcome EnvironmentModelBehaviour();
+  Outcome GraspGenerationBehaviour();
+  Outcome PlanningBehaviour();
+  core::Status SelectGraspsForTask(const core::ObjectSpec& object);
+  core::Status PlanBestGrasps();
+  Outcome TaskExecutionBehaviour(double t_now);
+  Outcome GraspVerificationBehaviour();
+  Outcome RunBehaviour(Behaviour b, double t_now);
   void Enter(Behaviour b, double t_now);
-  void Fail(const std::string& reason, double t_now);
+  void End(const core::Status& status, double t_now);
 
   const core::Scenario& scenario_;
   MarkerReceptor& r_cam_;
@@ -106,8 +113,6 @@ class ControlSubsystem {
   Behaviour state_ = Behaviour::kEnv;
   std::vector<BehaviourRecord> history_;
   bool started_ = false, plan_started_ = false;
-  std::string pending_error_;
-  std::function<void(int, int)> progress_;
 };
 
 }  // namespace wg::agent

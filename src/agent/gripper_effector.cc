@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "robot/barrett_hand.h"
+
 namespace wg::agent {
 
 GripperEffector::GripperEffector(HandInterface& hand, GripperConfig config)
@@ -17,7 +19,7 @@ void GripperEffector::StartMove(const core::MoveGripperAction& action, double t_
   start_ = setpoint_.target;  // continue from the last command
   // the hand's joint ranges (spread 0..pi, proximal 0..140 deg): the motors stop there, and a goal
   // beyond them would look like a finger lagging its command, i.e. like a contact
-  const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
+  const Eigen::Vector4d hi = robot::barrett::MotorUpperLimits();
   goal_ = action.q.cwiseMax(Eigen::Vector4d::Zero()).cwiseMin(hi);
   t_profile_end_ = t_now;
   for (int k = 0; k < 4; ++k) {

@@ -10,12 +10,17 @@
 #include <vector>
 
 #include "core/status.h"
-#include "grasp/grasp_database.h"
+#include "grasp/grasp.h"
 #include "perception/environment_model.h"
 #include "perception/marker_pose.h"
 #include "planning/manipulation_planner.h"
 
 namespace wg::agent {
+
+// A grasp of G as the planner takes it, with its task-oriented quality M.
+inline planning::SelectedGrasp PlannerGrasp(const grasp::GraspRecord& g, double M) {
+  return {static_cast<int>(g.id), g.X_OE, g.q_pre, g.q_gr, M};
+}
 
 // Virtual receptor r_cam: one camera frame's markers, <mi, X_WM> with detection quality.
 class MarkerReceptor {
@@ -44,14 +49,14 @@ class TaskPlanner {
  public:
   virtual ~TaskPlanner() = default;
   virtual planning::ManipulationResult Plan(const perception::EnvironmentModel& environment,
-                                            const std::vector<planning::GraspCandidate>& grasps,
+                                            const std::vector<planning::SelectedGrasp>& grasps,
                                             const core::Vector7& q_now,
                                             const Eigen::Vector4d& hand_now) = 0;
   // Whether each grasp can be reached at all in the environment: the hand at the object's pose
   // (in preshape and at contact) clear of the static workcell. Default: every grasp can.
   virtual std::vector<core::Status> CheckGrasps(
       const perception::EnvironmentModel& environment, const std::string& object,
-      const std::vector<planning::GraspCandidate>& grasps) {
+      const std::vector<planning::SelectedGrasp>& grasps) {
     (void)environment, (void)object;
     return std::vector<core::Status>(grasps.size());
   }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::core {
 namespace {
@@ -94,7 +95,7 @@ class PlanReader {
       if (body["qdot"].IsDefined()) a.qdot = Vec(body, "qdot", 4, p);
       if (body["current"].IsDefined()) a.current = Vec(body, "current", 4, p);
       // the BarrettHand's ranges: spread 0..pi, proximal 0..140 deg
-      const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
+      const Eigen::Vector4d hi = robot::barrett::MotorUpperLimits();
       for (int i = 0; i < 4; ++i) {
         if (a.q(i) < 0 || a.q(i) > hi(i))
           Fail(p + ".q", "element " + std::to_string(i) + " outside the joint range [0, " +

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::core {
 namespace {
@@ -206,7 +207,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     if (r.Has("q0")) s.robot.q0 = r.Vector("q0", 7);
     if (r.Has("hand_q0")) {
       s.robot.hand_q0 = r.Vector("hand_q0", 4);
-      const Eigen::Vector4d hi(M_PI, 2.443389, 2.443389, 2.443389);
+      const Eigen::Vector4d hi = robot::barrett::MotorUpperLimits();
       for (int i = 0; i < 4; ++i)
         if (s.robot.hand_q0(i) < 0 || s.robot.hand_q0(i) > hi(i))
           r.Fail("hand_q0", "element " + std::to_string(i) + " outside the joint range [0, " +

@@ -166,11 +166,6 @@ std::string FormatVector(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-const char* FaceName(int face) {
-  static const char* kNames[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  return face >= 0 && face < 6 ? kNames[face] : "?";
-}
-
 const char* CandidateOutcomeName(CandidateOutcome outcome) {
   switch (outcome) {
     case CandidateOutcome::kGrasp:
@@ -233,11 +228,6 @@ GraspDatabase::GraspDatabase(const std::string& path, bool create) : path_(path)
 
 GraspDatabase::~GraspDatabase() {
   if (db_) sqlite3_close(db_);
-}
-
-void GraspDatabase::Check(int rc, const char* what) const {
-  if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
-    throw std::runtime_error(path_ + ": " + what + ": " + sqlite3_errmsg(db_));
 }
 
 void GraspDatabase::Exec(const char* sql) {

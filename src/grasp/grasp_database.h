@@ -28,28 +28,13 @@
 #include <vector>
 
 #include "core/pose.h"
-#include "grasp/contact_model.h"
-#include "grasp/wrench_space.h"
+#include "grasp/grasp.h"
 
 struct sqlite3;
 
 namespace wg::grasp {
 
 constexpr int kGraspDbSchemaVersion = 1;
-
-// The cuboid faces approached, in this order: +x, -x, +y, -y, +z, -z of the object frame.
-const char* FaceName(int face);
-
-// One candidate hand pose of the generator (sim/grasp_generator.h enumerates them).
-struct GraspCandidate {
-  int index = 0;        // position in the generator's deterministic enumeration
-  int face = 0;         // 0..5, see FaceName
-  double u = 0;         // approach ray origin on the face, along the face's first axis [m]
-  double v = 0;         // ... and its second axis [m]
-  double roll = 0;      // rotation of the hand about the approach axis [rad]
-  int preshape = 0;     // index into the generator's preshapes
-  double standoff = 0;  // back-off from the first touch before closing [m]
-};
 
 // Why a simulated candidate did not give a stored grasp.
 enum class CandidateOutcome : int {
@@ -61,21 +46,6 @@ enum class CandidateOutcome : int {
 };
 constexpr int kNumCandidateOutcomes = 5;
 const char* CandidateOutcomeName(CandidateOutcome outcome);
-
-// A stored grasp: the paper's quadruple <X_OE, q_gr,pre, q_gr, P> plus what makes it useful.
-struct GraspRecord {
-  int64_t id = 0;  // database id (1, 2, ... in candidate order); 0 before it is stored
-  std::string object;
-  GraspCandidate candidate;
-  core::Pose X_OE = core::Pose::Identity();         // actual hand pose at the end of closing, in O
-  Eigen::Vector4d q_pre = Eigen::Vector4d::Zero();  // preshape: spread, F1, F2, F3 proximal [rad]
-  Eigen::Vector4d q_gr = Eigen::Vector4d::Zero();   // configuration at stall, same order
-  Eigen::Vector3d q_gr_distal = Eigen::Vector3d::Zero();  // distal joints at stall (breakaway)
-  ContactSet contacts;                // in O about the com, exactly what the GWS was built from
-  std::vector<std::string> parts;     // per contact: "palm", "f1", "f2" or "f3"
-  std::vector<double> normal_forces;  // per contact, at stall [N]
-  WrenchSpace gws;                    // planes, force closure, epsilon, volume (L1)
-};
 
 // What a grasp set was made for: a stored set is used only when all of it matches.
 struct ObjectKey {
@@ -148,7 +118,6 @@ class GraspDatabase {
   int64_t FileBytes();
 
  private:
-  void Check(int rc, const char* what) const;
   void Exec(const char* sql);
   void CreateSchema();
   void VerifySchema();

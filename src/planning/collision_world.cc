@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::planning {
 namespace {
@@ -165,7 +166,7 @@ CollisionWorld::CollisionWorld(const robot::ArmModel& arm, const Workcell& workc
   for (int f = 1; f <= 3; ++f) {
     const std::string p = "hand_f" + std::to_string(f);
     map(p + "_proximal_joint", f, 1.0);
-    map(p + "_distal_joint", f, 1.0 / 3.0);
+    map(p + "_distal_joint", f, 1.0 / robot::barrett::kProximalPerDistal);
   }
 
   // self-collision pairs
@@ -237,12 +238,6 @@ Eigen::VectorXd CollisionWorld::HandDofs(const HandConfig& hand_q) const {
   for (std::size_t d = 0; d < hand_map_.size(); ++d)
     q(d) = hand_map_[d].first < 0 ? 0.0 : hand_map_[d].second * hand_q(hand_map_[d].first);
   return q;
-}
-
-std::vector<std::string> CollisionWorld::RobotBodyNames() const {
-  std::vector<std::string> names;
-  for (const RobotBody& b : robot_) names.push_back(b.body.name);
-  return names;
 }
 
 std::vector<core::Pose> CollisionWorld::RobotBodyPoses(const core::Vector7& q,

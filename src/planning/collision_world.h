@@ -119,9 +119,8 @@ class CollisionWorld {
   core::Pose HandPose(const core::Vector7& q) const { return X_WB_ * arm_.HandPose(q); }  // X_WE
   // The hand tree's joint-value vector for a HandConfig.
   Eigen::VectorXd HandDofs(const HandConfig& hand_q) const;
-  // Names of the robot links that carry collision geometry, arm first, then hand; and their
-  // world poses at a configuration (same order).
-  std::vector<std::string> RobotBodyNames() const;
+  // World poses of the robot links that carry collision geometry at a configuration, arm first,
+  // then hand.
   std::vector<core::Pose> RobotBodyPoses(const core::Vector7& q, const HandConfig& hand_q) const;
   int num_static_geoms() const { return static_cast<int>(statics_.size()); }
 

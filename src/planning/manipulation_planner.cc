@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::planning {
 namespace {
@@ -16,7 +18,7 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-constexpr double kProximalMax = 2.443389;  // BH8-280 proximal limit (URDF)
+using robot::barrett::kProximalMax;
 
 }  // namespace
 
@@ -49,7 +51,7 @@ void StepTimes::Add(const StepTimes& o) {
 }
 
 ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const CollisionWorld& world,
-                                        std::vector<GraspCandidate> grasps) {
+                                        std::vector<SelectedGrasp> grasps) {
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
   ManipulationProblem p;
   p.object = world.FindObject(scenario.task->object);
@@ -72,16 +74,224 @@ ManipulationPlanner::ManipulationPlanner(const CollisionWorld& world, const LwrI
     throw std::invalid_argument("ManipulationPlanner: options must be positive");
 }
 
+namespace {
+
+// Why one IK candidate of a grasp failed: the step and the reason.
+struct StepFailure {
+  PlanStep step = PlanStep::kNone;
+  std::string reason;
+};
+
+// The verified motions of one IK candidate, from which its plan is made.
+struct CandidateMotions {
+  TaskPathResult retreat;  // grasp -> pre-grasp; its sample time is the approach's duration
+  core::Vector7 q_pregrasp = core::Vector7::Zero();
+  TaskPathResult task;        // along T with the object attached
+  TimedJointPath joint_path;  // start -> pre-grasp
+};
+
+bool NearAny(const std::vector<core::Vector7>& tried, const core::Vector7& q, double separation) {
+  for (const core::Vector7& t : tried)
+    if ((t - q).cwiseAbs().maxCoeff() < separation) return true;
+  return false;
+}
+
+// The steps of ManipulationPlanner::PlanGrasp for one grasp; they account their time in `out`.
+class GraspSteps {
+ public:
+  GraspSteps(const CollisionWorld& world, const LwrIk& ik, const ManipulationOptions& options,
+             const ManipulationProblem& problem, const SelectedGrasp& grasp, GraspOutcome& out)
+      : world_(world),
+        ik_(ik),
+        options_(options),
+        problem_(problem),
+        grasp_(grasp),
+        out_(out),
+        X_WB_(world.X_WB()),
+        X_WE_grasp_(world.objects().at(problem.object).X_WO * grasp.X_OE),
+        v_max_(world.arm().velocity_limits()),
+        holding_{ObjectModel::kInflated, Attachment{problem.object, grasp.X_OE.inverse()}} {}
+
+  // Step 2: the preshape motion at the start configuration, with inflated objects.
+  std::optional<StepFailure> CheckPreshape() {
+    for (int k = 0; k <= 4; ++k) {
+      const HandConfig h = problem_.hand_start + (grasp_.q_pre - problem_.hand_start) * (k / 4.0);
+      const CollisionVerdict v = TimedCheck(problem_.q_start, h, kInflated);
+      if (v.collision)
+        return StepFailure{PlanStep::kPreshape,
+                           "preshape at the start configuration: " + v.Describe()};
+    }
+    return std::nullopt;
+  }
+
+  // Step 1: every IK solution at the grasp pose.
+  IkResult SolveGraspIk() {
+    const auto t_ik = Clock::now();
+    IkResult ik = ik_.SolveSweep(X_WB_.inverse() * X_WE_grasp_, IkFrame::kHand);
+    out_.time.ik += Seconds(t_ik);
+    out_.ik_solutions = static_cast<int>(ik.solutions.size());
+    return ik;
+  }
+
+  // Best IK cost first; ties: nearer to the start configuration.
+  std::vector<const IkSolution*> Ranked(const IkResult& ik) const {
+    std::vector<const IkSolution*> ranked;
+    for (const IkSolution& s : ik.solutions) ranked.push_back(&s);
+    std::sort(ranked.begin(), ranked.end(), [&](const IkSolution* a, const IkSolution* b) {
+      if (a->cost != b->cost) return a->cost < b->cost;
+      return (a->q - problem_.q_start).norm() < (b->q - problem_.q_start).norm();
+    });
+    return ranked;
+  }
+
+  // The grasp configuration with the hand in preshape against the exact objects.
+  CollisionVerdict CheckAtGrasp(const core::Vector7& q) {
+    return TimedCheck(q, grasp_.q_pre, kExact);
+  }
+
+  // Steps 3-5 for the IK candidate q_grasp: retreat to the pre-grasp configuration, closing and
+  // the task path, then the joint path from the start (the cheap checks first).
+  std::optional<StepFailure> VerifyCandidate(const core::Vector7& q_grasp, unsigned seed,
+                                             CandidateMotions* motions) {
+    if (auto f = Retreat(q_grasp, motions)) return f;
+    if (auto f = CarryAlongTask(q_grasp, motions)) return f;
+    return PlanJointPath(seed, motions);
+  }
+
+  // The plan of a verified candidate: preshape, joint path, approach, closing, Grasp, carry.
+  void MakePlan(const IkSolution& s, const CandidateMotions& m) {
+    out_.ik_cost = s.cost;
+    out_.q_grasp = s.q;
+    out_.q_pregrasp = m.q_pregrasp;
+    out_.q_task = m.task.q;
+    core::MoveGripperAction preshape;
+    preshape.q = grasp_.q_pre;
+    preshape.qdot.setConstant(options_.preshape_velocity);
+    preshape.current.setConstant(options_.preshape_current);
+    core::MoveJointAction move;
+    move.s_q = m.joint_path.segments;
+    core::MoveTaskAction approach;
+    approach.s_r.push_back({X_WE_grasp_, m.retreat.s_r.front().t});
+    core::MoveGripperAction close;
+    close.q = grasp_.q_gr;
+    for (int f = 1; f < 4; ++f)
+      close.q(f) = std::min(kProximalMax, grasp_.q_gr(f) + options_.finger_squeeze);
+    close.qdot << options_.preshape_velocity, options_.grasp_finger_velocity,
+        options_.grasp_finger_velocity, options_.grasp_finger_velocity;
+    close.current << options_.preshape_current, options_.grasp_finger_current,
+        options_.grasp_finger_current, options_.grasp_finger_current;
+    core::MoveTaskAction carry;
+    carry.s_r = m.task.s_r;
+    out_.plan.actions = {preshape, move, approach, close, core::GraspAction{}, carry};
+    out_.status = core::Status::Ok();
+    out_.failed_step = PlanStep::kNone;
+  }
+
+ private:
+  // A collision check whose time counts as the outcome's checks.
+  CollisionVerdict TimedCheck(const core::Vector7& q, const HandConfig& hand_q,
+                              const CheckOptions& options) {
+    const auto t0 = Clock::now();
+    const CollisionVerdict v = world_.Check(q, hand_q, options);
+    out_.time.checks += Seconds(t0);
+    return v;
+  }
+
+  // the pre-grasp configuration: the straight retreat from the grasp, sampled
+  std::optional<StepFailure> Retreat(const core::Vector7& q_grasp, CandidateMotions* m) {
+    const core::Pose X_WE_pre =
+        X_WE_grasp_ * core::Pose(Eigen::Translation3d(0, 0, -options_.pregrasp_distance));
+    m->retreat = CheckTaskPath(
+        ik_, X_WB_, v_max_, q_grasp, X_WE_grasp_, {X_WE_pre}, {},
+        [&](const core::Vector7& q) {
+          const CollisionVerdict c = world_.Check(q, grasp_.q_pre, kExact);
+          return c.collision ? c.Describe() : std::string();
+        },
+        options_.task);
+    out_.time.ik += m->retreat.ik_seconds;
+    out_.time.checks += m->retreat.check_seconds;
+    if (!m->retreat.status.ok)
+      return StepFailure{PlanStep::kRetreat, "approach: " + m->retreat.status.reason};
+    m->q_pregrasp = m->retreat.q_end;
+    const CollisionVerdict vp = TimedCheck(m->q_pregrasp, grasp_.q_pre, kInflated);
+    if (vp.collision)
+      return StepFailure{PlanStep::kRetreat,
+                         "pre-grasp configuration with inflated objects: " + vp.Describe()};
+    return std::nullopt;
+  }
+
+  // step 4: closing at the grasp configuration, then step 5 along T with the object attached
+  std::optional<StepFailure> CarryAlongTask(const core::Vector7& q_grasp, CandidateMotions* m) {
+    std::vector<core::Pose> X_WE_task;
+    for (const core::Pose& X : problem_.X_WO_task) X_WE_task.push_back(X * grasp_.X_OE);
+    m->task = CheckTaskPath(
+        ik_, X_WB_, v_max_, q_grasp, X_WE_grasp_, X_WE_task, problem_.task_durations,
+        [&](const core::Vector7& q) {
+          const CollisionVerdict c = world_.Check(q, grasp_.q_gr, holding_);
+          return c.collision ? c.Describe() : std::string();
+        },
+        options_.task);
+    out_.time.ik += m->task.ik_seconds;
+    out_.time.checks += m->task.check_seconds;
+    if (m->task.status.ok) return std::nullopt;
+    const bool at_grasp = m->task.samples == 0;  // the start configuration itself failed
+    return StepFailure{at_grasp ? PlanStep::kGrasp : PlanStep::kTaskPath,
+                       (at_grasp ? "grasp: " : "task path: ") + m->task.status.reason};
+  }
+
+  // step 3: BiRRT from the start to the pre-grasp configuration, then its timing
+  std::optional<StepFailure> PlanJointPath(unsigned seed, CandidateMotions* m) {
+    double rrt_check_seconds = 0;
+    const JointPlanner::ValidityFn valid = [&](const core::Vector7& q) {
+      const auto t0 = Clock::now();
+      const bool free = world_.IsFree(q, grasp_.q_pre, kInflated);
+      rrt_check_seconds += Seconds(t0);
+      return free;
+    };
+    const JointPlanner planner(world_.arm().lower(), world_.arm().upper(), valid, options_.joint,
+                               [&](const core::Vector7& q) {
+                                 return world_.Check(q, grasp_.q_pre, kInflated).Describe();
+                               });
+    const auto t_rrt = Clock::now();
+    const JointPath path = planner.Plan(problem_.q_start, m->q_pregrasp, seed);
+    out_.time.rrt += Seconds(t_rrt);
+    out_.time.rrt_checks += rrt_check_seconds;
+    if (!path.status.ok)
+      return StepFailure{PlanStep::kJointPath, "joint path: " + path.status.reason};
+    const auto t_time = Clock::now();
+    m->joint_path = TimeAndCheck(
+        path.waypoints, v_max_,
+        [&](const core::Vector7& q) { return world_.IsFree(q, grasp_.q_pre, kInflated); },
+        options_.joint.resolution, options_.timing);
+    out_.time.checks += Seconds(t_time);
+    if (!m->joint_path.status.ok)
+      return StepFailure{PlanStep::kJointPath, "joint path timing: " + m->joint_path.status.reason};
+    return std::nullopt;
+  }
+
+  static inline const CheckOptions kExact{ObjectModel::kExact, std::nullopt};
+  static inline const CheckOptions kInflated{ObjectModel::kInflated, std::nullopt};
+
+  const CollisionWorld& world_;
+  const LwrIk& ik_;
+  const ManipulationOptions& options_;
+  const ManipulationProblem& problem_;
+  const SelectedGrasp& grasp_;
+  GraspOutcome& out_;
+  const core::Pose X_WB_;
+  const core::Pose X_WE_grasp_;
+  const core::Vector7 v_max_;
+  const CheckOptions holding_;
+};
+
+}  // namespace
+
 GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
-                                            const GraspCandidate& grasp, unsigned seed) const {
+                                            const SelectedGrasp& grasp, unsigned seed) const {
   const auto t_start = Clock::now();
   GraspOutcome out;
   out.grasp_id = grasp.id;
   out.M = grasp.M;
-  const core::Pose& X_WB = world_.X_WB();
-  const core::Pose X_WO = world_.objects().at(problem.object).X_WO;
-  const core::Pose X_WE_grasp = X_WO * grasp.X_OE;
-  const core::Vector7 v_max = world_.arm().velocity_limits();
   auto fail = [&](PlanStep step, const std::string& why) {
     out.status = core::Status::Fail(why);
     out.failed_step = step;
@@ -89,170 +299,47 @@ GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
     out.time.total = Seconds(t_start);
     return out;
   };
-
-  // timed collision checks
-  auto timed = [&](auto&& fn) {
-    const auto t0 = Clock::now();
-    auto r = fn();
-    out.time.checks += Seconds(t0);
-    return r;
-  };
-  const CheckOptions exact{ObjectModel::kExact, std::nullopt};
-  const CheckOptions inflated{ObjectModel::kInflated, std::nullopt};
-  const CheckOptions holding{ObjectModel::kInflated,
-                             Attachment{problem.object, grasp.X_OE.inverse()}};
+  GraspSteps steps(world_, ik_, options_, problem, grasp, out);
 
   // step 2 (checked first, it does not depend on the arm's goal): preshape at the start
-  for (int k = 0; k <= 4; ++k) {
-    const HandConfig h = problem.hand_start + (grasp.q_pre - problem.hand_start) * (k / 4.0);
-    const CollisionVerdict v = timed([&] { return world_.Check(problem.q_start, h, inflated); });
-    if (v.collision)
-      return fail(PlanStep::kPreshape, "preshape at the start configuration: " + v.Describe());
-  }
+  if (const std::optional<StepFailure> f = steps.CheckPreshape()) return fail(f->step, f->reason);
 
   // step 1: every IK solution at the grasp pose, best cost first
-  const auto t_ik = Clock::now();
-  const IkResult ik = ik_.SolveSweep(X_WB.inverse() * X_WE_grasp, IkFrame::kHand);
-  out.time.ik += Seconds(t_ik);
-  out.ik_solutions = static_cast<int>(ik.solutions.size());
+  const IkResult ik = steps.SolveGraspIk();
   if (ik.solutions.empty()) return fail(PlanStep::kGraspIk, "no IK solution: " + ik.status.reason);
-  std::vector<const IkSolution*> ranked;
-  for (const IkSolution& s : ik.solutions) ranked.push_back(&s);
-  std::sort(ranked.begin(), ranked.end(), [&](const IkSolution* a, const IkSolution* b) {
-    if (a->cost != b->cost) return a->cost < b->cost;
-    return (a->q - problem.q_start).norm() < (b->q - problem.q_start).norm();
-  });
 
+  // steps 3-5 for each collision-free IK candidate, distinct from those tried, until one passes
   std::vector<core::Vector7> tried;
-  PlanStep first_step = PlanStep::kNone;
-  std::string first_reason, last_collision;
-  for (const IkSolution* s : ranked) {
+  std::optional<StepFailure> first_failure;
+  std::string last_collision;
+  for (const IkSolution* s : steps.Ranked(ik)) {
     if (out.candidates_tried >= options_.max_ik_candidates) break;
-    bool near_tried = false;
-    for (const core::Vector7& q : tried)
-      near_tried = near_tried || (q - s->q).cwiseAbs().maxCoeff() < options_.candidate_separation;
-    if (near_tried) continue;
-    const CollisionVerdict v = timed([&] { return world_.Check(s->q, grasp.q_pre, exact); });
+    if (NearAny(tried, s->q, options_.candidate_separation)) continue;
+    const CollisionVerdict v = steps.CheckAtGrasp(s->q);
     if (v.collision) {
       last_collision = v.Describe();
       continue;
     }
     tried.push_back(s->q);
     ++out.candidates_tried;
-    auto note = [&](PlanStep step, const std::string& why) {
-      if (first_step == PlanStep::kNone) {
-        first_step = step;
-        first_reason = why;
-      }
-    };
-
-    // the pre-grasp configuration: the straight retreat from the grasp, sampled
-    const core::Pose X_WE_pre =
-        X_WE_grasp * core::Pose(Eigen::Translation3d(0, 0, -options_.pregrasp_distance));
-    const TaskPathResult retreat = CheckTaskPath(
-        ik_, X_WB, v_max, s->q, X_WE_grasp, {X_WE_pre}, {},
-        [&](const core::Vector7& q) {
-          const CollisionVerdict c = world_.Check(q, grasp.q_pre, exact);
-          return c.collision ? c.Describe() : std::string();
-        },
-        options_.task);
-    out.time.ik += retreat.ik_seconds;
-    out.time.checks += retreat.check_seconds;
-    if (!retreat.status.ok) {
-      note(PlanStep::kRetreat, "approach: " + retreat.status.reason);
+    CandidateMotions motions;
+    std::optional<StepFailure> f =
+        steps.VerifyCandidate(s->q, seed + out.candidates_tried - 1, &motions);
+    if (f) {
+      if (!first_failure) first_failure = std::move(f);
       continue;
     }
-    const core::Vector7 q_pre = retreat.q_end;
-    const CollisionVerdict vp = timed([&] { return world_.Check(q_pre, grasp.q_pre, inflated); });
-    if (vp.collision) {
-      note(PlanStep::kRetreat, "pre-grasp configuration with inflated objects: " + vp.Describe());
-      continue;
-    }
-
-    // step 4: closing at the grasp configuration, then step 5 along T with the object attached
-    std::vector<core::Pose> X_WE_task;
-    for (const core::Pose& X : problem.X_WO_task) X_WE_task.push_back(X * grasp.X_OE);
-    const TaskPathResult task = CheckTaskPath(
-        ik_, X_WB, v_max, s->q, X_WE_grasp, X_WE_task, problem.task_durations,
-        [&](const core::Vector7& q) {
-          const CollisionVerdict c = world_.Check(q, grasp.q_gr, holding);
-          return c.collision ? c.Describe() : std::string();
-        },
-        options_.task);
-    out.time.ik += task.ik_seconds;
-    out.time.checks += task.check_seconds;
-    if (!task.status.ok) {
-      const bool at_grasp = task.samples == 0;  // the start configuration itself failed
-      note(at_grasp ? PlanStep::kGrasp : PlanStep::kTaskPath,
-           (at_grasp ? "grasp: " : "task path: ") + task.status.reason);
-      continue;
-    }
-
-    // step 3: BiRRT from the start to the pre-grasp configuration
-    double rrt_check_seconds = 0;
-    const JointPlanner::ValidityFn valid = [&](const core::Vector7& q) {
-      const auto t0 = Clock::now();
-      const bool free = world_.IsFree(q, grasp.q_pre, inflated);
-      rrt_check_seconds += Seconds(t0);
-      return free;
-    };
-    const JointPlanner planner(
-        world_.arm().lower(), world_.arm().upper(), valid, options_.joint,
-        [&](const core::Vector7& q) { return world_.Check(q, grasp.q_pre, inflated).Describe(); });
-    const auto t_rrt = Clock::now();
-    const JointPath path = planner.Plan(problem.q_start, q_pre, seed + out.candidates_tried - 1);
-    out.time.rrt += Seconds(t_rrt);
-    out.time.rrt_checks += rrt_check_seconds;
-    if (!path.status.ok) {
-      note(PlanStep::kJointPath, "joint path: " + path.status.reason);
-      continue;
-    }
-    const auto t_time = Clock::now();
-    const TimedJointPath timed_path = TimeAndCheck(
-        path.waypoints, v_max,
-        [&](const core::Vector7& q) { return world_.IsFree(q, grasp.q_pre, inflated); },
-        options_.joint.resolution, options_.timing);
-    out.time.checks += Seconds(t_time);
-    if (!timed_path.status.ok) {
-      note(PlanStep::kJointPath, "joint path timing: " + timed_path.status.reason);
-      continue;
-    }
-
-    // the plan
-    out.ik_cost = s->cost;
-    out.q_grasp = s->q;
-    out.q_pregrasp = q_pre;
-    out.q_task = task.q;
-    core::MoveGripperAction preshape;
-    preshape.q = grasp.q_pre;
-    preshape.qdot.setConstant(options_.preshape_velocity);
-    preshape.current.setConstant(options_.preshape_current);
-    core::MoveJointAction move;
-    move.s_q = timed_path.segments;
-    core::MoveTaskAction approach;
-    approach.s_r.push_back({X_WE_grasp, retreat.s_r.front().t});
-    core::MoveGripperAction close;
-    close.q = grasp.q_gr;
-    for (int f = 1; f < 4; ++f)
-      close.q(f) = std::min(kProximalMax, grasp.q_gr(f) + options_.finger_squeeze);
-    close.qdot << options_.preshape_velocity, options_.grasp_finger_velocity,
-        options_.grasp_finger_velocity, options_.grasp_finger_velocity;
-    close.current << options_.preshape_current, options_.grasp_finger_current,
-        options_.grasp_finger_current, options_.grasp_finger_current;
-    core::MoveTaskAction carry;
-    carry.s_r = task.s_r;
-    out.plan.actions = {preshape, move, approach, close, core::GraspAction{}, carry};
-    out.status = core::Status::Ok();
-    out.failed_step = PlanStep::kNone;
+    steps.MakePlan(*s, motions);
     out.time.total = Seconds(t_start);
     return out;
   }
-  if (first_step == PlanStep::kNone)
+  if (!first_failure)
     return fail(PlanStep::kGraspIk, "no collision-free IK solution among " +
                                         std::to_string(out.ik_solutions) +
                                         " (last: " + last_collision + ")");
-  return fail(first_step, first_reason + " (" + std::to_string(out.candidates_tried) +
-                              " IK candidate(s) tried)");
+  return fail(first_failure->step, first_failure->reason + " (" +
+                                       std::to_string(out.candidates_tried) +
+                                       " IK candidate(s) tried)");
 }
 
 ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem) const {
@@ -291,7 +378,7 @@ ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem)
   return r;
 }
 
-GraspCandidate TopGrasp(const CollisionWorld& world, int object, const TopGraspOptions& options) {
+SelectedGrasp TopGrasp(const CollisionWorld& world, int object, const TopGraspOptions& options) {
   const MovableObject& o = world.objects().at(object);
   const Eigen::Matrix3d& R_WO = o.X_WO.linear();
   // the object axis most nearly up, with its sign
@@ -306,7 +393,7 @@ GraspCandidate TopGrasp(const CollisionWorld& world, int object, const TopGraspO
   R_OE.col(2) = -sign * Eigen::Vector3d::Unit(up);
   R_OE.col(1) = Eigen::Vector3d::Unit(narrow);
   R_OE.col(0) = R_OE.col(1).cross(R_OE.col(2));
-  GraspCandidate g;
+  SelectedGrasp g;
   g.id = options.id;
   g.X_OE.linear() = R_OE;
   g.X_OE.translation() =
@@ -314,6 +401,24 @@ GraspCandidate TopGrasp(const CollisionWorld& world, int object, const TopGraspO
   g.q_pre << 0, options.preshape, options.preshape, options.preshape;
   g.q_gr = ClosingContact(world, object, g.X_OE, g.q_pre);
   return g;
+}
+
+core::Status CheckGraspInWorkcell(const CollisionWorld& world, const core::Pose& X_WO,
+                                  const SelectedGrasp& grasp) {
+  // the arm's workspace: the wrist centre within the shoulder-wrist reach (upper arm + forearm)
+  const core::Pose X_WS = world.X_WB() * core::Pose(Eigen::Translation3d(0, 0, 0.3105));
+  constexpr double kReach = 0.40 + 0.39, kFlangeToWrist = 0.078;
+  const core::Pose X_WE = X_WO * grasp.X_OE;
+  const core::Pose X_WF = X_WE * world.arm().X_FE().inverse();
+  const Eigen::Vector3d wrist = X_WF.translation() - kFlangeToWrist * X_WF.linear().col(2);
+  const double reach = (wrist - X_WS.translation()).norm();
+  if (reach > kReach)
+    return core::Status::Fail("out of reach: wrist " + std::to_string(reach) +
+                              " m from the shoulder");
+  CollisionVerdict v = world.CheckHandInWorkcell(X_WE, grasp.q_pre);
+  if (!v.collision) v = world.CheckHandInWorkcell(X_WE, grasp.q_gr);
+  return v.collision ? core::Status::Fail("hand in the workcell at the grasp: " + v.Describe())
+                     : core::Status::Ok();
 }
 
 HandConfig ClosingContact(const CollisionWorld& world, int object, const core::Pose& X_OE,

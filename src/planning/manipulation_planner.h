@@ -37,11 +37,13 @@
 #include "planning/ik_lwr.h"
 #include "planning/joint_planner.h"
 #include "planning/task_path.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::planning {
 
-// One element of G_best: the paper's quintuple without the GWS planes.
-struct GraspCandidate {
+// A grasp the planner is asked to plan for: an element of G_best (or a grasp given directly), the
+// paper's quintuple without the GWS planes.
+struct SelectedGrasp {
   int id = 0;
   core::Pose X_OE = core::Pose::Identity();  // hand frame E in the object frame O
   HandConfig q_pre = HandConfig::Zero();     // preshape: spread, F1, F2, F3 [rad]
@@ -55,14 +57,14 @@ struct ManipulationProblem {
   std::vector<double> task_durations;  // per pose of T [s]; <= 0 or absent: speed limits decide
   core::Vector7 q_start = core::Vector7::Zero();
   HandConfig hand_start = HandConfig::Zero();
-  std::vector<GraspCandidate> grasps;
+  std::vector<SelectedGrasp> grasps;
 };
 
 // The problem of a scenario (task object, T relative to the object's pose in `world`, q0, hand_q0).
 // Throws core::InputError naming the scenario file when it has no task or the task's object is not
 // in the world.
 ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const CollisionWorld& world,
-                                        std::vector<GraspCandidate> grasps);
+                                        std::vector<SelectedGrasp> grasps);
 
 struct ManipulationOptions {
   double pregrasp_distance = 0.08;     // [m] retreat along -z_E for the RRT's goal
@@ -125,7 +127,7 @@ class ManipulationPlanner {
 
   // Precondition: problem.object indexes world.objects(), else std::out_of_range.
   ManipulationResult Plan(const ManipulationProblem& problem) const;
-  GraspOutcome PlanGrasp(const ManipulationProblem& problem, const GraspCandidate& grasp,
+  GraspOutcome PlanGrasp(const ManipulationProblem& problem, const SelectedGrasp& grasp,
                          unsigned seed) const;
 
   const ManipulationOptions& options() const { return options_; }
@@ -144,13 +146,19 @@ class ManipulationPlanner {
 // preshape in 0.01 rad steps (the kinematic version of the grasp generator's closing), or the
 // proximal limit when it never does.
 struct TopGraspOptions {
-  double palm_surface = 0.0775;  // [m] palm pad surface above E
-  double gap = 0.015;            // [m] palm to top face
-  double preshape = 0.3;         // [rad] fingers
+  double palm_surface = robot::barrett::kPalmSurface;  // [m] palm pad surface above E
+  double gap = 0.015;                                  // [m] palm to top face
+  double preshape = 0.3;                               // [rad] fingers
   int id = 0;
 };
-GraspCandidate TopGrasp(const CollisionWorld& world, int object,
-                        const TopGraspOptions& options = {});
+SelectedGrasp TopGrasp(const CollisionWorld& world, int object,
+                       const TopGraspOptions& options = {});
+
+// Whether a grasp can be executed at all with the object at X_WO, whatever the arm does: the wrist
+// centre within the LWR's shoulder-wrist reach, and the hand (in preshape and at contact) clear of
+// the static workcell (a palm under the object, in the table, is not).
+core::Status CheckGraspInWorkcell(const CollisionWorld& world, const core::Pose& X_WO,
+                                  const SelectedGrasp& grasp);
 
 // The fingers' contact configuration for a hand pose X_OE on an object: each finger (F1..F3)
 // closes alone from q_pre in 0.01 rad steps until the hand first touches the exact object, or stops

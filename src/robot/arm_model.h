@@ -65,9 +65,8 @@ class ArmModel {
   // Geometric Jacobian of the flange origin in B (linear rows first).
   ArmJacobian FlangeJacobian(const core::Vector7& q) const { return chain_.GeometricJacobian(q); }
 
-  // Conversions between a hand target X_BE and the flange target X_BF.
+  // The flange target X_BF of a hand target X_BE.
   core::Pose FlangeFromHand(const core::Pose& X_BE) const { return X_BE * X_FE_.inverse(); }
-  core::Pose HandFromFlange(const core::Pose& X_BF) const { return X_BF * X_FE_; }
 
  private:
   ArmModelConfig config_;

@@ -95,8 +95,6 @@ class KinematicTree {
   const std::vector<Link>& links() const { return links_; }
   const std::vector<Joint>& joints() const { return joints_; }
   int num_dofs() const { return static_cast<int>(dof_joints_.size()); }
-  // Joint index of the movable joint with value index `dof`.
-  int DofJoint(int dof) const { return dof_joints_.at(dof); }
   std::vector<std::string> DofNames() const;
 
   // Index lookups; Find* return -1 when absent, *Index throw core::InputError naming the file.

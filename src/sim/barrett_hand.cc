@@ -42,7 +42,7 @@ void BarrettHandController::Reset(mjData* d, const Eigen::Vector4d& q) {
   for (int k = 0; k < 3; ++k) {
     Finger& f = fingers_[k];
     d->qpos[f.prox_qpos] = q(k + 1);
-    d->qpos[f.dist_qpos] = q(k + 1) / 3.0;
+    d->qpos[f.dist_qpos] = robot::barrett::CoupledDistal(q(k + 1));
     f.broken = false;
     f.q_hold = q(k + 1);
     f.blocked_time = 0;
@@ -115,7 +115,8 @@ void BarrettHandController::Update(mjData* d, double dt) {
       // the proximal link is locked by its worm at the break angle; the motor drives the distal
       tau_prox = std::clamp(kBrakeKp * (f.q_break - q) - kBrakeKd * qd, -kBrakeMax, kBrakeMax);
       const double qdist = d->qpos[f.dist_qpos], qdist_d = d->qvel[f.dist_dof];
-      tau_dist = MotorTorque(th / 3.0, thd / 3.0, qdist, qdist_d, limit);
+      tau_dist = MotorTorque(robot::barrett::CoupledDistal(th), robot::barrett::CoupledDistal(thd),
+                             qdist, qdist_d, limit);
       torque_(k + 1) = tau_dist;
       if (th < f.q_break - 1e-3) {
         // re-engage on opening: the distal has been driven back to th / 3, close to q_break / 3

@@ -24,17 +24,19 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "robot/barrett_hand.h"
+
 namespace wg::sim {
 
 // Joint torque per ampere of motor current at the finger joints: 0.0177 Nm/A (motor constant)
 // x 125 (proximal reduction) x ~0.45 (worm efficiency), shared robot_facts.md 2.4 and 2.6.
 constexpr double kTorquePerAmp = 1.0;
-constexpr double kBreakawayTorque = 1.0;   // [Nm] proximal torque at which the clutch slips
-constexpr double kBreakawayTime = 0.02;    // [s] the torque must persist this long
-constexpr double kBlockedSpeed = 0.05;     // [rad/s]
-constexpr double kProximalMax = 2.443389;  // 140 deg
-constexpr double kDistalMax = 0.837733;    // 48 deg
-constexpr double kSpreadMax = M_PI;
+constexpr double kBreakawayTorque = 1.0;  // [Nm] proximal torque at which the clutch slips
+constexpr double kBreakawayTime = 0.02;   // [s] the torque must persist this long
+constexpr double kBlockedSpeed = 0.05;    // [rad/s]
+using robot::barrett::kDistalMax;
+using robot::barrett::kProximalMax;
+using robot::barrett::kSpreadMax;
 
 // Motor order: 0 spread, 1 F1, 2 F2, 3 F3. Angles: spread and proximal joint angles [rad].
 struct HandCommand {

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "grasp/grasp_database.h"
+#include "grasp/grasp.h"
 #include "sim/hand_simulation.h"
 
 namespace wg::sim {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -14,12 +16,12 @@
 
 #include "core/error.h"
 #include "grasp/wrench_space.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::sim {
 namespace {
 
-// Palm surface (palm box top and pad) above E along z_E, from models/barrett_hand.xml.
-constexpr double kPalmSurface = 0.0775;
+using robot::barrett::kPalmSurface;
 // The sweep starts this far from the face: beyond the reach of fully extended fingers
 // (knuckle 0.0754 + 0.07 + 0.0555 + tip 0.0095 above E, i.e. 0.133 m above the palm).
 constexpr double kSweepStart = 0.16;
@@ -48,6 +50,49 @@ std::string PartOf(const std::string& body) {
   for (const char* f : {"f1", "f2", "f3"})
     if (body.find(std::string("_") + f + "_") != std::string::npos) return f;
   return "palm";
+}
+
+// The hand-object contacts at stall above the force threshold, merged per hand part: contacts of
+// one part within merge_distance of the part's first one become one, at their force-weighted
+// mean point and normal.
+std::vector<PartContact> MergeByPart(const std::vector<HandObjectContact>& contacts,
+                                     const GeneratorParams& params) {
+  std::vector<PartContact> merged;
+  for (const HandObjectContact& hc : contacts) {
+    if (!(hc.normal_force > params.min_contact_force)) continue;
+    const std::string part = PartOf(hc.hand_body);
+    PartContact* into = nullptr;
+    for (PartContact& mg : merged)
+      if (mg.part == part && (mg.first - hc.p_O).norm() < params.merge_distance) into = &mg;
+    if (!into) {
+      merged.push_back(
+          {part, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), hc.p_O, 0, hc.friction});
+      into = &merged.back();
+    }
+    into->p_sum += hc.normal_force * hc.p_O;
+    into->n_sum += hc.normal_force * hc.n_O;
+    into->force += hc.normal_force;
+  }
+  return merged;
+}
+
+// The hand-only model is composed by this program from models/: a joint missing from it is a
+// broken invariant, not bad input, so it aborts.
+int HandJoint(const mjModel* m, const std::string& name) {
+  const int id = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+  if (id < 0) {
+    std::fprintf(stderr, "grasp generator: the hand-only model has no joint %s\n", name.c_str());
+    std::abort();
+  }
+  return id;
+}
+
+// Distinct hand parts (palm, f1, f2, f3) among the merged contacts.
+size_t CountParts(const std::vector<PartContact>& merged) {
+  std::vector<std::string> parts;
+  for (const PartContact& mg : merged)
+    if (std::find(parts.begin(), parts.end(), mg.part) == parts.end()) parts.push_back(mg.part);
+  return parts.size();
 }
 
 nlohmann::json Vec(const Eigen::VectorXd& v) {
@@ -188,12 +233,25 @@ grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorPa
 }
 
 GraspGenerator::GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params)
-    : object_(object), params_(params), sim_(std::make_unique<HandSimulation>(object)) {}
+    : object_(object), params_(params), sim_(std::make_unique<HandSimulation>(object)) {
+  FindJoints();
+}
 
 GraspGenerator::GraspGenerator(const GraspGenerator& other)
     : object_(other.object_),
       params_(other.params_),
-      sim_(std::make_unique<HandSimulation>(*other.sim_)) {}
+      sim_(std::make_unique<HandSimulation>(*other.sim_)) {
+  FindJoints();
+}
+
+void GraspGenerator::FindJoints() {
+  const mjModel* m = sim_->model();
+  free_qpos_ = m->jnt_qposadr[HandJoint(m, "hand_free")];
+  finger_dofs_.clear();
+  for (int k = 1; k <= 3; ++k)
+    for (const char* j : {"_proximal_joint", "_distal_joint"})
+      finger_dofs_.push_back(m->jnt_dofadr[HandJoint(m, "hand_f" + std::to_string(k) + j)]);
+}
 
 bool GraspGenerator::TouchesObject() {
   const mjData* d = sim_->data();
@@ -208,38 +266,38 @@ bool GraspGenerator::TouchesObject() {
   return false;
 }
 
-double GraspGenerator::FirstTouchGap(const grasp::GraspCandidate& c, bool* start_collision) {
+void GraspGenerator::PlaceForSweep(const grasp::GraspCandidate& c) {
   // the hand is placed once (PlaceHand resets the whole mjData, which costs more than the rest of
   // a candidate), then only its free joint is shifted along z_E and collisions are recomputed:
   // a rigid translation of the whole hand, so X_OE(gap) = CandidatePose(gap) exactly
   sim_->PlaceHand(CandidatePose(object_, c, kSweepStart), params_.preshapes[c.preshape]);
-  const mjModel* m = sim_->model();
-  mjData* d = sim_->data();
-  free_qpos_ = m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, "hand_free")];
+  const mjData* d = sim_->data();
   sweep_p0_ =
       Eigen::Vector3d(d->qpos[free_qpos_], d->qpos[free_qpos_ + 1], d->qpos[free_qpos_ + 2]);
   sweep_z_ = CandidatePose(object_, c, 0).linear().col(2);
-  auto touches = [&](double gap) {
-    ShiftHand(kSweepStart - gap);
-    mj_kinematics(m, d);
-    mj_collision(m, d);
-    return TouchesObject();
-  };
-  *start_collision = touches(kSweepStart);
-  if (*start_collision) return kSweepStart;
+}
+
+bool GraspGenerator::TouchesAt(double gap) {
+  ShiftHand(kSweepStart - gap);
+  mj_kinematics(sim_->model(), sim_->data());
+  mj_collision(sim_->model(), sim_->data());
+  return TouchesObject();
+}
+
+std::optional<double> GraspGenerator::FirstTouchGap() {
   // linear sweep towards the face, then bisection of the step that first touches
   double clear = kSweepStart, hit = -1;
   for (double gap = kSweepStart - params_.sweep_step; gap > -0.01; gap -= params_.sweep_step) {
-    if (touches(gap)) {
+    if (TouchesAt(gap)) {
       hit = gap;
       break;
     }
     clear = gap;
   }
-  if (hit < -0.5) return -1;  // the palm passed the face without touching: cannot happen
+  if (hit < -0.5) return std::nullopt;  // the palm passed the face without touching
   for (int i = 0; i < 6; ++i) {
     const double mid = 0.5 * (clear + hit);
-    (touches(mid) ? hit : clear) = mid;
+    (TouchesAt(mid) ? hit : clear) = mid;
   }
   return clear;
 }
@@ -249,146 +307,127 @@ void GraspGenerator::ShiftHand(double along) {
   for (int i = 0; i < 3; ++i) sim_->data()->qpos[free_qpos_ + i] = p(i);
 }
 
+bool GraspGenerator::MoveToStart(const grasp::GraspCandidate& c, double gap) {
+  // the hand is still at rest where PlaceHand put it (only collisions were computed since):
+  // shift it to the start, aim the mocap target there and recompute the state
+  ShiftHand(kSweepStart - gap);
+  sim_->SetHandTarget(CandidatePose(object_, c, gap));
+  mj_forward(sim_->model(), sim_->data());
+  return !TouchesObject();
+}
+
+std::optional<double> GraspGenerator::Approach(const grasp::GraspCandidate& c, double gap,
+                                               double travel_end) {
+  const double dt = sim_->model()->opt.timestep;
+  while (gap > travel_end) {
+    gap -= params_.approach_speed * dt;
+    sim_->SetHandTarget(CandidatePose(object_, c, gap));
+    sim_->Step();
+    ++steps_;
+    if (TouchesObject()) return gap;
+  }
+  return std::nullopt;
+}
+
+void GraspGenerator::BackOff(const grasp::GraspCandidate& c, double touch_gap) {
+  // keeps the approach direction of the commanded pose, backs off from the actual touch position
+  HandSimulation& hs = *sim_;
+  const double dt = hs.model()->opt.timestep;
+  const core::Pose X_cmd = CandidatePose(object_, c, touch_gap);
+  const Eigen::Vector3d z_E = X_cmd.linear().col(2);
+  const Eigen::Vector3d p_touch = hs.HandPose().translation();
+  core::Pose target = X_cmd;
+  const int backoff_steps = static_cast<int>(std::ceil(c.standoff / (params_.backoff_speed * dt)));
+  const int settle_steps = static_cast<int>(std::ceil(params_.settle_time / dt));
+  for (int i = 1; i <= backoff_steps + settle_steps; ++i) {
+    const double s = c.standoff * std::min(1.0, double(i) / std::max(1, backoff_steps));
+    target.translation() = p_touch - s * z_E;
+    hs.SetHandTarget(target);
+    hs.Step();
+    ++steps_;
+  }
+}
+
+void GraspGenerator::CloseUntilStall(double spread) {
+  HandSimulation& hs = *sim_;
+  const double dt = hs.model()->opt.timestep;
+  HandCommand close;
+  close.target << spread, kProximalMax, kProximalMax, kProximalMax;
+  close.max_velocity.setConstant(params_.close_velocity);
+  close.max_current.setConstant(params_.close_current);
+  hs.hand().SetCommand(close);
+  double t = 0, still = 0;
+  while (t < params_.close_timeout) {
+    hs.Step();
+    ++steps_;
+    t += dt;
+    double fastest = 0;
+    for (int dof : finger_dofs_) fastest = std::max(fastest, std::abs(hs.data()->qvel[dof]));
+    still = fastest < params_.stall_speed ? still + dt : 0;
+    // the motors need a few steps to start moving: no stall before 50 ms
+    if (t > 0.05 && still >= params_.stall_time) break;
+  }
+}
+
+grasp::GraspRecord GraspGenerator::RecordAtStall(const grasp::GraspCandidate& c,
+                                                 const std::vector<PartContact>& merged) const {
+  grasp::GraspRecord g;
+  g.object = object_.name;
+  g.candidate = c;
+  g.X_OE = sim_->HandPose();
+  g.q_pre = params_.preshapes[c.preshape];
+  const HandState state = sim_->hand_state();
+  g.q_gr = state.q;
+  g.q_gr_distal = state.q_distal;
+  g.contacts.params.model = grasp::ContactModel::kPointWithFriction;
+  g.contacts.params.mu = merged.front().friction;
+  g.contacts.params.cone_edges = params_.cone_edges;
+  g.contacts.com = Eigen::Vector3d::Zero();
+  g.contacts.r_max = 0.5 * object_.size.norm();
+  for (const PartContact& mg : merged) {
+    grasp::Contact ct;
+    ct.p = mg.p_sum / mg.force;
+    ct.n = mg.n_sum.normalized();
+    ct.t = grasp::DefaultTangent(ct.n);
+    if (mg.friction != g.contacts.params.mu) ct.mu = mg.friction;
+    g.contacts.contacts.push_back(ct);
+    g.parts.push_back(mg.part);
+    g.normal_forces.push_back(mg.force);
+  }
+  g.gws = grasp::BuildWrenchSpace(g.contacts);
+  return g;
+}
+
+grasp::CandidateOutcome GraspGenerator::SimulateCandidate(
+    const grasp::GraspCandidate& c, std::optional<grasp::GraspRecord>* record) {
+  // 1. start: the preshaped hand start_clearance before the first touch
+  PlaceForSweep(c);
+  if (TouchesAt(kSweepStart)) return grasp::CandidateOutcome::kStartCollision;
+  const std::optional<double> touch_gap = FirstTouchGap();
+  if (!touch_gap) return grasp::CandidateOutcome::kNoTouch;
+  if (!MoveToStart(c, *touch_gap + params_.start_clearance))
+    return grasp::CandidateOutcome::kStartCollision;
+  // 2. approach until the first hand-object contact
+  const std::optional<double> contact_gap =
+      Approach(c, *touch_gap + params_.start_clearance, *touch_gap - params_.start_clearance);
+  if (!contact_gap) return grasp::CandidateOutcome::kNoTouch;
+  // 3. back off by the standoff from the actual touch position
+  BackOff(c, *contact_gap);
+  // 4. close the fingers with the gripper model until they stall
+  CloseUntilStall(params_.preshapes[c.preshape](0));
+  // 5. contacts at stall, merged per hand part; a grasp needs two parts
+  const std::vector<PartContact> merged = MergeByPart(sim_->Contacts(), params_);
+  if (CountParts(merged) < 2) return grasp::CandidateOutcome::kTooFewContacts;
+  *record = RecordAtStall(c, merged);
+  return grasp::CandidateOutcome::kGrasp;
+}
+
 grasp::CandidateResult GraspGenerator::Simulate(const grasp::GraspCandidate& c) {
   grasp::CandidateResult result;
   result.index = c.index;
-  HandSimulation& hs = *sim_;
-  const double dt = hs.model()->opt.timestep;
-  const Eigen::Vector4d q_pre = params_.preshapes[c.preshape];
   try {
-    // 1. start: the preshaped hand start_clearance before the first touch
-    bool start_collision = false;
-    const double touch_gap = FirstTouchGap(c, &start_collision);
-    if (start_collision) {
-      result.outcome = grasp::CandidateOutcome::kStartCollision;
-      return result;
-    }
-    if (touch_gap < -0.5) {
-      result.outcome = grasp::CandidateOutcome::kNoTouch;
-      return result;
-    }
-    // the hand is still at rest where PlaceHand put it (only collisions were computed since):
-    // shift it to the start, aim the mocap target there and recompute the state
-    double gap = touch_gap + params_.start_clearance;
-    ShiftHand(kSweepStart - gap);
-    hs.SetHandTarget(CandidatePose(object_, c, gap));
-    mj_forward(hs.model(), hs.data());
-    if (TouchesObject()) {
-      result.outcome = grasp::CandidateOutcome::kStartCollision;
-      return result;
-    }
-    // 2. approach until the first hand-object contact
-    const double travel_end = touch_gap - params_.start_clearance;
-    bool touched = false;
-    while (gap > travel_end) {
-      gap -= params_.approach_speed * dt;
-      hs.SetHandTarget(CandidatePose(object_, c, gap));
-      hs.Step();
-      ++steps_;
-      if (TouchesObject()) {
-        touched = true;
-        break;
-      }
-    }
-    if (!touched) {
-      result.outcome = grasp::CandidateOutcome::kNoTouch;
-      return result;
-    }
-    // 3. back off by the standoff from the actual touch position, keeping the approach direction
-    const core::Pose X_cmd = CandidatePose(object_, c, gap);
-    const Eigen::Vector3d z_E = X_cmd.linear().col(2);
-    const Eigen::Vector3d p_touch = hs.HandPose().translation();
-    core::Pose target = X_cmd;
-    const int backoff_steps =
-        static_cast<int>(std::ceil(c.standoff / (params_.backoff_speed * dt)));
-    const int settle_steps = static_cast<int>(std::ceil(params_.settle_time / dt));
-    for (int i = 1; i <= backoff_steps + settle_steps; ++i) {
-      const double s = c.standoff * std::min(1.0, double(i) / std::max(1, backoff_steps));
-      target.translation() = p_touch - s * z_E;
-      hs.SetHandTarget(target);
-      hs.Step();
-      ++steps_;
-    }
-    // 4. close the fingers with the gripper model until they stall
-    HandCommand close;
-    close.target << q_pre(0), kProximalMax, kProximalMax, kProximalMax;
-    close.max_velocity.setConstant(params_.close_velocity);
-    close.max_current.setConstant(params_.close_current);
-    hs.hand().SetCommand(close);
-    const mjModel* m = hs.model();
-    std::vector<int> dofs;
-    for (int k = 1; k <= 3; ++k)
-      for (const char* j : {"_proximal_joint", "_distal_joint"})
-        dofs.push_back(m->jnt_dofadr[RequireId(m, mjOBJ_JOINT, "hand_f" + std::to_string(k) + j)]);
-    double t = 0, still = 0;
-    while (t < params_.close_timeout) {
-      hs.Step();
-      ++steps_;
-      t += dt;
-      double fastest = 0;
-      for (int dof : dofs) fastest = std::max(fastest, std::abs(hs.data()->qvel[dof]));
-      still = fastest < params_.stall_speed ? still + dt : 0;
-      // the motors need a few steps to start moving: no stall before 50 ms
-      if (t > 0.05 && still >= params_.stall_time) break;
-    }
-    // 5. contacts at stall, merged per hand part
-    struct Merged {
-      std::string part;
-      Eigen::Vector3d p_sum = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
-      Eigen::Vector3d first = Eigen::Vector3d::Zero();
-      double force = 0, friction = 0;
-    };
-    std::vector<Merged> merged;
-    for (const HandObjectContact& hc : hs.Contacts()) {
-      if (!(hc.normal_force > params_.min_contact_force)) continue;
-      const std::string part = PartOf(hc.hand_body);
-      Merged* into = nullptr;
-      for (Merged& mg : merged)
-        if (mg.part == part && (mg.first - hc.p_O).norm() < params_.merge_distance) into = &mg;
-      if (!into) {
-        merged.push_back(
-            {part, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), hc.p_O, 0, hc.friction});
-        into = &merged.back();
-      }
-      into->p_sum += hc.normal_force * hc.p_O;
-      into->n_sum += hc.normal_force * hc.n_O;
-      into->force += hc.normal_force;
-    }
-    std::vector<std::string> parts;
-    for (const Merged& mg : merged)
-      if (std::find(parts.begin(), parts.end(), mg.part) == parts.end()) parts.push_back(mg.part);
-    if (parts.size() < 2) {
-      result.outcome = grasp::CandidateOutcome::kTooFewContacts;
-      return result;
-    }
-    grasp::GraspRecord g;
-    g.object = object_.name;
-    g.candidate = c;
-    g.X_OE = hs.HandPose();
-    g.q_pre = q_pre;
-    const HandState state = hs.hand_state();
-    g.q_gr = state.q;
-    g.q_gr_distal = state.q_distal;
-    g.contacts.params.model = grasp::ContactModel::kPointWithFriction;
-    g.contacts.params.mu = merged.front().friction;
-    g.contacts.params.cone_edges = params_.cone_edges;
-    g.contacts.com = Eigen::Vector3d::Zero();
-    g.contacts.r_max = 0.5 * object_.size.norm();
-    for (const Merged& mg : merged) {
-      grasp::Contact ct;
-      ct.p = mg.p_sum / mg.force;
-      ct.n = mg.n_sum.normalized();
-      ct.t = grasp::DefaultTangent(ct.n);
-      if (mg.friction != g.contacts.params.mu) ct.mu = mg.friction;
-      g.contacts.contacts.push_back(ct);
-      g.parts.push_back(mg.part);
-      g.normal_forces.push_back(mg.force);
-    }
-    g.gws = grasp::BuildWrenchSpace(g.contacts);
-    result.outcome = grasp::CandidateOutcome::kGrasp;
-    result.grasp = std::move(g);
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const core::InputError*>(&e)) throw;
+    result.outcome = SimulateCandidate(c, &result.grasp);
+  } catch (const SimulationError&) {
     // an unstable step (MuJoCo's warning): counted, never stored
     result.outcome = grasp::CandidateOutcome::kSimulationError;
     result.grasp.reset();

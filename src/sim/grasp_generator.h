@@ -31,6 +31,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,16 @@ std::string HandModelHash();
 // What a stored set for `object` made with `params` must match.
 grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params);
 
+// The hand-object contacts of one hand part at stall, merged (GraspGenerator::Simulate, step 5).
+struct PartContact {
+  std::string part;                                 // "palm", "f1", "f2" or "f3"
+  Eigen::Vector3d p_sum = Eigen::Vector3d::Zero();  // sum of normal force x contact point
+  Eigen::Vector3d n_sum = Eigen::Vector3d::Zero();  // sum of normal force x normal
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();  // the part's first contact point
+  double force = 0;                                 // total normal force [N]
+  double friction = 0;                              // of the first contact's pair
+};
+
 // Simulates candidates one at a time on its own HandSimulation. Not thread-safe: one per thread.
 // The result of a candidate depends on the candidate alone (the simulation is reset for each).
 class GraspGenerator {
@@ -97,7 +108,29 @@ class GraspGenerator {
   int64_t steps() const { return steps_; }  // physics steps taken so far
 
  private:
-  double FirstTouchGap(const grasp::GraspCandidate& c, bool* start_collision);
+  // The phases of Simulate, in order; each leaves the simulation where the next one starts.
+  void FindJoints();
+  grasp::CandidateOutcome SimulateCandidate(const grasp::GraspCandidate& c,
+                                            std::optional<grasp::GraspRecord>* record);
+  // Places the preshaped hand at the start of the kinematic sweep along the candidate's approach.
+  void PlaceForSweep(const grasp::GraspCandidate& c);
+  // Whether the placed hand, shifted to `gap` before the face, touches the object (kinematics and
+  // collisions only).
+  bool TouchesAt(double gap);
+  // The largest gap at which the swept hand is still clear of the object (within a bisection's
+  // precision), or none when the palm passes the face without touching.
+  std::optional<double> FirstTouchGap();
+  // Moves the placed hand to `gap` and aims the mocap there; false when it touches there.
+  bool MoveToStart(const grasp::GraspCandidate& c, double gap);
+  // Drives the hand from `gap` towards the face until it touches the object: the gap of the
+  // commanded pose at the touch, or none when it reaches travel_end without touching.
+  std::optional<double> Approach(const grasp::GraspCandidate& c, double gap, double travel_end);
+  // Backs the hand off by the candidate's standoff and lets it settle.
+  void BackOff(const grasp::GraspCandidate& c, double touch_gap);
+  // Closes every finger towards its limit with the generator's current until the hand stalls.
+  void CloseUntilStall(double spread);
+  grasp::GraspRecord RecordAtStall(const grasp::GraspCandidate& c,
+                                   const std::vector<PartContact>& merged) const;
   bool TouchesObject();
   // Moves the placed hand's free joint by `along` metres along the sweep's z_E (set-up only).
   void ShiftHand(double along);
@@ -106,7 +139,8 @@ class GraspGenerator {
   GeneratorParams params_;
   std::unique_ptr<HandSimulation> sim_;
   int64_t steps_ = 0;
-  int free_qpos_ = 0;
+  int free_qpos_ = 0;             // the hand's free joint in qpos
+  std::vector<int> finger_dofs_;  // F1..F3 proximal and distal joints in qvel
   Eigen::Vector3d sweep_p0_ = Eigen::Vector3d::Zero(), sweep_z_ = Eigen::Vector3d::UnitZ();
 };
 

@@ -87,7 +87,7 @@ void HandSimulation::Step() {
   if (!w.empty()) {
     std::ostringstream msg;
     msg << "hand simulation stopped at t = " << data_->time << " s: " << w;
-    throw std::runtime_error(msg.str());
+    throw SimulationError(msg.str());
   }
 }
 

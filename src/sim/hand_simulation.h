@@ -44,6 +44,7 @@ class HandSimulation {
   // Applies a force [N] at the object's centre of mass, world axes (free object only).
   void PushObject(const Eigen::Vector3d& f_W);
 
+  // One physics step. Throws SimulationError on divergence (MuJoCo's warning), naming the time.
   void Step();
   double time() const { return data_->time; }
   BarrettHandController& hand() { return *hand_; }

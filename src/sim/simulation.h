@@ -19,12 +19,6 @@
 
 namespace wg::sim {
 
-// The physics diverged or overflowed its buffers: the run cannot continue meaningfully.
-class SimulationError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 class Simulation {
  public:
   // Composes and compiles the scenario's model; the arm starts at robot.q0 held in joint impedance,

@@ -2,6 +2,8 @@
 // transition and every error path, without MuJoCo.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "agent/control_subsystem.h"
 #include "core/plan.h"
 #include "fakes.h"
@@ -94,7 +96,7 @@ class FakeGrasps : public GraspSource {
 class FakePlanner : public TaskPlanner {
  public:
   planning::ManipulationResult Plan(const perception::EnvironmentModel& env,
-                                    const std::vector<planning::GraspCandidate>& grasps,
+                                    const std::vector<planning::SelectedGrasp>& grasps,
                                     const core::Vector7&, const Eigen::Vector4d&) override {
     seen_grasps = grasps;
     seen_pose = env.Find("box")->X_WO;
@@ -110,8 +112,19 @@ class FakePlanner : public TaskPlanner {
         "fake");
     return r;
   }
+  std::vector<core::Status> CheckGrasps(
+      const perception::EnvironmentModel&, const std::string&,
+      const std::vector<planning::SelectedGrasp>& grasps) override {
+    std::vector<core::Status> out;
+    for (const planning::SelectedGrasp& g : grasps)
+      out.push_back(std::count(in_the_table.begin(), in_the_table.end(), g.id)
+                        ? core::Status::Fail("hand in the workcell at the grasp: palm vs table")
+                        : core::Status::Ok());
+    return out;
+  }
   bool fail = false;
-  std::vector<planning::GraspCandidate> seen_grasps;
+  std::vector<int> in_the_table;  // ids of the grasps whose hand CheckGrasps puts in the table
+  std::vector<planning::SelectedGrasp> seen_grasps;
   core::Pose seen_pose;
 };
 
@@ -146,11 +159,13 @@ struct Rig {
 TEST(Fsm, SuccessRunsEveryBehaviourInOrder) {
   Rig rig;
   rig.Run();
-  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason : "");
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
   EXPECT_EQ(rig.Sequence(),
             (std::vector<std::string>{"B_env", "B_gengr", "B_plan", "B_tkex", "B_grver"}));
   for (const auto& r : rig.c->history()) {
-    EXPECT_EQ(r.status, "ok");
+    ASSERT_TRUE(r.status.has_value());
+    EXPECT_TRUE(r.status->ok) << r.status->reason;
+    EXPECT_STREQ(r.StatusName(), "ok");
     EXPECT_GE(r.t_end, r.t_start);
   }
   // B_env, B_gengr and B_plan take no simulated time; B_tkex does
@@ -180,8 +195,8 @@ TEST(Fsm, NoMarkerSeenFailsInBenv) {
   ASSERT_EQ(rig.c->state(), Behaviour::kFailure);
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kEnv);
-  EXPECT_NE(rig.c->failure()->reason.find("not localised"), std::string::npos)
-      << rig.c->failure()->reason;
+  EXPECT_NE(rig.c->failure()->reason().find("not localised"), std::string::npos)
+      << rig.c->failure()->reason();
   EXPECT_EQ(rig.Sequence().size(), 1u);
 }
 
@@ -191,7 +206,7 @@ TEST(Fsm, MissingGraspSetFailsInBgengr) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kGenGrasps);
-  EXPECT_NE(rig.c->failure()->reason.find("database refused"), std::string::npos);
+  EXPECT_NE(rig.c->failure()->reason().find("database refused"), std::string::npos);
 }
 
 TEST(Fsm, PlannerFindingNoPlanFailsInBplan) {
@@ -200,10 +215,10 @@ TEST(Fsm, PlannerFindingNoPlanFailsInBplan) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
-  EXPECT_NE(rig.c->failure()->reason.find("no plan for any of the 1 grasps of G_best"),
+  EXPECT_NE(rig.c->failure()->reason().find("no plan for any of the 1 grasps of G_best"),
             std::string::npos)
-      << rig.c->failure()->reason;
-  EXPECT_NE(rig.c->failure()->reason.find("no IK solution"), std::string::npos);
+      << rig.c->failure()->reason();
+  EXPECT_NE(rig.c->failure()->reason().find("no IK solution"), std::string::npos);
 }
 
 TEST(Fsm, NoGraspResistingTheTaskFailsSelectionInBplan) {
@@ -212,9 +227,37 @@ TEST(Fsm, NoGraspResistingTheTaskFailsSelectionInBplan) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
-  EXPECT_NE(rig.c->failure()->reason.find("task-oriented selection"), std::string::npos)
-      << rig.c->failure()->reason;
+  EXPECT_NE(rig.c->failure()->reason().find("task-oriented selection"), std::string::npos)
+      << rig.c->failure()->reason();
   EXPECT_TRUE(rig.planner.seen_grasps.empty());  // the planner is never asked
+}
+
+TEST(Fsm, AGraspThatCannotBeExecutedTakesNoPartInTheSelection) {
+  Rig rig;
+  rig.planner.in_the_table = {2};  // the only grasp that holds the weight
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_NE(rig.c->failure()->reason().find("task-oriented selection"), std::string::npos)
+      << rig.c->failure()->reason();
+  const Memory& m = rig.c->memory();
+  ASSERT_EQ(m.M.size(), 2u);
+  EXPECT_GT(m.M[1], 0.0);  // G_ev keeps its M, but it cannot set M_best
+  EXPECT_EQ(m.M_best, 0.0);
+  ASSERT_EQ(m.feasible.size(), 2u);
+  EXPECT_EQ(m.feasible[1].reason, "hand in the workcell at the grasp: palm vs table");
+  EXPECT_TRUE(rig.planner.seen_grasps.empty());
+}
+
+TEST(Fsm, NoExecutableGraspFailsInBplanWithAReason) {
+  Rig rig;
+  rig.planner.in_the_table = {1, 2};
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_EQ(rig.c->failure()->reason(),
+            "none of the 2 grasps can be executed here (e.g. hand in the workcell at the grasp: "
+            "palm vs table)");
 }
 
 TEST(Fsm, FingerWithoutContactFailsInBtkex) {
@@ -223,9 +266,9 @@ TEST(Fsm, FingerWithoutContactFailsInBtkex) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kTaskExecution);
-  EXPECT_NE(rig.c->failure()->reason.find("action 1 (Grasp): finger F2 has no contact"),
+  EXPECT_NE(rig.c->failure()->reason().find("action 1 (Grasp): finger F2 has no contact"),
             std::string::npos)
-      << rig.c->failure()->reason;
+      << rig.c->failure()->reason();
   EXPECT_GT(rig.c->failure()->t_end, 0.0);  // failed at the simulated time of the Grasp
 }
 
@@ -256,7 +299,8 @@ TEST(Fsm, ChangedTactileReadingFailsInBgrver) {
   }
   ASSERT_NE(c.failure(), nullptr);
   EXPECT_EQ(c.failure()->behaviour, Behaviour::kGraspVerification);
-  EXPECT_NE(c.failure()->reason.find("||alpha - beta||"), std::string::npos) << c.failure()->reason;
+  EXPECT_NE(c.failure()->reason().find("||alpha - beta||"), std::string::npos)
+      << c.failure()->reason();
   EXPECT_GT(c.memory().tactile_distance, 1.0);
 }
 
@@ -265,7 +309,7 @@ TEST(Fsm, ScenarioWithoutTaskFailsAtOnce) {
   rig.scenario.task.reset();
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
-  EXPECT_EQ(rig.c->failure()->reason, "the scenario has no task");
+  EXPECT_EQ(rig.c->failure()->reason(), "the scenario has no task");
   EXPECT_EQ(rig.r_cam.calls, 0);
 }
 

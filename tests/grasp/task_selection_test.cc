@@ -1,6 +1,11 @@
 // Task wrench sets and task-oriented selection.
+#include "grasp/task_selection.h"
+
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <regex>
 #include <stdexcept>
 
 #include "grasp/quality.h"
@@ -80,6 +85,134 @@ TEST(Selection, FailsWhenNoGraspResistsAndRejectsBadGamma) {
   EXPECT_EQ(SelectGrasps({1.0, inf, inf}, 0.9).indices, (std::vector<int>{1, 2}));
   EXPECT_THROW(SelectGrasps({1.0}, 0.0), std::invalid_argument);
   EXPECT_THROW(SelectGrasps({1.0}, 1.5), std::invalid_argument);
+}
+
+GraspRecord RecordOf(int64_t id, const ContactSet& contacts) {
+  GraspRecord g;
+  g.id = id;
+  g.contacts = contacts;
+  g.gws = BuildWrenchSpace(contacts);
+  return g;
+}
+
+// Three grasps against gravity: a ring of three contacts with much friction (the best M), the same
+// ring with less friction, and one contact pushing down on the top (M = 0).
+std::vector<GraspRecord> ThreeGrasps() {
+  ContactSet top;
+  top.params.mu = 0.5;
+  top.contacts.push_back(Contact{{0, 0, 0.1}, {0, 0, -1}, {}, {}});
+  return {RecordOf(1, testing::RingGrasp(3, 0.03, 0.9)),
+          RecordOf(2, testing::RingGrasp(3, 0.03, 0.4)), RecordOf(3, top)};
+}
+
+const WrenchMatrix kGravity = GravityWrenches(0.5, {0, 0, -9.81}, {RotX(0)});
+
+TEST(TaskSelection, EveryGraspFeasibleSelectsByMAlone) {
+  const std::vector<GraspRecord> G = ThreeGrasps();
+  const TaskSelection s = SelectForTask(G, kGravity, 0.01, EveryGraspFeasible);
+  ASSERT_TRUE(s.status.ok) << s.status.reason;
+  ASSERT_EQ(s.M.size(), 3u);
+  for (size_t i = 0; i < G.size(); ++i)
+    EXPECT_NEAR(s.M[i], MinQuality(G[i].gws, kGravity), 1e-12 * s.M[i]);
+  EXPECT_GT(s.M[0], s.M[1]);
+  EXPECT_GT(s.M[1], 0.0);
+  EXPECT_EQ(s.M[2], 0.0);
+  EXPECT_EQ(s.M_best, s.M[0]);
+  EXPECT_EQ(s.G_best, (std::vector<int>{0, 1}));  // M = 0 is never within gamma of M_best
+  EXPECT_EQ(s.feasible.size(), 3u);
+  // an empty check is the same as every grasp feasible
+  EXPECT_EQ(SelectForTask(G, kGravity, 0.01, {}).G_best, s.G_best);
+}
+
+TEST(TaskSelection, GammaKeepsTheGraspsWithinItsShareOfMBest) {
+  const std::vector<GraspRecord> G = ThreeGrasps();
+  const std::vector<double> M = SelectForTask(G, kGravity, 1.0, {}).M;
+  const double ratio = M[1] / M[0];
+  EXPECT_EQ(SelectForTask(G, kGravity, 1.0, {}).G_best, std::vector<int>{0});
+  EXPECT_EQ(SelectForTask(G, kGravity, ratio * 1.001, {}).G_best, std::vector<int>{0});
+  EXPECT_EQ(SelectForTask(G, kGravity, ratio * 0.999, {}).G_best, (std::vector<int>{0, 1}));
+  EXPECT_THROW(SelectForTask(G, kGravity, 0.0, {}), std::invalid_argument);
+  EXPECT_THROW(SelectForTask(G, kGravity, 1.5, {}), std::invalid_argument);
+}
+
+TEST(TaskSelection, AnInfeasibleGraspCannotSetMBestAndKeepsItsReason) {
+  const std::vector<GraspRecord> G = ThreeGrasps();
+  const FeasibilityCheck best_in_the_table = [](const std::vector<GraspRecord>& grasps) {
+    std::vector<core::Status> out(grasps.size());
+    out[0] = core::Status::Fail("hand in the workcell at the grasp: palm in table");
+    return out;
+  };
+  const TaskSelection s = SelectForTask(G, kGravity, 1.0, best_in_the_table);
+  ASSERT_TRUE(s.status.ok) << s.status.reason;
+  EXPECT_NEAR(s.M[0], MinQuality(G[0].gws, kGravity), 1e-12 * s.M[0]);  // G_ev keeps its M
+  EXPECT_EQ(s.M_best, s.M[1]);
+  EXPECT_EQ(s.G_best, std::vector<int>{1});
+  EXPECT_FALSE(s.feasible[0].ok);
+  EXPECT_EQ(s.feasible[0].reason, "hand in the workcell at the grasp: palm in table");
+  EXPECT_TRUE(s.feasible[1].ok && s.feasible[2].ok);
+}
+
+TEST(TaskSelection, FailsWithTheReasonWhenNothingCanBeExecutedOrResists) {
+  const std::vector<GraspRecord> G = ThreeGrasps();
+  const FeasibilityCheck none = [](const std::vector<GraspRecord>& grasps) {
+    std::vector<core::Status> out;
+    for (const GraspRecord& g : grasps)
+      out.push_back(core::Status::Fail("out of reach: grasp " + std::to_string(g.id)));
+    return out;
+  };
+  const TaskSelection unreachable = SelectForTask(G, kGravity, 0.9, none);
+  EXPECT_FALSE(unreachable.status.ok);
+  EXPECT_EQ(unreachable.status.reason,
+            "none of the 3 grasps can be executed here (e.g. out of reach: grasp 1)");
+  EXPECT_TRUE(unreachable.G_best.empty());
+  EXPECT_EQ(unreachable.M_best, 0.0);
+  ASSERT_EQ(unreachable.feasible.size(), 3u);
+  EXPECT_EQ(unreachable.feasible[2].reason, "out of reach: grasp 3");
+
+  // only the grasp that resists nothing can be executed
+  const FeasibilityCheck only_top = [](const std::vector<GraspRecord>& grasps) {
+    std::vector<core::Status> out(grasps.size(), core::Status::Fail("hand in the workcell"));
+    out[2] = core::Status::Ok();
+    return out;
+  };
+  const TaskSelection useless = SelectForTask(G, kGravity, 0.9, only_top);
+  EXPECT_FALSE(useless.status.ok);
+  EXPECT_NE(useless.status.reason.find("task-oriented selection: no grasp resists"),
+            std::string::npos)
+      << useless.status.reason;
+  EXPECT_TRUE(useless.G_best.empty());
+
+  const TaskSelection empty = SelectForTask({}, kGravity, 0.9, {});
+  EXPECT_FALSE(empty.status.ok);
+  EXPECT_TRUE(empty.M.empty() && empty.G_best.empty());
+}
+
+// `run` (the agent's B_plan), `plan --db` and `grasps evaluate` must choose G_best from the same
+// database the same way: each goes through SelectForTask, and nothing else selects by M itself.
+TEST(TaskSelection, EveryPathFromGToGBestGoesThroughSelectForTask) {
+  namespace fs = std::filesystem;
+  const fs::path root(WG_SOURCE_DIR);
+  auto read = [](const fs::path& path) {
+    std::ifstream in(path);
+    EXPECT_TRUE(in) << path;
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  for (const char* user :
+       {"src/agent/control_subsystem.cc", "app/cmd_plan.cc", "app/cmd_grasps.cc"})
+    EXPECT_NE(read(root / user).find("grasp::SelectForTask("), std::string::npos) << user;
+  const std::regex direct_selection(R"(SelectGrasps\s*\()");
+  for (const char* dir : {"src", "app", "bench"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".cc" && ext != ".h")) continue;
+      const std::string name = fs::relative(entry.path(), root).string();
+      if (name == "src/grasp/task_selection.cc" || name == "src/grasp/selection.cc" ||
+          name == "src/grasp/selection.h")
+        continue;
+      EXPECT_FALSE(std::regex_search(read(entry.path()), direct_selection))
+          << name << " selects grasps without SelectForTask";
+    }
+  }
 }
 
 }  // namespace

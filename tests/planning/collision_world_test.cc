@@ -154,7 +154,7 @@ TEST_F(World, AttachedObjectMovesWithTheHand) {
 
 TEST_F(World, HandObjectContactIsAllowedOnlyWhileGrasping) {
   const CollisionWorld w = CollisionWorld::FromScenario(arm_, scenario_);
-  const GraspCandidate g = TopGrasp(w, 0);
+  const SelectedGrasp g = TopGrasp(w, 0);
   // the closing fingers touch the 0.06 m box between 1 and 1.5 rad
   for (int f = 1; f < 4; ++f) {
     EXPECT_GT(g.q_gr(f), 1.0);

@@ -34,7 +34,7 @@ class Manipulation : public ::testing::Test {
 };
 
 TEST_F(Manipulation, DefaultScenarioWithTopGraspYieldsThePaperPlan) {
-  const GraspCandidate g = TopGrasp(world_, 0);
+  const SelectedGrasp g = TopGrasp(world_, 0);
   const ManipulationProblem problem = ProblemFromScenario(scenario_, world_, {g});
   const ManipulationResult r = planner_.Plan(problem);
   ASSERT_TRUE(r.status.ok) << r.status.reason;
@@ -101,15 +101,15 @@ TEST_F(Manipulation, SameSeedSamePlan) {
 }
 
 TEST_F(Manipulation, FailingGraspsAreDiscardedWithStepAndReasonAndTheBestPlanWins) {
-  GraspCandidate top = TopGrasp(world_, 0);
+  SelectedGrasp top = TopGrasp(world_, 0);
   top.id = 1;
   top.M = 0.5;
   // E deep inside the table below the object: unreachable without collision
-  GraspCandidate below = top;
+  SelectedGrasp below = top;
   below.id = 2;
   below.X_OE.translation() << 0, 0, -0.3;
   // the same grasp again with a higher M: equal IK cost, so M decides
-  GraspCandidate better = top;
+  SelectedGrasp better = top;
   better.id = 3;
   better.M = 0.9;
   const ManipulationResult r =

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "robot/barrett_hand.h"
 #include "sim/hand_simulation.h"
 
 namespace wg::sim {
@@ -36,7 +37,8 @@ core::Pose SideApproach(double distance_of_E) {
   X.translation() << distance_of_E, 0, 0;
   return X;
 }
-constexpr double kPalmSurface = 0.0775;  // palm pad surface above E [m]
+using robot::barrett::CoupledDistal;
+using robot::barrett::kPalmSurface;
 
 HandCommand Close(double current, double velocity = 1.0) {
   HandCommand c;
@@ -55,7 +57,8 @@ TEST(Hand, FreeClosingFollowsTheCouplingToTheProximalLimit) {
     hs.Step();
     const HandState s = hs.hand_state();
     for (int k = 0; k < 3; ++k) {
-      worst_coupling = std::max(worst_coupling, std::abs(s.q_distal(k) - s.q(k + 1) / 3.0));
+      worst_coupling =
+          std::max(worst_coupling, std::abs(s.q_distal(k) - CoupledDistal(s.q(k + 1))));
       EXPECT_FALSE(s.broken_away[k]);
     }
     for (int k = 1; k < 4; ++k)
@@ -66,7 +69,7 @@ TEST(Hand, FreeClosingFollowsTheCouplingToTheProximalLimit) {
   }
   const HandState s = hs.hand_state();
   for (int k = 1; k < 4; ++k) EXPECT_NEAR(s.q(k), kProximalMax, 0.01);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.q_distal(k), kProximalMax / 3.0, 0.01);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.q_distal(k), CoupledDistal(kProximalMax), 0.01);
   EXPECT_LT(worst_coupling, 2e-3);
   EXPECT_LT(fastest, 1.0 * 1.2);  // the hardware's velocity limit (20 % for the start transient)
   EXPECT_GT(fastest, 0.9);
@@ -93,7 +96,7 @@ TEST(Hand, BlockedProximalLinksBreakAwayAndTheDistalsKeepClosing) {
     EXPECT_LT(q_at_break[k], 1.0) << "the proximal link must be stopped early by the box";
     EXPECT_NEAR(s.q(k + 1), q_at_break[k], 0.02) << "proximal held by its worm after breakaway";
     EXPECT_GT(s.q_distal(k) - distal_at_break[k], 0.1) << "the distal keeps closing alone";
-    EXPECT_GT(s.q_distal(k), s.q(k + 1) / 3.0 + 0.1) << "coupling released";
+    EXPECT_GT(s.q_distal(k), CoupledDistal(s.q(k + 1)) + 0.1) << "coupling released";
   }
   // opening re-engages the clutch and restores the coupling
   HandCommand open = Close(1.5, 1.0);
@@ -104,7 +107,7 @@ TEST(Hand, BlockedProximalLinksBreakAwayAndTheDistalsKeepClosing) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_FALSE(o.broken_away[k]);
     EXPECT_NEAR(o.q(k + 1), 0.0, 0.02);
-    EXPECT_NEAR(o.q_distal(k), o.q(k + 1) / 3.0, 0.01);
+    EXPECT_NEAR(o.q_distal(k), CoupledDistal(o.q(k + 1)), 0.01);
   }
 }
 
