@@ -107,6 +107,12 @@ std::string Fmt(double x) {
   s << x;
   return s.str();
 }
+// A joint limit as the parameter errors print it: two decimals.
+std::string RangeEnd(double limit) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f", limit);
+  return text;
+}
 std::string Fmt(const Eigen::VectorXd& v) {
   std::string s;
   for (int i = 0; i < v.size(); ++i) s += (i ? " " : "") + Fmt(v(i));
@@ -162,7 +168,9 @@ void GeneratorParams::Validate(const std::string& source) const {
   for (const auto& p : preshapes)
     if (p(0) < 0 || p(0) > kSpreadMax || (p.tail<3>().array() < 0).any() ||
         (p.tail<3>().array() > kProximalMax).any())
-      throw core::InputError(source, "preshapes", "spread in [0, pi], fingers in [0, 2.44] rad");
+      throw core::InputError(
+          source, "preshapes",
+          "spread in [0, pi], fingers in [0, " + RangeEnd(kProximalMax) + "] rad");
   if (cone_edges < 3) throw core::InputError(source, "cone_edges", "must be >= 3");
 }
 
