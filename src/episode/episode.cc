@@ -42,7 +42,7 @@ EpisodeOutcome Outcome(const agent::ControlSubsystem& c, double max_time) {
   out.finished = c.finished();
   if (const agent::BehaviourRecord* f = c.failure()) {
     out.failed_behaviour = agent::BehaviourName(f->behaviour);
-    out.reason = f->reason;
+    out.reason = f->reason();
     out.failure_time = f->t_end;
   } else if (!c.finished()) {
     out.failed_behaviour = agent::BehaviourName(c.state());

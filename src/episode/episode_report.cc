@@ -32,8 +32,8 @@ void AddBehaviours(const EpisodeResult& e, json& r) {
     seq.push_back({{"behaviour", agent::BehaviourName(b.behaviour)},
                    {"t_start", b.t_start},
                    {"t_end", b.t_end},
-                   {"status", b.status.empty() ? "running" : b.status},
-                   {"reason", b.reason},
+                   {"status", b.StatusName()},
+                   {"reason", b.reason()},
                    {"wall_seconds", b.wall_seconds}});
     timings[agent::BehaviourName(b.behaviour)] = b.wall_seconds;
   }

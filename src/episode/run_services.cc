@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "planning/manipulation_planner.h"
-#include "planning/reach.h"
 
 namespace wg::episode {
 
@@ -77,31 +76,17 @@ void EnvironmentTaskPlanner::UpdateWorld(const perception::EnvironmentModel& env
 
 std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(
     const perception::EnvironmentModel& environment, const std::string& object,
-    const std::vector<planning::GraspCandidate>& grasps) {
+    const std::vector<planning::SelectedGrasp>& grasps) {
   UpdateWorld(environment);
   const core::Pose X_WO = world_.objects().at(world_.FindObject(object)).X_WO;
   std::vector<core::Status> out;
-  // the arm's workspace first: a hand pose beyond the wrist's reach needs no collision check
-  const core::Pose X_BW = world_.X_WB().inverse();
-  for (const auto& g : grasps) {
-    const core::Pose X_WE = X_WO * g.X_OE;
-    const core::Status reach = planning::WithinReach(ik_, X_BW * X_WE);
-    if (!reach.ok) {
-      out.push_back(reach);
-      continue;
-    }
-    planning::CollisionVerdict v = world_.CheckHandInWorkcell(X_WE, g.q_pre);
-    if (!v.collision) v = world_.CheckHandInWorkcell(X_WE, g.q_gr);
-    out.push_back(v.collision
-                      ? core::Status::Fail("hand in the workcell at the grasp: " + v.Describe())
-                      : core::Status::Ok());
-  }
+  for (const auto& g : grasps) out.push_back(planning::CheckGraspInWorkcell(world_, ik_, X_WO, g));
   return out;
 }
 
 planning::ManipulationResult EnvironmentTaskPlanner::Plan(
     const perception::EnvironmentModel& environment,
-    const std::vector<planning::GraspCandidate>& grasps, const core::Vector7& q_now,
+    const std::vector<planning::SelectedGrasp>& grasps, const core::Vector7& q_now,
     const Eigen::Vector4d& hand_now) {
   UpdateWorld(environment);
   planning::ManipulationProblem problem = planning::ProblemFromScenario(scenario_, world_, grasps);

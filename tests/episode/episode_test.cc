@@ -28,7 +28,7 @@ TEST(RunEpisode, LiftUpSucceedsHeldWithATopGrasp) {
   EXPECT_FALSE(o.failure_time.has_value());
   ASSERT_FALSE(result.history.empty());
   EXPECT_EQ(result.history.back().behaviour, agent::Behaviour::kGraspVerification);
-  EXPECT_EQ(result.history.back().status, "ok");
+  EXPECT_STREQ(result.history.back().StatusName(), "ok");
 
   // the physics verdict
   const PhysicsVerdict& p = result.physics;

@@ -21,7 +21,7 @@ class ReachTest : public testing::Test {
     core::Pose X_BF = core::Pose::Identity();
     X_BF.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).matrix();
     X_BF.translation() = Eigen::Vector3d(0, 0, kShoulderHeight) + distance * z + kWristToFlange * z;
-    return arm_.HandFromFlange(X_BF);
+    return X_BF * arm_.X_FE();
   }
 
   robot::ArmModel arm_;
