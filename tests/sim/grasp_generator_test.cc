@@ -82,13 +82,14 @@ class GraspGeneration : public ::testing::Test {
     const grasp::ObjectKey key = MakeObjectKey(Box(), Coarse());
     std::error_code ec;
     const auto stamp = fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count();
-    ref_path_ =
-        (fs::temp_directory_path() /
-         ("wg_grasp_gen_ref_" +
-          grasp::StableHash(key.params_hash + key.hand_hash + std::to_string(stamp)) + ".sqlite"))
-            .string();
+    // beside the test binary, so that builds of other checkouts never share or delete it
+    const fs::path dir = fs::canonical("/proc/self/exe", ec).parent_path();
+    ref_path_ = (dir / ("wg_grasp_gen_ref_" +
+                        grasp::StableHash(key.params_hash + key.hand_hash + std::to_string(stamp)) +
+                        ".sqlite"))
+                    .string();
     // references of earlier builds are stale
-    for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
       if (name.rfind("wg_grasp_gen_ref_", 0) == 0 &&
           name.rfind(fs::path(ref_path_).filename().string(), 0) != 0)
