@@ -73,8 +73,14 @@ json ToJson(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); 
 ContactSet ParseContacts(const json& doc, const std::string& source) {
   const Reader r(source);
   if (!doc.is_object()) r.Fail("", "expected a JSON object");
-  r.Known(doc, "",
-          {"model", "mu", "cone_edges", "torsion", "com", "torque_scale", "r_max", "contacts"});
+  // the contacts format, then the grasp annotations `grasps show --json` adds (gws ignores them)
+  r.Known(doc, "", {"model",         "mu",        "cone_edges",
+                    "torsion",       "com",       "torque_scale",
+                    "r_max",         "contacts",  "id",
+                    "object",        "candidate", "X_OE",
+                    "q_pre",         "q_gr",      "q_gr_distal",
+                    "rank",          "epsilon",   "volume",
+                    "force_closure", "n_planes",  "gws_torque_scale"});
   ContactSet set;
   const json& model = r.Required(doc, "model", "model");
   if (!model.is_string()) r.Fail("model", "expected a string");

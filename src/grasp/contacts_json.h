@@ -15,9 +15,13 @@
 //                  "mu": 0.5,               optional per-contact friction override
 //                  "part": "f1",            optional annotation: the hand part (palm, f1, f2, f3)
 //                  "normal_force": 3.2}]}   optional annotation: normal force at stall [N]
-//   Unknown keys are errors naming the closest known key: a misspelt optional field ("cone_egdes")
-//   must not fall back to its default silently. The annotations are read by the grasp database.
-//   Without torque_scale and r_max the torque scale is 1 / (largest |p - com|) (TorqueScale).
+//   A grasp printed by `grasps show --json` is a contacts file too: its annotations (id, object,
+//   candidate, X_OE, q_pre, q_gr, q_gr_distal, rank, epsilon, volume, force_closure, n_planes,
+//   gws_torque_scale) are known keys that the parser ignores.
+//   Any other key is an error naming the closest known key: a misspelt optional field
+//   ("cone_egdes") must not fall back to its default silently. The annotations are read by the
+//   grasp database. Without torque_scale and r_max the torque scale is 1 / (largest |p - com|)
+//   (TorqueScale).
 // wrenches.json: {"wrenches": [[fx, fy, fz, tx, ty, tz], ...]} in the contacts' frame, torques
 //   about com.
 #pragma once

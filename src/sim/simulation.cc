@@ -26,6 +26,7 @@ Simulation::Simulation(const core::Scenario& scenario)
   arm_->Update(model_.get(), data_.get());
   hand_->Update(data_.get(), 0.0);
   mj_forward(model_.get(), data_.get());
+  RejectInitialPenetration();
 
   ft_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_ft_site");
   palm_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_palm_site");
@@ -34,6 +35,38 @@ Simulation::Simulation(const core::Scenario& scenario)
   // the hand's mass and centre of mass (the subtree below the F/T sensor), for removing its weight
   hand_mount_ = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
   hand_mass_ = model_->body_subtreemass[hand_mount_];
+}
+
+// A scene whose objects start inside the table, the floor, the robot or each other is a typo in
+// the scenario, not an experiment: MuJoCo would push them apart violently in the first steps.
+// Resting contact (touching within the solver's penetration of a fraction of a millimetre) is fine.
+void Simulation::RejectInitialPenetration() const {
+  constexpr double kMaxInitialPenetration = 0.001;  // [m]
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  auto object_index = [&](int geom) -> int {
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[geom]);
+    for (size_t i = 0; i < scenario_.objects.size(); ++i)
+      if (body && scenario_.objects[i].name == body) return int(i);
+    return -1;
+  };
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.dist >= -kMaxInitialPenetration) continue;
+    const int a = object_index(con.geom1), b = object_index(con.geom2);
+    if (a < 0 && b < 0) continue;  // the robot and the workcell are checked by their own tests
+    const int object = a >= 0 ? a : b;
+    const int other_geom = a >= 0 ? con.geom2 : con.geom1;
+    const int other_body = m->geom_bodyid[other_geom];
+    const char* name = mj_id2name(m, mjOBJ_GEOM, other_geom);
+    const char* body = mj_id2name(m, mjOBJ_BODY, other_body);
+    std::ostringstream msg;
+    msg << "object '" << scenario_.objects[object].name << "' starts " << -con.dist * 1e3
+        << " mm inside " << (name ? name : (body ? body : "another body"))
+        << " (place it on or above the table, clear of the robot and the other objects)";
+    throw core::InputError(scenario_.file, "objects[" + std::to_string(object) + "].pose",
+                           msg.str());
+  }
 }
 
 void Simulation::Step() {

@@ -22,7 +22,9 @@ namespace wg::sim {
 class Simulation {
  public:
   // Composes and compiles the scenario's model; the arm starts at robot.q0 held in joint impedance,
-  // the hand at robot.hand_q0, the objects at their poses. Throws core::InputError for bad input.
+  // the hand at robot.hand_q0, the objects at their poses. Throws core::InputError for bad input,
+  // including an object that starts more than 1 mm inside the table, the floor, a wall, the robot
+  // or another object.
   explicit Simulation(const core::Scenario& scenario);
 
   // One 1 ms step: controllers, then physics. Throws SimulationError on divergence (NaN,
@@ -75,6 +77,9 @@ class Simulation {
   double hand_mass_ = 0;
   int hand_mount_ = -1;
   int peak_contacts_ = 0, peak_constraint_rows_ = 0;
+
+  // Throws core::InputError naming the object when it starts inside another body.
+  void RejectInitialPenetration() const;
 };
 
 }  // namespace wg::sim

@@ -1,0 +1,69 @@
+// A scenario whose object starts inside the table, below the floor or inside another object is bad
+// input naming the object and what it is inside; every shipped scenario starts clear.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/scenario.h"
+#include "sim/simulation.h"
+
+namespace wg::sim {
+namespace {
+
+core::Scenario LiftUp() {
+  return core::LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/lift_up.yaml");
+}
+
+std::string ErrorOf(const core::Scenario& s) {
+  try {
+    Simulation sim(s);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneSanity, AnObjectInsideTheTableIsRejected) {
+  core::Scenario s = LiftUp();
+  s.objects[0].X_WO.translation().z() -= 0.05;  // 5 cm into the table top
+  const std::string error = ErrorOf(s);
+  EXPECT_NE(error.find("objects[0].pose: object 'box' starts"), std::string::npos) << error;
+  EXPECT_NE(error.find("table_top"), std::string::npos) << error;
+}
+
+TEST(SceneSanity, AnObjectBelowTheFloorIsRejected) {
+  core::Scenario s = LiftUp();
+  s.objects[0].X_WO.translation() = Eigen::Vector3d(1.5, 0.5, -0.05);
+  const std::string error = ErrorOf(s);
+  EXPECT_NE(error.find("floor"), std::string::npos) << error;
+}
+
+TEST(SceneSanity, OverlappingObjectsAreRejected) {
+  core::Scenario s = LiftUp();
+  core::ObjectSpec other = s.objects[0];
+  other.name = "other";
+  other.markers.clear();
+  other.X_WO.translation().x() += 0.03;  // half a box width: the two overlap by 3 cm
+  s.objects.push_back(other);
+  const std::string error = ErrorOf(s);
+  EXPECT_NE(error.find("starts"), std::string::npos) << error;
+  EXPECT_TRUE(error.find("'box'") != std::string::npos ||
+              error.find("'other'") != std::string::npos)
+      << error;
+}
+
+TEST(SceneSanity, EveryShippedScenarioStartsClear) {
+  namespace fs = std::filesystem;
+  int checked = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(WG_SOURCE_DIR) / "scenes")) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".yaml" || name.find(".plan.") != std::string::npos) continue;
+    EXPECT_EQ(ErrorOf(core::LoadScenario(e.path().string())), "") << name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 7);
+}
+
+}  // namespace
+}  // namespace wg::sim
