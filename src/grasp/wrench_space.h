@@ -1,7 +1,7 @@
 // Grasp Wrench Space (GWS): the set of wrenches the contacts can apply to the object.
 //
-// Sign convention (DESIGN.md): the GWS holds the wrenches the grasp APPLIES. To hold the object
-// against an external wrench w_ext the grasp must apply -w_ext (see quality.h).
+// Sign convention (docs/architecture.md): the GWS holds the wrenches the grasp APPLIES. To hold the
+// object against an external wrench w_ext the grasp must apply -w_ext (see quality.h).
 //
 // The hull is computed in scaled coordinates s(w) = [f; lambda tau] with lambda the torque scale
 // (contact_model.h, TorqueScale), so the planes, epsilon and volume below are all in scaled

@@ -29,7 +29,7 @@
 namespace wg::sim {
 
 // Joint torque per ampere of motor current at the finger joints: 0.0177 Nm/A (motor constant)
-// x 125 (proximal reduction) x ~0.45 (worm efficiency), shared robot_facts.md 2.4 and 2.6.
+// x 125 (proximal reduction, libbarrett's J2_RATIO) x ~0.45 (worm efficiency).
 constexpr double kTorquePerAmp = 1.0;
 constexpr double kBreakawayTorque = 1.0;  // [Nm] proximal torque at which the clutch slips
 constexpr double kBreakawayTime = 0.02;   // [s] the torque must persist this long

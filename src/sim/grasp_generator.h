@@ -42,7 +42,7 @@
 namespace wg::sim {
 
 struct GeneratorParams {
-  double spacing = 0.03;  // approach ray grid on each face [m] (prior_art.md: 0.03)
+  double spacing = 0.03;  // approach ray grid on each face [m] (the paper's code: 0.03)
   // rolls about the approach axis: the hand is symmetric under 180 deg only up to F3's side, so
   // four rolls over a half turn cover the two finger planes and both diagonals
   std::vector<double> rolls_deg = {0, 45, 90, 135};
@@ -51,7 +51,7 @@ struct GeneratorParams {
   std::vector<Eigen::Vector4d> preshapes = {Eigen::Vector4d(M_PI / 3, 0.5, 0.5, 0.5),
                                             Eigen::Vector4d(0, 0.5, 0.5, 0.5),
                                             Eigen::Vector4d(M_PI / 2, 0, 0, 0)};
-  std::vector<double> standoffs = {0.04, 0.06};  // [m] (prior_art.md)
+  std::vector<double> standoffs = {0.04, 0.06};  // [m] (the paper's code)
   double start_clearance = 0.01;                 // [m] start this far before the first touch
   double sweep_step = 0.004;        // [m] kinematic sweep step (below the 19 mm finger thickness)
   double approach_speed = 0.5;      // [m/s]

@@ -1,4 +1,4 @@
-// Grasp generation by simulated finger closing (issue 5), on a coarse candidate grid so the suite
+// Grasp generation by simulated finger closing, on a coarse candidate grid so the suite
 // stays fast: 0.06 m rays, rolls 0/90 deg, the three preshapes, standoff 0.04 m (84 candidates).
 #include "sim/grasp_generator.h"
 
