@@ -31,3 +31,8 @@ add_test(NAME fuzz_readers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
 add_test(NAME sanitizer_unit_tests COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh)
 set_tests_properties(fuzz_readers sanitizer_unit_tests PROPERTIES LABELS hardening PROCESSORS 2
                      TIMEOUT 2400 ENVIRONMENT "WG_FUZZ_BUILD=${PROJECT_BINARY_DIR}/fuzz;WG_ASAN_BUILD=${PROJECT_BINARY_DIR}/asan")
+
+# The repository stands alone: no file points to documents outside it.
+add_test(NAME build_standalone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/standalone_test.sh
+                                       ${PROJECT_SOURCE_DIR})
+set_tests_properties(build_standalone PROPERTIES LABELS build)
