@@ -84,6 +84,7 @@ json PlanningJson(const agent::Memory& m) {
   for (const auto& out : m.planning.outcomes)
     outcomes.push_back({{"grasp_id", out.grasp_id},
                         {"M", out.M},
+                        {"planned", out.planned},
                         {"ok", out.status.ok},
                         {"ik_cost", out.ik_cost},
                         {"failed_step", planning::StepName(out.failed_step)},

@@ -343,30 +343,80 @@ GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
                                        " IK candidate(s) tried)");
 }
 
+double ManipulationPlanner::LowestIkCost(const ManipulationProblem& problem,
+                                         const SelectedGrasp& grasp) const {
+  const core::Pose X_WE = world_.objects().at(problem.object).X_WO * grasp.X_OE;
+  const IkResult ik = ik_.SolveSweep(world_.X_WB().inverse() * X_WE, IkFrame::kHand);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const IkSolution& s : ik.solutions) lowest = std::min(lowest, s.cost);
+  return lowest;
+}
+
+namespace {
+
+// The paper's rule among plannable grasps: lowest IK cost, then higher M, then the earlier grasp
+// (of G_best, which is ordered by M).
+bool Better(double cost_a, double M_a, int a, double cost_b, double M_b, int b) {
+  if (cost_a != cost_b) return cost_a < cost_b;
+  if (M_a != M_b) return M_a > M_b;
+  return a < b;
+}
+
+}  // namespace
+
 ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem) const {
   const auto t0 = Clock::now();
   ManipulationResult r;
   if (problem.object < 0 || problem.object >= static_cast<int>(world_.objects().size()))
     throw std::out_of_range("ManipulationPlanner::Plan: object index");
-  std::string reasons;
-  for (std::size_t k = 0; k < problem.grasps.size(); ++k) {
-    r.outcomes.push_back(
-        PlanGrasp(problem, problem.grasps[k], options_.seed + 1000 * static_cast<unsigned>(k)));
-    const GraspOutcome& o = r.outcomes.back();
+  const int n = static_cast<int>(problem.grasps.size());
+  // the order of planning: by the lowest IK cost each grasp could reach, then by M
+  std::vector<double> bound(n);
+  std::vector<int> order(n);
+  for (int k = 0; k < n; ++k) bound[k] = LowestIkCost(problem, problem.grasps[k]), order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if (bound[a] != bound[b]) return bound[a] < bound[b];
+    return problem.grasps[a].M > problem.grasps[b].M;
+  });
+  r.outcomes.resize(n);
+  std::vector<bool> planned(n, false);
+  int extra = options_.extra_alternatives;
+  for (int k : order) {
+    // a grasp that could not win even at its lowest IK cost is skipped (and so are the rest, in
+    // this order); one without any IK solution fails at once and is reported with its reason
+    const GraspOutcome* best = r.best >= 0 ? &r.outcomes[r.best] : nullptr;
+    const bool beaten =
+        best && !Better(bound[k], problem.grasps[k].M, k, best->ik_cost, best->M, r.best);
+    if (beaten && std::isfinite(bound[k]) && options_.extra_alternatives >= 0 && extra-- <= 0) {
+      extra = 0;
+      continue;
+    }
+    // each grasp keeps the seed of its position in G_best, so its plan does not depend on order
+    r.outcomes[k] = PlanGrasp(problem, problem.grasps[k], options_.seed + 1000 * unsigned(k));
+    planned[k] = true;
+    const GraspOutcome& o = r.outcomes[k];
     r.time.Add(o.time);
-    if (!o.status.ok) {
+    if (o.status.ok && (r.best < 0 || Better(o.ik_cost, o.M, k, r.outcomes[r.best].ik_cost,
+                                             r.outcomes[r.best].M, r.best)))
+      r.best = k;
+  }
+  std::string reasons;
+  for (int k = 0; k < n; ++k) {
+    GraspOutcome& o = r.outcomes[k];
+    if (!planned[k]) {
+      o = GraspOutcome{};
+      o.grasp_id = problem.grasps[k].id;
+      o.M = problem.grasps[k].M;
+      o.planned = false;
+      o.status = core::Status::Fail(
+          "not planned: at its lowest IK cost " + std::to_string(bound[k]) +
+          " it cannot beat the chosen grasp " + std::to_string(r.outcomes[r.best].grasp_id) +
+          " (IK cost " + std::to_string(r.outcomes[r.best].ik_cost) + ", higher M first)");
+    } else if (!o.status.ok) {
       reasons += (reasons.empty() ? "" : "; ") + std::string("grasp ") +
                  std::to_string(o.grasp_id) + ": " + StepName(o.failed_step) + ": " +
                  o.status.reason;
-      continue;
     }
-    if (r.best < 0) {
-      r.best = static_cast<int>(k);
-      continue;
-    }
-    const GraspOutcome& b = r.outcomes[r.best];
-    if (o.ik_cost < b.ik_cost || (o.ik_cost == b.ik_cost && o.M > b.M))
-      r.best = static_cast<int>(k);
   }
   r.time.total = Seconds(t0);
   if (problem.grasps.empty()) {

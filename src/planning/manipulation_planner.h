@@ -76,6 +76,11 @@ struct ManipulationOptions {
   double preshape_velocity = 1.0;  // [rad/s]
   double preshape_current = 1.5;   // [A]
   int max_ik_candidates = 4;
+  // Grasps are planned in order of the lowest IK cost they could reach (a lower bound: the best
+  // cost over their IK solutions, before collision checks), and planning stops once no grasp left
+  // can beat the chosen one under the paper's rule (lowest IK cost of the plan, then higher M).
+  // This many further grasps are planned after that anyway, for the report; -1 plans all.
+  int extra_alternatives = 0;
   double candidate_separation = 0.3;  // [rad] infinity norm between tried candidates
   unsigned seed = 1;                  // RRT seed of grasp k, candidate c: seed + 1000 k + c
   JointPlannerOptions joint;
@@ -97,6 +102,7 @@ struct StepTimes {
 
 struct GraspOutcome {
   int grasp_id = 0;
+  bool planned = true;  // false: skipped, a grasp already planned cannot be beaten (see status)
   double M = 0;
   core::Status status;
   PlanStep failed_step = PlanStep::kNone;                    // kNone when status.ok
@@ -114,7 +120,7 @@ struct ManipulationResult {
   core::Status status;  // fails when no grasp yields a plan (reason: each grasp's failure)
   int best = -1;        // index into outcomes
   core::Plan plan;
-  std::vector<GraspOutcome> outcomes;  // in the order of the problem's grasps
+  std::vector<GraspOutcome> outcomes;  // in the order of the problem's grasps (skipped included)
   StepTimes time;
 };
 
@@ -133,6 +139,9 @@ class ManipulationPlanner {
   const ManipulationOptions& options() const { return options_; }
 
  private:
+  // The lowest IK cost any plan of `grasp` can have: the best over its IK solutions at the grasp
+  // pose (infinite when there are none).
+  double LowestIkCost(const ManipulationProblem& problem, const SelectedGrasp& grasp) const;
   const CollisionWorld& world_;
   const LwrIk& ik_;
   ManipulationOptions options_;

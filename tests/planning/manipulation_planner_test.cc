@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "core/plan.h"
 #include "core/scenario.h"
 
@@ -112,8 +114,12 @@ TEST_F(Manipulation, FailingGraspsAreDiscardedWithStepAndReasonAndTheBestPlanWin
   SelectedGrasp better = top;
   better.id = 3;
   better.M = 0.9;
+  // every grasp planned, for the report (by default planning stops once none left can win)
+  ManipulationOptions all;
+  all.extra_alternatives = -1;
   const ManipulationResult r =
-      planner_.Plan(ProblemFromScenario(scenario_, world_, {top, below, better}));
+      ManipulationPlanner(world_, ik_, all)
+          .Plan(ProblemFromScenario(scenario_, world_, {top, below, better}));
   ASSERT_TRUE(r.status.ok) << r.status.reason;
   ASSERT_EQ(r.outcomes.size(), 3u);
   EXPECT_TRUE(r.outcomes[0].status.ok);
@@ -130,6 +136,48 @@ TEST_F(Manipulation, FailingGraspsAreDiscardedWithStepAndReasonAndTheBestPlanWin
   EXPECT_FALSE(none.status.ok);
   EXPECT_NE(none.status.reason.find("grasp 2: grasp_ik"), std::string::npos) << none.status.reason;
   EXPECT_TRUE(none.plan.actions.empty());
+}
+
+TEST_F(Manipulation, PlanningStopsWhenNoGraspLeftCanWinAndChoosesAsIfAllWerePlanned) {
+  // grasps about the box's top at several rolls and a side grasp: their IK costs differ
+  std::vector<SelectedGrasp> grasps;
+  for (int k = 0; k < 6; ++k) {
+    SelectedGrasp g = TopGrasp(world_, 0);
+    g.id = k + 1;
+    g.M = 0.5 + 0.05 * k;
+    g.X_OE.linear() = g.X_OE.linear() * Eigen::AngleAxisd(0.5 * k, Eigen::Vector3d::UnitZ());
+    grasps.push_back(g);
+  }
+  const ManipulationProblem problem = ProblemFromScenario(scenario_, world_, grasps);
+  ManipulationOptions all_options;
+  all_options.extra_alternatives = -1;
+  const ManipulationPlanner all_planner(world_, ik_, all_options);
+  const ManipulationResult all = all_planner.Plan(problem);
+  const ManipulationResult needed = planner_.Plan(problem);
+  ASSERT_TRUE(all.status.ok) << all.status.reason;
+  ASSERT_TRUE(needed.status.ok) << needed.status.reason;
+  // the paper's rule picks the same grasp and the same plan either way
+  EXPECT_EQ(needed.best, all.best);
+  EXPECT_EQ(core::PlanToJson(needed.plan), core::PlanToJson(all.plan));
+  int planned = 0, skipped = 0;
+  for (size_t k = 0; k < needed.outcomes.size(); ++k) {
+    const GraspOutcome& o = needed.outcomes[k];
+    EXPECT_EQ(o.grasp_id, grasps[k].id);
+    if (o.planned) {
+      ++planned;
+      EXPECT_EQ(o.status.ok, all.outcomes[k].status.ok) << k;
+      EXPECT_EQ(o.ik_cost, all.outcomes[k].ik_cost) << k;
+    } else {
+      ++skipped;
+      EXPECT_FALSE(o.status.ok);
+      EXPECT_NE(o.status.reason.find("not planned"), std::string::npos) << o.status.reason;
+      // a skipped grasp could not have beaten the chosen one
+      EXPECT_GE(all.outcomes[k].ik_cost, all.outcomes[all.best].ik_cost) << k;
+    }
+  }
+  EXPECT_GE(planned, 1);
+  std::cout << planned << " of " << grasps.size() << " grasps planned, " << skipped << " skipped\n";
+  for (const GraspOutcome& o : all.outcomes) EXPECT_TRUE(o.planned);
 }
 
 TEST_F(Manipulation, TaskPathThroughTheTableFailsAtStepFive) {
