@@ -198,7 +198,11 @@ ObjectSpec ParseObject(const Fields& f) {
   if (o.X_WO.translation().norm() > kMaxDistanceFromOrigin)
     f.Fail("pose", "the object is " + std::to_string(o.X_WO.translation().norm()) +
                        " m from the world origin, outside the workcell");
-  if (f.Has("rgba")) o.rgba = f.Vector("rgba", 4);
+  if (f.Has("rgba")) {
+    o.rgba = f.Vector("rgba", 4);
+    if ((o.rgba.array() < 0).any() || (o.rgba.array() > 1).any())
+      f.Fail("rgba", "colour components must be within [0, 1]");
+  }
   if (f.Has("markers")) {
     const YAML::Node ms = f.Node("markers");
     if (!ms.IsSequence()) f.Fail("markers", "must be a list");

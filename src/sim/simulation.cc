@@ -15,6 +15,7 @@ Simulation::Simulation(const core::Scenario& scenario)
   arm_ = std::make_unique<ArmController>(model_.get());
   hand_ = std::make_unique<BarrettHandController>(model_.get());
   tactile_ = std::make_unique<TactileSensor>(model_.get());
+  RejectQ0OutsideLimits();
   for (int i = 0; i < 7; ++i) data_->qpos[arm_->qpos()[i]] = scenario.robot.q0(i);
   hand_->Reset(data_.get(), scenario.robot.hand_q0);
   ArmCommand hold;
@@ -35,6 +36,25 @@ Simulation::Simulation(const core::Scenario& scenario)
   // the hand's mass and centre of mass (the subtree below the F/T sensor), for removing its weight
   hand_mount_ = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
   hand_mass_ = model_->body_subtreemass[hand_mount_];
+}
+
+// The arm's joint ranges are the model's (from the LWR's URDF limits): a q0 outside them would be
+// pushed back by the limit constraints at the first step.
+void Simulation::RejectQ0OutsideLimits() const {
+  const mjModel* m = model_.get();
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_qposadr[j] != arm_->qpos()[i] || !m->jnt_limited[j]) continue;
+      const double q = scenario_.robot.q0(i), lo = m->jnt_range[2 * j],
+                   hi = m->jnt_range[2 * j + 1];
+      if (q < lo || q > hi) {
+        std::ostringstream msg;
+        msg << "element " << i << " (" << mj_id2name(m, mjOBJ_JOINT, j) << ") = " << q
+            << " rad is outside its range [" << lo << ", " << hi << "]";
+        throw core::InputError(scenario_.file, "robot.q0", msg.str());
+      }
+    }
+  }
 }
 
 // A scene whose objects start inside the table, the floor, the robot or each other is a typo in

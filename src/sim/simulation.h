@@ -78,6 +78,8 @@ class Simulation {
   int hand_mount_ = -1;
   int peak_contacts_ = 0, peak_constraint_rows_ = 0;
 
+  // Throws core::InputError naming the joint when robot.q0 is outside the arm's joint ranges.
+  void RejectQ0OutsideLimits() const;
   // Throws core::InputError naming the object when it starts inside another body.
   void RejectInitialPenetration() const;
 };

@@ -53,6 +53,14 @@ TEST(SceneSanity, OverlappingObjectsAreRejected) {
       << error;
 }
 
+TEST(SceneSanity, AnArmStartOutsideTheJointRangesIsRejected) {
+  core::Scenario s = LiftUp();
+  s.robot.q0(3) = 2.5;  // the LWR's fourth joint turns +-120 deg = +-2.094 rad
+  const std::string error = ErrorOf(s);
+  EXPECT_NE(error.find("robot.q0: element 3"), std::string::npos) << error;
+  EXPECT_NE(error.find("outside its range"), std::string::npos) << error;
+}
+
 TEST(SceneSanity, EveryShippedScenarioStartsClear) {
   namespace fs = std::filesystem;
   int checked = 0;
