@@ -78,9 +78,13 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   for (const auto& ob : scenario.objects) r.X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
   HandDriftMonitor drift;
   double t_finished = -1, physics_seconds = 0;
+  std::vector<double> step_seconds;  // per history record: wall time of the steps it was active
   // lockstep: one control step of the agent, then one physics step
   while (sim.time() < o.max_time) {
     c.Step(sim.time());
+    const auto t_step = Clock::now();
+    const size_t active = c.history().empty() ? 0 : c.history().size() - 1;
+    if (step_seconds.size() <= active) step_seconds.resize(active + 1, 0.0);
     drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
     if (c.finished() && t_finished < 0) t_finished = sim.time();
     if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9) break;
@@ -88,6 +92,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     const auto t0 = Clock::now();
     sim.Step();
     physics_seconds += SecondsSince(t0);
+    // the hold after the FSM has ended belongs to no behaviour
+    if (!c.finished()) step_seconds[active] += SecondsSince(t_step);
   }
   if (video) video->Close();
   r.timings.total_wall_seconds = SecondsSince(wall_start);
@@ -100,6 +106,9 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
 
   r.outcome = Outcome(c, o.max_time);
   r.history = c.history();
+  step_seconds.resize(r.history.size(), 0.0);
+  for (size_t i = 0; i < r.history.size(); ++i)
+    r.timings.behaviour_wall_seconds.push_back(r.history[i].wall_seconds + step_seconds[i]);
   r.memory = c.memory();
   r.grasp_database = grasps.DatabasePath(*scenario.FindObject(object));
   const core::Pose& X_WO_true0 = r.X_WO_initial.at(object);

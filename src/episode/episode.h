@@ -45,6 +45,10 @@ struct EpisodeTimings {
   double total_wall_seconds = 0;
   double simulated_seconds = 0;
   double physics_real_time_factor = 0;  // simulated time over the wall time of physics steps
+  // Per record of the history: the real wall time while that behaviour was the agent's, its own
+  // computation plus the physics, rendering and bookkeeping of the steps it was active in (a
+  // behaviour's own wall_seconds counts only its transition functions).
+  std::vector<double> behaviour_wall_seconds;
 };
 
 struct VideoSummary {

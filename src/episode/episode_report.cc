@@ -28,13 +28,19 @@ void AddOutcome(const EpisodeOutcome& o, json& r) {
 
 void AddBehaviours(const EpisodeResult& e, json& r) {
   json seq = json::array(), timings = json::object();
-  for (const auto& b : e.history) {
+  for (size_t i = 0; i < e.history.size(); ++i) {
+    const agent::BehaviourRecord& b = e.history[i];
+    const double with_physics =
+        i < e.timings.behaviour_wall_seconds.size() ? e.timings.behaviour_wall_seconds[i] : 0.0;
+    // wall_seconds: the behaviour's own computation; wall_seconds_with_physics: the real time it
+    // took, physics and rendering of its steps included
     seq.push_back({{"behaviour", agent::BehaviourName(b.behaviour)},
                    {"t_start", b.t_start},
                    {"t_end", b.t_end},
                    {"status", b.StatusName()},
                    {"reason", b.reason()},
-                   {"wall_seconds", b.wall_seconds}});
+                   {"wall_seconds", b.wall_seconds},
+                   {"wall_seconds_with_physics", with_physics}});
     timings[agent::BehaviourName(b.behaviour)] = b.wall_seconds;
   }
   r["behaviours"] = seq;
