@@ -25,7 +25,7 @@ struct GwsArgs {
   double merge = 0;
   bool json = false;
   bool planes = false;
-  long long max_primitives = 2000;
+  long long max_primitives = 800;
 };
 
 // Where the torque scale came from (the precedence of grasp::TorqueScale).
@@ -142,8 +142,9 @@ void RegisterGws(CLI::App& root, Registry& registry) {
   sub->add_option("--merge", args->merge, "qhull facet-merge radius, scaled units (default 0)")
       ->check(FiniteIn(0, 1));
   sub->add_option("--max-primitives", args->max_primitives,
-                  "refuse hulls of more primitive wrenches (contacts x cone edges); a grasp has "
-                  "under 100, 2000 take about a second")
+                  "refuse hulls of more primitive wrenches (contacts x cone edges): a grasp has "
+                  "under 100; measured on 2 cores, 400 take about 2 s, 1000 about 5 s, 2000 about "
+                  "20 s")
       ->capture_default_str()
       ->check(IntegerIn(1, 1000000));
   sub->add_flag("--json", args->json, "print one JSON document on stdout");
