@@ -76,4 +76,23 @@ TEST(GwsCli, BadInputExitsTwo) {
   EXPECT_EQ(RunGws("").code, 2);  // --contacts is required
 }
 
+TEST(GwsCli, HullsBeyondTheLimitAreRefusedUpFront) {
+  // 60 contacts x 8 edges = 480 primitive wrenches: over a limit of 400, refused before any hull
+  std::string doc = R"({"model": "pcwf", "mu": 0.5, "com": [0, 0, 0], "contacts": [)";
+  for (int i = 0; i < 60; ++i)
+    doc += std::string(i ? "," : "") + "{\"p\": [0.03, " + std::to_string(-0.03 + 0.001 * i) +
+           ", 0], \"n\": [-1, 0, 0]}";
+  doc += "]}";
+  const std::string c = Write("many.json", doc);
+  const auto r = wg::testing::RunCommand(std::string(WG_BINARY) + " gws --contacts " + c +
+                                         " --max-primitives 400 2>&1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("480 primitive wrenches, more than --max-primitives 400"),
+            std::string::npos)
+      << r.output;
+  // flags with values no hull can take are refused naming the flag
+  EXPECT_EQ(RunGws("--contacts " + c + " --max-primitives 0").code, 2);
+  EXPECT_EQ(RunGws("--contacts " + c + " --prune nan").code, 2);
+}
+
 }  // namespace
