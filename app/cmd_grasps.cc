@@ -9,12 +9,14 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "app/progress.h"
 #include "core/error.h"
 #include "core/scenario.h"
@@ -70,11 +72,10 @@ int RunGenerate(const GenerateArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   const core::ObjectSpec& object = PickObject(scenario, a.object);
   a.params.Validate("grasps generate");
-  if (a.jobs < 1) throw core::InputError("--jobs", "", "must be >= 1");
   grasp::GraspDatabase db(a.db, true);
   sim::GenerateOptions options;
   options.jobs = a.jobs;
-  options.batch = std::max(1, a.batch);
+  options.batch = a.batch;
   options.limit = a.limit;
   auto printer = std::make_shared<ProgressPrinter>();
   options.progress = [printer](const sim::GenerateProgress& p) { (*printer)(p); };
@@ -330,7 +331,6 @@ struct BenchmarkArgs {
 int RunBenchmark(const BenchmarkArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
-  if (a.samples < 3) throw core::InputError("--samples", "", "must be at least 3");
   const core::ObjectSpec& object = PickObject(scenario, scenario.task->object);
   grasp::GraspDatabase db(a.db, false);
   db.RequireObject(object.name, object.size, object.friction);
@@ -438,18 +438,25 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   gen->add_option("--scenario", g->scenario, "Scenario file (YAML)")->required();
   gen->add_option("--object", g->object, "Object name (default: the task's object)");
   gen->add_option("--db", g->db, "Grasp database (SQLite), created when missing")->required();
-  gen->add_option("--jobs", g->jobs,
-                  "Worker threads (default 1); the result does not depend on it");
+  gen->add_option("--jobs", g->jobs, "Worker threads (default 1); the result does not depend on it")
+      ->check(IntegerIn(1, kMaxJobs));
   gen->add_option("--spacing", g->params.spacing,
-                  "Approach ray grid spacing on each face [m] (0.03)");
+                  "Approach ray grid spacing on each face [m] (0.03)")
+      ->check(FiniteAbove(0, 1));
   gen->add_option("--rolls", g->params.rolls_deg,
-                  "Roll angles about the approach [deg] (0 45 90 135)");
-  gen->add_option("--standoffs", g->params.standoffs, "Standoffs [m] (0.04 0.06)");
+                  "Roll angles about the approach [deg] (0 45 90 135)")
+      ->check(FiniteIn(-360, 360));
+  gen->add_option("--standoffs", g->params.standoffs, "Standoffs [m] (0.04 0.06)")
+      ->check(FiniteIn(0, 0.2));
   gen->add_option("--close-velocity", g->params.close_velocity,
-                  "Finger closing velocity [rad/s] (2)");
-  gen->add_option("--close-current", g->params.close_current, "Finger current limit [A] (1.5)");
-  gen->add_option("--limit", g->limit, "Simulate at most this many candidates in this run");
-  gen->add_option("--batch", g->batch, "Candidates per transaction (32)");
+                  "Finger closing velocity [rad/s] (2)")
+      ->check(FiniteAbove(0, 100));
+  gen->add_option("--close-current", g->params.close_current, "Finger current limit [A] (1.5)")
+      ->check(FiniteAbove(0, 100));
+  gen->add_option("--limit", g->limit, "Simulate at most this many candidates in this run")
+      ->check(IntegerIn(0, kMaxCount));
+  gen->add_option("--batch", g->batch, "Candidates per transaction (32)")
+      ->check(IntegerIn(1, 100000));
   gen->add_flag("--json", g->json, "Print a JSON summary on stdout");
   registry.emplace_back(gen, [g] { return RunGenerate(*g); });
 
@@ -464,7 +471,9 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
   CLI::App* show = grasps->add_subcommand(
       "show", "One grasp. With --json the document is also a contacts.json for `wrenchgrasp gws`.");
   show->add_option("--db", s->db, "Grasp database")->required();
-  show->add_option("--id", s->id, "Grasp id (see evaluate/list)")->required();
+  show->add_option("--id", s->id, "Grasp id (see evaluate/list)")
+      ->required()
+      ->check(IntegerIn(0, std::numeric_limits<int64_t>::max()));
   show->add_flag("--json", s->json, "Print one JSON document");
   registry.emplace_back(show, [s] { return RunShow(*s); });
 
@@ -477,8 +486,9 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
       "one sphere per grasp at the hand position, size and colour by M / M_best.");
   eval->add_option("--db", e->db, "Grasp database")->required();
   eval->add_option("--scenario", e->scenario, "Scenario file with a task")->required();
-  eval->add_option("--plot", e->plot, "Write the quality plot (PNG)");
-  eval->add_option("--top", e->top, "Rows printed in text mode (20)");
+  eval->add_option("--plot", e->plot, "Write the quality plot (PNG)")->check(OutputFile({".png"}));
+  eval->add_option("--top", e->top, "Rows printed in text mode (20)")
+      ->check(IntegerIn(0, kMaxCount));
   eval->add_flag("--json", e->json, "Print one JSON document");
   registry.emplace_back(eval, [e] { return RunEvaluate(*e); });
 
@@ -493,7 +503,9 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
       "against the GWS's prediction WQ(unit force) x total normal force (rank correlations).");
   bench->add_option("--db", b->db, "Grasp database")->required();
   bench->add_option("--scenario", b->scenario, "Scenario file with a task")->required();
-  bench->add_option("--samples", b->samples, "Grasps to try")->capture_default_str();
+  bench->add_option("--samples", b->samples, "Grasps to try")
+      ->capture_default_str()
+      ->check(IntegerIn(3, 100000));
   bench->add_flag("--json", b->json, "Print one JSON document");
   registry.emplace_back(bench, [b] { return RunBenchmark(*b); });
 }

@@ -13,6 +13,7 @@
 
 #include "app/commands.h"
 #include "app/flags.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "perception/environment_model.h"
@@ -81,7 +82,10 @@ void DrawImage(const render::CameraFrame& frame, const perception::EnvironmentMo
     cv::putText(bgr, o.name, pt(origin) + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
-  if (!cv::imwrite(path, bgr)) throw core::InputError("--image", "", "cannot write " + path);
+  core::AtomicFile file(path, "--image");
+  if (!cv::imwrite(file.temp_path(), bgr))
+    throw core::InputError("--image", "", "cannot write " + path);
+  file.Commit();
 }
 
 int RunPerceive(const PerceiveOptions& o) {

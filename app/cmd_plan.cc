@@ -15,6 +15,7 @@
 
 #include "agent/services.h"
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/error.h"
 #include "core/number_list.h"
 #include "core/plan.h"
@@ -228,7 +229,8 @@ void RegisterPlan(CLI::App& root, Registry& registry) {
       "--db (G_best by the task-oriented measure) or a default top grasp. Exit 1 when no grasp\n"
       "yields a plan.");
   sub->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
-  sub->add_option("--out", args->out, "write the plan here (YAML, or JSON for *.json)");
+  sub->add_option("--out", args->out, "write the plan here (YAML, or JSON for *.json)")
+      ->check(OutputFile({".yaml", ".yml", ".json"}));
   sub->add_option("--grasp", args->grasp,
                   "one grasp: X_OE \"x y z qw qx qy qz\", the hand frame E in the object frame");
   sub->add_option("--q-pre", args->q_pre,
@@ -239,9 +241,9 @@ void RegisterPlan(CLI::App& root, Registry& registry) {
   sub->add_option("--db", args->db,
                   "grasp database: G_best of the task object by M with the scenario's gamma");
   sub->add_option("--max-grasps", args->max_grasps, "plan at most this many of G_best (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(IntegerIn(1, 100000));
   sub->add_option("--seed", args->seed, "RRT seed (default: the scenario's seed)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(IntegerIn(0, kMaxSeed));
   sub->add_flag("--json", args->json, "print one JSON document on stdout");
   registry.emplace_back(sub, [args] { return Run(*args); });
 }

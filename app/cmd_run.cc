@@ -1,14 +1,14 @@
 // wrenchgrasp run: the whole sense-plan-act FSM of the embodied agent on the simulated workcell,
 // with a JSON report whose physics verdict comes from the simulator's truth, not the agent's
 // belief.
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "app/progress.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "episode/episode.h"
@@ -22,19 +22,6 @@ struct RunOptions {
   int seed = -1;
   episode::EpisodeOptions episode;
 };
-
-// Written to a temporary file first, so that a report on disk is always whole.
-void WriteReport(const nlohmann::json& r, const std::string& path) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << r.dump(2) << "\n";
-    if (!out) throw core::InputError("--report", "", "cannot write " + path);
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 void PrintSummary(const episode::EpisodeResult& e, const nlohmann::json& r,
                   const std::string& report) {
@@ -65,9 +52,11 @@ int RunAgent(RunOptions o) {
   core::Scenario scenario = core::LoadScenario(o.scenario);
   if (o.seed >= 0) scenario.seed = o.seed;
   o.episode.progress = ProgressPrinter("B_gengr: generating grasps");
+  // a sim::SimulationError escapes to main (exit 3): no verdict, so no report, and the video is
+  // removed unfinished
   const episode::EpisodeResult e = episode::RunEpisode(scenario, o.episode);
   const nlohmann::json r = episode::EpisodeReportJson(e);
-  if (!o.report.empty()) WriteReport(r, o.report);
+  if (!o.report.empty()) core::WriteFileAtomically(o.report, r.dump(2) + "\n", "--report");
   PrintSummary(e, r, o.report);
   return e.outcome.success ? 0 : 1;
 }
@@ -84,27 +73,44 @@ void RegisterRun(CLI::App& root, Registry& registry) {
       "selection, "
       "manipulation planning), B_tkex (execution), B_grver (tactile verification). Exit 0 when the "
       "task "
-      "succeeded and verification passed, 1 when the FSM ended in failure, 2 for bad input.");
+      "succeeded and verification passed, 1 when the FSM ended in failure, 2 for bad input, 3 when "
+      "the simulation diverged or overflowed (no report then).");
   sub->add_option("scenario", o->scenario, "Scenario file (YAML) with a task")->required();
   sub->add_option("--video", o->episode.video,
-                  "Write an H.264 MP4 with the behaviour and time overlaid");
+                  "Write an H.264 MP4 with the behaviour and time overlaid")
+      ->check(OutputFile({".mp4"}));
   sub->add_option("--video-camera", o->episode.video_camera,
                   "Camera of the video (default: the scenario's camera)");
   sub->add_option("--fps", o->episode.fps, "Video frames per simulated second")
-      ->capture_default_str();
-  sub->add_option("--report", o->report, "Write the JSON report here");
-  sub->add_option("--seed", o->seed, "Override the scenario's seed (planner, image noise)");
+      ->capture_default_str()
+      ->check(FiniteAbove(0, 1000));
+  sub->add_option("--width", o->episode.width, "Video width")
+      ->capture_default_str()
+      ->check(IntegerIn(16, kMaxImageWidth));
+  sub->add_option("--height", o->episode.height, "Video height")
+      ->capture_default_str()
+      ->check(IntegerIn(16, kMaxImageHeight));
+  sub->add_option("--report", o->report, "Write the JSON report here")
+      ->check(OutputFile({".json"}));
+  sub->add_option("--seed", o->seed, "Override the scenario's seed (planner, image noise)")
+      ->check(IntegerIn(0, kMaxSeed));
   sub->add_option("--grasp-db-dir", o->episode.grasp_db_dir,
                   "Folder of the grasp databases (one file per object)")
-      ->capture_default_str();
-  sub->add_option("--jobs", o->episode.jobs, "Threads for grasp generation")->capture_default_str();
+      ->capture_default_str()
+      ->check(OutputFolder());
+  sub->add_option("--jobs", o->episode.jobs, "Threads for grasp generation")
+      ->capture_default_str()
+      ->check(IntegerIn(1, kMaxJobs));
   sub->add_option("--hold", o->episode.hold,
                   "Seconds simulated after the FSM ends (for the physics verdict)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(FiniteIn(0, 600));
   sub->add_option("--max-time", o->episode.max_time, "Simulated-time limit [s]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(FiniteAbove(0, 3600));
   sub->add_option("--noise", o->episode.noise, "Gaussian pixel noise of the camera [grey levels]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(FiniteIn(0, 255));
   registry.emplace_back(sub, [o] { return RunAgent(*o); });
 }
 

@@ -5,17 +5,18 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "agent/gripper_effector.h"
 #include "agent/manipulator_effector.h"
 #include "agent/plan_executor.h"
 #include "app/commands.h"
 #include "app/flags.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/plan.h"
 #include "core/scenario.h"
@@ -51,8 +52,7 @@ struct Sample {
 };
 
 void WriteLog(const std::vector<Sample>& samples, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw core::InputError(path, "", "cannot write the log file");
+  std::ostringstream out;
   out << "t";
   for (int i = 0; i < 7; ++i) out << ",q" << i;
   for (int i = 0; i < 7; ++i) out << ",q_d" << i;
@@ -74,6 +74,7 @@ void WriteLog(const std::vector<Sample>& samples, const std::string& path) {
     for (int i = 0; i < 7; ++i) out << "," << v(i);
     out << "\n";
   }
+  core::WriteFileAtomically(path, out.str(), "--log");
 }
 
 void WritePlot(const std::vector<Sample>& samples,
@@ -177,11 +178,13 @@ int RunSim(const SimOptions& o) {
       max_joint_error =
           std::max(max_joint_error, (sim.arm_state().q - scenario.robot.q0).cwiseAbs().maxCoeff());
   }
-  if (video) video->Close();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!o.log.empty()) WriteLog(samples, o.log);
   if (!o.plot.empty()) WritePlot(samples, events, o.plot);
+  // the video appears last, when nothing can fail any more; a sim::SimulationError in the loop
+  // unwinds past this and the recorder removes the unfinished video
+  if (video) video->Close();
 
   nlohmann::json report;
   report["scenario"] = scenario.name;

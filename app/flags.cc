@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/atomic_file.h"
+
 namespace wg::app {
 namespace {
 
@@ -56,17 +58,18 @@ CLI::Validator OutputFile(const std::vector<std::string>& extensions) {
   for (const auto& e : extensions) names += (names.empty() ? "" : " or ") + e;
   return CLI::Validator(
       [extensions, names](std::string& s) -> std::string {
-        namespace fs = std::filesystem;
-        const fs::path p(s);
-        if (s.empty() || p.filename().empty()) return "'" + s + "' names no file";
-        std::error_code ec;
-        if (fs::is_directory(p, ec)) return "'" + s + "' is a folder, not a file";
-        const std::string ext = p.extension().string();
+        const std::string problem = core::OutputFileProblem(s);
+        if (!problem.empty()) return problem;
+        const std::string ext = std::filesystem::path(s).extension().string();
         for (const auto& e : extensions)
           if (ext == e) return "";
         return "'" + s + "' must end in " + names;
       },
       "FILE (" + names + ")");
+}
+
+CLI::Validator OutputFolder() {
+  return CLI::Validator([](std::string& s) { return core::OutputFolderProblem(s); }, "FOLDER");
 }
 
 }  // namespace wg::app

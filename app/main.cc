@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "sim/simulation_error.h"
 
 int main(int argc, char** argv) {
   // logs go to stderr so that --json output on stdout stays one clean document
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
     } catch (const wg::core::InputError& e) {
       spdlog::error("{}", e.what());
       return 2;
+    } catch (const wg::sim::SimulationError& e) {
+      // never a result: outputs of the run were removed unfinished as the error unwound
+      spdlog::error("simulation error: {}", e.what());
+      return 3;
     } catch (const std::exception& e) {
       spdlog::error("internal error: {}", e.what());
       return 3;

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace wg::render {
 namespace {
@@ -83,9 +84,9 @@ void SavePlot(const LinePlot& plot, const std::string& path, int width, int heig
   cv::putText(img, plot.x_label, {area.x + area.width / 2 - 20, height - 15}, font, 0.5,
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, plot.y_label, {8, top - 8}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  const auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write plot " + path);
+  core::AtomicFile file(path, "plot");
+  if (!cv::imwrite(file.temp_path(), img)) throw std::runtime_error("cannot write plot " + path);
+  file.Commit();
 }
 
 }  // namespace wg::render

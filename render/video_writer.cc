@@ -1,10 +1,11 @@
 #include "render/video_writer.h"
 
-#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace wg::render {
 namespace {
@@ -15,24 +16,22 @@ cv::Mat ToBgr(const core::Image& image) {
   cv::cvtColor(mat, bgr, image.channels == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_RGB2BGR);
   return bgr;
 }
-void MakeParent(const std::string& path) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
-}
 }  // namespace
 
 struct VideoWriter::Impl {
+  explicit Impl(const std::string& path) : file(path, "--video") {}
+  core::AtomicFile file;
   cv::VideoWriter writer;
   int width, height;
 };
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
-    : impl_(std::make_unique<Impl>()) {
-  MakeParent(path);
+    : impl_(std::make_unique<Impl>(path)) {
   impl_->width = width;
   impl_->height = height;
+  const std::string& temp = impl_->file.temp_path();
   for (const char* fourcc : {"avc1", "mp4v"}) {
-    if (impl_->writer.open(path, cv::CAP_FFMPEG,
+    if (impl_->writer.open(temp, cv::CAP_FFMPEG,
                            cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), fps,
                            cv::Size(width, height)))
       return;
@@ -40,7 +39,10 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   throw std::runtime_error("cannot open a video encoder for " + path);
 }
 
-VideoWriter::~VideoWriter() { Close(); }
+VideoWriter::~VideoWriter() {
+  if (impl_->writer.isOpened()) impl_->writer.release();
+  // impl_->file removes the temporary video unless Close() committed it
+}
 
 void VideoWriter::Write(const core::Image& frame) {
   if (frame.width != impl_->width || frame.height != impl_->height)
@@ -50,12 +52,16 @@ void VideoWriter::Write(const core::Image& frame) {
 }
 
 void VideoWriter::Close() {
+  if (impl_->file.committed()) return;
   if (impl_->writer.isOpened()) impl_->writer.release();
+  impl_->file.Commit();
 }
 
 void WritePng(const core::Image& image, const std::string& path) {
-  MakeParent(path);
-  if (!cv::imwrite(path, ToBgr(image))) throw std::runtime_error("cannot write image " + path);
+  core::AtomicFile file(path, "image");
+  if (!cv::imwrite(file.temp_path(), ToBgr(image)))
+    throw std::runtime_error("cannot write image " + path);
+  file.Commit();
 }
 
 }  // namespace wg::render

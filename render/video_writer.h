@@ -8,13 +8,18 @@
 
 namespace wg::render {
 
+// The stream is encoded into a temporary sibling of `path` (core/atomic_file.h) and appears at
+// `path` only when Close() finishes it: a run that ends in an exception, e.g. a diverging
+// simulation, leaves no truncated video behind.
 class VideoWriter {
  public:
-  // Opens `path` (its folder is created); throws std::runtime_error when no encoder can write it.
+  // Opens the stream (making `path`'s folder); throws core::InputError when `path` cannot be
+  // written and std::runtime_error when no encoder can write it.
   VideoWriter(const std::string& path, int width, int height, double fps);
+  // Removes the unfinished video unless Close() finished it.
   ~VideoWriter();
   void Write(const core::Image& frame);
-  // Finishes the file (also done by the destructor).
+  // Finishes the file and moves it to `path`.
   void Close();
   int frames() const { return frames_; }
 
@@ -24,7 +29,8 @@ class VideoWriter {
   int frames_ = 0;
 };
 
-// Writes an image as PNG (folder created); throws std::runtime_error on failure.
+// Writes an image as PNG (folder made, the file appearing whole); throws core::InputError when the
+// path cannot be written and std::runtime_error when encoding fails.
 void WritePng(const core::Image& image, const std::string& path);
 
 }  // namespace wg::render

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/known_keys.h"
 #include "robot/barrett_hand.h"
@@ -273,16 +274,7 @@ std::string PlanToYaml(const Plan& plan) {
 
 void SavePlan(const Plan& plan, const std::string& path) {
   const bool json = path.size() > 5 && path.substr(path.size() - 5) == ".json";
-  const std::string text = json ? PlanToJson(plan) + "\n" : PlanToYaml(plan);
-  const auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw InputError(path, "", "cannot write the plan file");
-  }
-  std::filesystem::rename(tmp, path);
+  WriteFileAtomically(path, json ? PlanToJson(plan) + "\n" : PlanToYaml(plan), "plan file");
 }
 
 }  // namespace wg::core

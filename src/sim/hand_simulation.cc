@@ -80,13 +80,14 @@ void HandSimulation::PushObject(const Eigen::Vector3d& f_W) {
 }
 
 void HandSimulation::Step() {
+  const double t = data_->time;  // MuJoCo resets the time with a bad state
   mj_step1(model_.get(), data_.get());
   hand_->Update(data_.get(), model_->opt.timestep);
   mj_step2(model_.get(), data_.get());
   const std::string w = TakeWarning(data_.get());
   if (!w.empty()) {
     std::ostringstream msg;
-    msg << "hand simulation stopped at t = " << data_->time << " s: " << w;
+    msg << "hand simulation stopped at t = " << t << " s: " << w;
     throw SimulationError(msg.str());
   }
 }

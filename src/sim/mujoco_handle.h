@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/simulation_error.h"
+
 namespace wg::sim {
 
 struct ModelDeleter {
@@ -36,13 +38,6 @@ void InstallMujocoHandlers();
 // Returns a description of the first MuJoCo warning raised in `d` since the last call, or "" when
 // none; clears the counters it reports.
 std::string TakeWarning(mjData* d);
-
-// The physics diverged or overflowed its buffers (MuJoCo's warning after a step): the simulation
-// cannot continue meaningfully. Thrown by Simulation::Step and HandSimulation::Step.
-class SimulationError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Id of a named element or throws std::runtime_error naming the element (a broken model invariant).
 int RequireId(const mjModel* m, mjtObj type, const std::string& name);

@@ -4,8 +4,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "sim/tag_image.h"
 
@@ -199,14 +201,25 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_obj
 
 void SaveComposedScene(const ComposedScene& scene, const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
-  if (!dir.empty()) fs::create_directories(dir);
-  auto write = [](const fs::path& p, const void* data, size_t n) {
-    std::ofstream out(p, std::ios::binary);
+  // every file is written before any appears, so a failure leaves none of them
+  std::vector<std::unique_ptr<core::AtomicFile>> files;
+  auto write = [&](const std::string& p, const void* data, size_t n) {
+    files.push_back(std::make_unique<core::AtomicFile>(p, "--save-model"));
+    std::ofstream out(files.back()->temp_path(), std::ios::binary);
     out.write(static_cast<const char*>(data), std::streamsize(n));
-    if (!out) throw core::InputError(p.string(), "", "cannot write file");
+    out.close();
+    if (!out) throw core::InputError(p, "", "cannot write file");
   };
-  write(path, scene.xml.data(), scene.xml.size());
-  for (const auto& [name, bytes] : scene.files) write(dir / name, bytes.data(), bytes.size());
+  try {
+    for (const auto& [name, bytes] : scene.files)
+      write((dir / name).string(), bytes.data(), bytes.size());
+    write(path, scene.xml.data(), scene.xml.size());
+  } catch (...) {
+    // the newest first, so that the first file's folders are empty when it removes them
+    for (auto it = files.rbegin(); it != files.rend(); ++it) (*it)->Discard();
+    throw;
+  }
+  for (auto& f : files) f->Commit();
 }
 
 }  // namespace wg::sim

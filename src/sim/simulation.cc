@@ -36,6 +36,9 @@ Simulation::Simulation(const core::Scenario& scenario)
   // the hand's mass and centre of mass (the subtree below the F/T sensor), for removing its weight
   hand_mount_ = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
   hand_mass_ = model_->body_subtreemass[hand_mount_];
+  // an initial state that already overflows a buffer fails now, before a caller spends minutes on
+  // grasps and plans for it
+  ThrowOnWarning(data_->time);
 }
 
 // The arm's joint ranges are the model's (from the LWR's URDF limits): a q0 outside them would be
@@ -92,16 +95,22 @@ void Simulation::RejectInitialPenetration() const {
 void Simulation::Step() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
+  // MuJoCo resets the state (and the time) when it finds a bad one, so the time is taken first
+  const double t = d->time;
   mj_step1(m, d);
   arm_->Update(m, d);
   hand_->Update(d, m->opt.timestep);
   mj_step2(m, d);
   peak_contacts_ = std::max(peak_contacts_, d->ncon);
   peak_constraint_rows_ = std::max(peak_constraint_rows_, d->nefc);
-  const std::string warning = TakeWarning(d);
+  ThrowOnWarning(t);
+}
+
+void Simulation::ThrowOnWarning(double t) {
+  const std::string warning = TakeWarning(data_.get());
   if (!warning.empty()) {
     std::ostringstream msg;
-    msg << "simulation stopped at t = " << d->time << " s: " << warning;
+    msg << "simulation stopped at t = " << t << " s: " << warning;
     throw SimulationError(msg.str());
   }
 }

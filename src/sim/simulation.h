@@ -24,7 +24,7 @@ class Simulation {
   // Composes and compiles the scenario's model; the arm starts at robot.q0 held in joint impedance,
   // the hand at robot.hand_q0, the objects at their poses. Throws core::InputError for bad input,
   // including an object that starts more than 1 mm inside the table, the floor, a wall, the robot
-  // or another object.
+  // or another object, and SimulationError when the initial state already overflows a buffer.
   explicit Simulation(const core::Scenario& scenario);
 
   // One 1 ms step: controllers, then physics. Throws SimulationError on divergence (NaN,
@@ -66,6 +66,9 @@ class Simulation {
   const core::Scenario& scenario() const { return scenario_; }
 
  private:
+  // Throws SimulationError naming time t and MuJoCo's warning when a warning was raised.
+  void ThrowOnWarning(double t);
+
   core::Scenario scenario_;
   ComposedScene composed_;
   ModelPtr model_;

@@ -1,11 +1,16 @@
 #include "episode/episode.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
 #include "episode/episode_report.h"
+#include "sim/simulation_error.h"
 
 namespace wg::episode {
 namespace {
@@ -65,6 +70,33 @@ TEST(RunEpisode, RejectsANegativeHold) {
   EpisodeOptions options;
   options.hold = -1;
   EXPECT_THROW(RunEpisode(LiftUp(), options), core::InputError);
+}
+
+// The physics diverging after planning (a hidden stiff spring in the workcell, integrated
+// explicitly) ends the episode with SimulationError, and the video it was recording is removed
+// unfinished.
+TEST(RunEpisode, ADivergingRunThrowsAndLeavesNoVideo) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wg_episode_test_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  core::Scenario s = LiftUp();
+  std::ifstream in(s.workcell);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  xml.insert(xml.rfind("</worldbody>"), R"(<body name="unstable" pos="0 0 -5"><joint type="hinge"
+    axis="0 1 0" stiffness="1e8" springref="0.01"/><geom type="sphere" size="0.05" mass="1"
+    contype="0" conaffinity="0" rgba="0 0 0 0"/></body>)");
+  s.workcell = (dir / "workcell.xml").string();
+  std::ofstream(s.workcell) << xml;
+  EpisodeOptions options;
+  options.grasp_db_dir = WG_SCENARIO_GRASPS;
+  options.video = (dir / "out" / "run.mp4").string();
+  EXPECT_THROW(RunEpisode(s, options), sim::SimulationError);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), {}), 1);  // the workcell alone
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -11,3 +11,5 @@ wg_test(sim_grasp_benchmark_test SOURCES grasp_benchmark_test.cc LIBS wg_sim LAB
 wg_test(sim_xml_test SOURCES xml_wellformed_test.cc LIBS wg_sim tinyxml2 LABELS sim)
 wg_test(sim_buffers_test SOURCES buffers_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_scene_sanity_test SOURCES scene_sanity_test.cc LIBS wg_sim LABELS sim)
+wg_test(sim_divergence_test SOURCES divergence_test.cc LIBS wg_sim LABELS sim)
+wg_test(render_video_writer_test SOURCES video_writer_test.cc LIBS wg_render LABELS sim)
