@@ -31,9 +31,11 @@ core::Scenario WithBufferSizes(const std::string& size_element, const fs::path& 
   return s;
 }
 
+// The error of composing and stepping: an initial state that already overflows fails in the
+// constructor, before any caller spends time on it.
 std::string ErrorOfStepping(const core::Scenario& s) {
-  Simulation sim(s);
   try {
+    Simulation sim(s);
     sim.StepFor(0.2);
   } catch (const SimulationError& e) {
     return e.what();
