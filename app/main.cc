@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App root{
       "wrenchgrasp: task-oriented grasp planning for a KUKA LWR 4+ with a BarrettHand, simulated "
       "headless in MuJoCo.\nExit codes: 0 success, 1 the run's outcome is failure, 2 bad input, "
-      "3 internal error."};
+      "3 internal error (also a diverging or overflowing simulation)."};
   root.require_subcommand(1);
   root.set_help_all_flag("--help-all", "Show help for every subcommand");
   bool verbose = false;

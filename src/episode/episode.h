@@ -70,7 +70,9 @@ struct EpisodeResult {
 
 // Throws core::InputError when the scenario has no task, options.hold < 0, the video camera is
 // unknown or the grasp database is foreign or unreadable; std::runtime_error when no encoder can
-// write the video. Expected failures of the run (nothing seen, no plan, slipped) are outcomes.
+// write the video; sim::SimulationError when the physics diverges or overflows a buffer, which is
+// never an outcome (the unfinished video is removed). Expected failures of the run (nothing seen,
+// no plan, slipped) are outcomes.
 EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& options);
 
 }  // namespace wg::episode
