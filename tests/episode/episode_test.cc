@@ -34,6 +34,14 @@ TEST(RunEpisode, LiftUpSucceedsHeldWithATopGrasp) {
   ASSERT_FALSE(result.history.empty());
   EXPECT_EQ(result.history.back().behaviour, agent::Behaviour::kGraspVerification);
   EXPECT_STREQ(result.history.back().StatusName(), "ok");
+  // each behaviour's real wall time holds its own computation and, for B_tkex, the physics of
+  // the 8 simulated seconds it spans, so it is larger than its computation alone
+  ASSERT_EQ(result.timings.behaviour_wall_seconds.size(), result.history.size());
+  for (size_t i = 0; i < result.history.size(); ++i)
+    EXPECT_GE(result.timings.behaviour_wall_seconds[i], result.history[i].wall_seconds) << i;
+  const size_t tkex = result.history.size() - 2;
+  ASSERT_EQ(result.history[tkex].behaviour, agent::Behaviour::kTaskExecution);
+  EXPECT_GT(result.timings.behaviour_wall_seconds[tkex], 2 * result.history[tkex].wall_seconds);
 
   // the physics verdict
   const PhysicsVerdict& p = result.physics;
