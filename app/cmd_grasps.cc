@@ -72,7 +72,7 @@ int RunGenerate(const GenerateArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   const core::ObjectSpec& object = PickObject(scenario, a.object);
   a.params.Validate("grasps generate");
-  grasp::GraspDatabase db(a.db, true);
+  grasp::GraspDatabase db(a.db, grasp::OpenMode::kCreate);
   sim::GenerateOptions options;
   options.jobs = a.jobs;
   options.batch = a.batch;
@@ -135,7 +135,7 @@ struct ListArgs {
 };
 
 int RunList(const ListArgs& a) {
-  grasp::GraspDatabase db(a.db, false);
+  grasp::GraspDatabase db(a.db, grasp::OpenMode::kReadOnly);
   const auto objects = db.ListObjects();
   if (a.json) {
     json out = json::array();
@@ -210,7 +210,7 @@ json GraspJson(const grasp::GraspRecord& g) {
 }
 
 int RunShow(const ShowArgs& a) {
-  grasp::GraspDatabase db(a.db, false);
+  grasp::GraspDatabase db(a.db, grasp::OpenMode::kReadOnly);
   const std::optional<grasp::GraspRecord> g = db.LoadGrasp(a.id);
   if (!g) throw core::InputError(a.db, "--id", "no grasp with id " + std::to_string(a.id));
   if (a.json) {
@@ -255,7 +255,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
   const core::ObjectSpec& object = PickObject(scenario, scenario.task->object);
-  grasp::GraspDatabase db(a.db, false);
+  grasp::GraspDatabase db(a.db, grasp::OpenMode::kReadOnly);
   db.RequireObject(object.name, object.size, object.friction);
   const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
   const grasp::WrenchMatrix W =
@@ -332,7 +332,7 @@ int RunBenchmark(const BenchmarkArgs& a) {
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
   const core::ObjectSpec& object = PickObject(scenario, scenario.task->object);
-  grasp::GraspDatabase db(a.db, false);
+  grasp::GraspDatabase db(a.db, grasp::OpenMode::kReadOnly);
   db.RequireObject(object.name, object.size, object.friction);
   const std::vector<grasp::GraspRecord> grasps = db.LoadGrasps(object.name);
   const grasp::WrenchMatrix W =

@@ -63,7 +63,7 @@ std::vector<planning::SelectedGrasp> GraspsFromDatabase(const PlanArgs& a, const
                                                         const core::ObjectSpec& o,
                                                         const planning::CollisionWorld& world,
                                                         const planning::LwrIk& ik) {
-  grasp::GraspDatabase db(a.db, false);
+  grasp::GraspDatabase db(a.db, grasp::OpenMode::kReadOnly);
   db.RequireObject(o.name, o.size, o.friction);
   const std::vector<grasp::GraspRecord> records = db.LoadGrasps(o.name);
   const core::Pose& X_WO = world.objects().at(world.FindObject(o.name)).X_WO;

@@ -66,7 +66,7 @@ void BM_Generate(benchmark::State& state) {
   int64_t bytes = 0;
   for (auto _ : state) {
     for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(path + s);
-    grasp::GraspDatabase db(path, true);
+    grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
     GenerateOptions options;
     options.jobs = jobs;
     options.limit = 336;  // a quarter of the grid: faces +x and half of -x

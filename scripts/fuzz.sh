@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the input readers (scenario, plan, contacts/wrenches) with libFuzzer under ASan and
-# UBSan for a bounded time each, seeded from the shipped scenes/ and tests/fuzz/corpus/.
+# Fuzzes the input readers (scenario, plan, contacts/wrenches) and the grasp database's row decoder
+# (grasp_row) with libFuzzer under ASan and UBSan for a bounded time each, seeded from the shipped
+# scenes/ and tests/fuzz/corpus/.
 #   scripts/fuzz.sh [seconds per harness, default 60]
 # Fails on a crash, a hang (an input slower than 10 s), a leak or a sanitizer report; the input that
 # did it is copied into tests/fuzz/corpus/<harness>/ so it stays a regression case (commit it).
@@ -14,10 +15,10 @@ if [ ! -f "$build/Makefile" ]; then
     -DCMAKE_CXX_COMPILER=clang++ -DWG_FUZZ=ON -DWG_BUILD_TESTS=OFF -DWG_BUILD_BENCH=OFF \
     >"$build-configure.log" 2>&1 || { cat "$build-configure.log"; exit 1; }
 fi
-cmake --build "$build" -j"${WG_JOBS:-2}" --target fuzz_scenario fuzz_plan fuzz_contacts >"$build-build.log" 2>&1 ||
+cmake --build "$build" -j"${WG_JOBS:-2}" --target fuzz_scenario fuzz_plan fuzz_contacts fuzz_grasp_row >"$build-build.log" 2>&1 ||
   { tail -n 40 "$build-build.log"; exit 1; }
 failed=0
-for harness in scenario plan contacts; do
+for harness in scenario plan contacts grasp_row; do
   work="$(mktemp -d)"
   seeds=(tests/fuzz/corpus/$harness)
   [ "$harness" = scenario ] && seeds+=(scenes/lift_up.yaml scenes/lift_rotate.yaml scenes/lift_up_push.yaml)

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <functional>
-#include <sstream>
 
 #include "core/error.h"
 #include "planning/manipulation_planner.h"
@@ -15,15 +14,8 @@ std::vector<perception::MarkerObservation> SimMarkerReceptor::Sense() {
 }
 
 std::string DatabaseGraspSource::DatabasePath(const core::ObjectSpec& object) const {
-  const grasp::ObjectKey key = sim::MakeObjectKey(object, params_);
-  std::ostringstream id;
-  id << key.name << key.size.transpose() << " " << key.friction << " " << key.hand_hash << " "
-     << key.params_hash;
-  const size_t h = std::hash<std::string>{}(id.str());
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016zx", h);
   return (std::filesystem::path(directory_) /
-          (object.name + "-" + std::string(hex).substr(0, 12) + ".sqlite"))
+          grasp::GraspSetFileName(sim::MakeObjectKey(object, params_)))
       .string();
 }
 

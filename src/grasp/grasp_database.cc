@@ -2,15 +2,18 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/error.h"
 #include "grasp/contacts_json.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::grasp {
 namespace {
@@ -55,11 +58,11 @@ class Statement {
     const unsigned char* t = sqlite3_column_text(stmt_, col);
     return t ? std::string(reinterpret_cast<const char*>(t), sqlite3_column_bytes(stmt_, col)) : "";
   }
-  std::vector<double> Blob(int col) const {
+  // the raw bytes of a blob (or of a value of another type, as SQLite converts it)
+  std::string Bytes(int col) const {
+    const void* b = sqlite3_column_blob(stmt_, col);
     const int n = sqlite3_column_bytes(stmt_, col);
-    std::vector<double> v(n / sizeof(double));
-    if (n > 0) std::memcpy(v.data(), sqlite3_column_blob(stmt_, col), v.size() * sizeof(double));
-    return v;
+    return b && n > 0 ? std::string(static_cast<const char*>(b), size_t(n)) : std::string();
   }
 
  private:
@@ -99,64 +102,201 @@ nlohmann::json ContactsDocument(const GraspRecord& g) {
   return doc;
 }
 
-// The columns LoadGrasp(s) read, in the order RowToRecord expects.
+// The columns LoadGrasp(s) read, in the order ReadRow expects.
 constexpr const char* kGraspColumns =
     "g.id, o.name, g.candidate, g.face, g.u, g.v, g.roll, g.preshape, g.standoff, g.x_oe, g.q_pre, "
     "g.q_gr, g.q_gr_distal, g.force_closure, g.epsilon, g.volume, g.torque_scale, g.rank, "
-    "g.n_primitives, g.reason, g.planes, g.contacts";
+    "g.n_primitives, g.reason, g.n_planes, g.planes, g.contacts";
 
-GraspRecord RowToRecord(const Statement& s, const std::string& path) {
+GraspRow ReadRow(const Statement& s) {
+  GraspRow r;
+  r.id = s.Int(0);
+  r.object = s.Text(1);
+  r.candidate = s.Int(2);
+  r.face = s.Int(3);
+  r.u = s.Real(4);
+  r.v = s.Real(5);
+  r.roll = s.Real(6);
+  r.preshape = s.Int(7);
+  r.standoff = s.Real(8);
+  r.x_oe = s.Bytes(9);
+  r.q_pre = s.Bytes(10);
+  r.q_gr = s.Bytes(11);
+  r.q_gr_distal = s.Bytes(12);
+  r.force_closure = s.Int(13);
+  r.epsilon = s.Real(14);
+  r.volume = s.Real(15);
+  r.torque_scale = s.Real(16);
+  r.rank = s.Int(17);
+  r.n_primitives = s.Int(18);
+  r.reason = s.Text(19);
+  r.n_planes = s.Int(20);
+  r.planes = s.Bytes(21);
+  r.contacts = s.Text(22);
+  return r;
+}
+
+// Joint angles of a simulated grasp may pass a limit by the penetration of MuJoCo's soft joint
+// limits (well under a degree at the hand's gains); anything beyond this is not a generator's.
+constexpr double kJointRangeTolerance = 0.05;  // [rad]
+// X_OE is a product of MuJoCo's orientation matrices: orthonormal to round-off.
+constexpr double kRotationTolerance = 1e-6;
+
+// Validation of one grasps row; each check throws naming the file, table, row and column.
+class RowChecker {
+ public:
+  RowChecker(const std::string& path, int64_t id) : path_(path), id_(id) {}
+
+  [[noreturn]] void Fail(const std::string& column, const std::string& message) const {
+    throw core::InputError(path_, Where(column), message + " (corrupt database)");
+  }
+  std::string Where(const std::string& column) const {
+    return "table grasps, row id " + std::to_string(id_) + ", column " + column;
+  }
+  void Finite(double x, const char* column) const {
+    if (!std::isfinite(x)) Fail(column, "not a finite number");
+  }
+  void Range(double x, double lo, double hi, const char* column) const {
+    Finite(x, column);
+    if (x < lo || x > hi) Fail(column, Fmt(x) + " outside [" + Fmt(lo) + ", " + Fmt(hi) + "]");
+  }
+  void IntRange(int64_t x, int64_t lo, int64_t hi, const char* column) const {
+    if (x < lo || x > hi)
+      Fail(column,
+           std::to_string(x) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  // The doubles of a blob that must hold exactly `n` of them (n < 0: any multiple of -n).
+  std::vector<double> Doubles(const std::string& bytes, int n, const char* column) const {
+    const size_t want = size_t(std::abs(n)) * sizeof(double);
+    if (n >= 0 ? bytes.size() != want : bytes.size() % want != 0)
+      Fail(column, std::to_string(bytes.size()) + " bytes, expected " +
+                       (n >= 0 ? std::to_string(want) : "a multiple of " + std::to_string(want)));
+    std::vector<double> v(bytes.size() / sizeof(double));
+    if (!v.empty()) std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+    for (double x : v) Finite(x, column);
+    return v;
+  }
+  static std::string Fmt(double x) {
+    std::ostringstream s;
+    s.precision(6);
+    s << x;
+    return s.str();
+  }
+
+ private:
+  const std::string& path_;
+  int64_t id_;
+};
+
+}  // namespace
+
+GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path) {
+  namespace hand = robot::barrett;
+  const RowChecker check(path, row.id);
+  const double tol = kJointRangeTolerance;
   GraspRecord g;
-  g.id = s.Int(0);
-  g.object = s.Text(1);
-  g.candidate.index = static_cast<int>(s.Int(2));
-  g.candidate.face = static_cast<int>(s.Int(3));
-  g.candidate.u = s.Real(4);
-  g.candidate.v = s.Real(5);
-  g.candidate.roll = s.Real(6);
-  g.candidate.preshape = static_cast<int>(s.Int(7));
-  g.candidate.standoff = s.Real(8);
-  const std::string where = path + ": grasp " + std::to_string(g.id);
-  const std::vector<double> x = s.Blob(9), q_pre = s.Blob(10), q_gr = s.Blob(11),
-                            q_dist = s.Blob(12), planes = s.Blob(20);
-  if (x.size() != 12 || q_pre.size() != 4 || q_gr.size() != 4 || q_dist.size() != 3 ||
-      planes.size() % 7 != 0)
-    throw core::InputError(where, "", "malformed blob (corrupt database)");
+  g.id = row.id;
+  g.object = row.object;
+  check.IntRange(row.candidate, 0, std::numeric_limits<int>::max(), "candidate");
+  check.IntRange(row.face, 0, 5, "face");
+  check.IntRange(row.preshape, 0, std::numeric_limits<int>::max(), "preshape");
+  check.Finite(row.u, "u");
+  check.Finite(row.v, "v");
+  check.Finite(row.roll, "roll");
+  check.Range(row.standoff, 0, 1, "standoff");
+  g.candidate.index = static_cast<int>(row.candidate);
+  g.candidate.face = static_cast<int>(row.face);
+  g.candidate.u = row.u;
+  g.candidate.v = row.v;
+  g.candidate.roll = row.roll;
+  g.candidate.preshape = static_cast<int>(row.preshape);
+  g.candidate.standoff = row.standoff;
+
+  const std::vector<double> x = check.Doubles(row.x_oe, 12, "x_oe");
+  Eigen::Matrix3d R;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) g.X_OE.linear()(r, c) = x[3 * r + c];
+    for (int c = 0; c < 3; ++c) R(r, c) = x[3 * r + c];
+  const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off <= kRotationTolerance) || !(R.determinant() > 0))
+    check.Fail("x_oe", "R_OE is not a rotation (|R^T R - I| = " + RowChecker::Fmt(off) + ", det " +
+                           RowChecker::Fmt(R.determinant()) + ")");
+  g.X_OE.linear() = R;
   g.X_OE.translation() << x[9], x[10], x[11];
-  g.q_pre = Eigen::Map<const Eigen::Vector4d>(q_pre.data());
-  g.q_gr = Eigen::Map<const Eigen::Vector4d>(q_gr.data());
-  g.q_gr_distal = Eigen::Map<const Eigen::Vector3d>(q_dist.data());
+
+  const Eigen::Vector4d upper = hand::MotorUpperLimits();
+  auto hand_q = [&](const std::string& bytes, const char* column) {
+    const std::vector<double> q = check.Doubles(bytes, 4, column);
+    for (int k = 0; k < 4; ++k) check.Range(q[k], -tol, upper(k) + tol, column);
+    return Eigen::Vector4d(q[0], q[1], q[2], q[3]);
+  };
+  g.q_pre = hand_q(row.q_pre, "q_pre");
+  g.q_gr = hand_q(row.q_gr, "q_gr");
+  const std::vector<double> qd = check.Doubles(row.q_gr_distal, 3, "q_gr_distal");
+  for (double q : qd) check.Range(q, -tol, hand::kDistalMax + tol, "q_gr_distal");
+  g.q_gr_distal << qd[0], qd[1], qd[2];
+
   WrenchSpace& w = g.gws;
   w.norm = GwsNorm::kL1;
-  w.force_closure = s.Int(13) != 0;
-  w.epsilon = s.Real(14);
-  w.volume = s.Real(15);
-  w.torque_scale = s.Real(16);
-  w.rank = static_cast<int>(s.Int(17));
-  w.n_primitives = static_cast<int>(s.Int(18));
-  w.reason = s.Text(19);
+  check.IntRange(row.force_closure, 0, 1, "force_closure");
+  w.force_closure = row.force_closure != 0;
+  check.Range(row.epsilon, 0, std::numeric_limits<double>::max(), "epsilon");
+  check.Range(row.volume, 0, std::numeric_limits<double>::max(), "volume");
+  check.Range(row.torque_scale, 0, std::numeric_limits<double>::max(), "torque_scale");
+  check.IntRange(row.rank, 0, 6, "rank");
+  check.IntRange(row.n_primitives, 0, std::numeric_limits<int>::max(), "n_primitives");
+  w.epsilon = row.epsilon;
+  w.volume = row.volume;
+  w.torque_scale = row.torque_scale;
+  w.rank = static_cast<int>(row.rank);
+  w.n_primitives = static_cast<int>(row.n_primitives);
+  w.reason = row.reason;
+  const std::vector<double> planes = check.Doubles(row.planes, -7, "planes");
   const int P = static_cast<int>(planes.size() / 7);
+  if (row.n_planes != P)
+    check.Fail("n_planes",
+               std::to_string(row.n_planes) + ", but the planes blob holds " + std::to_string(P));
   w.normals.resize(P, 6);
   w.offsets.resize(P);
   for (int i = 0; i < P; ++i) {
     for (int k = 0; k < 6; ++k) w.normals(i, k) = planes[7 * i + k];
     w.offsets(i) = planes[7 * i + 6];
   }
+
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(s.Text(21));
+    doc = nlohmann::json::parse(row.contacts);
   } catch (const nlohmann::json::parse_error& e) {
-    throw core::InputError(where, "contacts", std::string("invalid JSON: ") + e.what());
+    check.Fail("contacts", std::string("invalid JSON: ") + e.what());
   }
-  g.contacts = ParseContacts(doc, where);
-  for (const auto& c : doc["contacts"]) {
-    g.parts.push_back(c.value("part", std::string()));
-    g.normal_forces.push_back(c.value("normal_force", 0.0));
+  g.contacts = ParseContacts(doc, path + ": " + check.Where("contacts"));
+  // ParseContacts accepted doc["contacts"] as an array of objects
+  const nlohmann::json& contacts = doc["contacts"];
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    const nlohmann::json& c = contacts[i];
+    const std::string at = "contacts[" + std::to_string(i) + "].";
+    const auto part = c.find("part");
+    std::string name;
+    if (part != c.end()) {
+      if (!part->is_string()) check.Fail("contacts", at + "part: not a string");
+      name = part->get<std::string>();
+      if (name != "palm" && name != "f1" && name != "f2" && name != "f3")
+        check.Fail("contacts", at + "part: not one of palm, f1, f2, f3");
+    }
+    double force = 0;
+    const auto f = c.find("normal_force");
+    if (f != c.end()) {
+      if (!f->is_number()) check.Fail("contacts", at + "normal_force: not a number");
+      force = f->get<double>();
+      if (!std::isfinite(force) || force < 0)
+        check.Fail("contacts", at + "normal_force: not a finite number >= 0");
+    }
+    g.parts.push_back(name);
+    g.normal_forces.push_back(force);
   }
   return g;
 }
+
+namespace {
 
 std::string FormatVector(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -193,14 +333,28 @@ std::string StableHash(const std::string& bytes) {
   return buf;
 }
 
-GraspDatabase::GraspDatabase(const std::string& path, bool create) : path_(path) {
+std::string GraspSetFileName(const ObjectKey& key) {
+  std::ostringstream id;
+  id.precision(17);
+  id << key.name << "\n"
+     << key.size(0) << " " << key.size(1) << " " << key.size(2) << "\n"
+     << key.friction << "\n"
+     << key.hand_hash << "\n"
+     << key.params_hash;
+  return key.name + "-" + StableHash(id.str()).substr(0, 12) + ".sqlite";
+}
+
+GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
+    : path_(path), read_only_(mode == OpenMode::kReadOnly) {
   namespace fs = std::filesystem;
+  const bool create = mode == OpenMode::kCreate;
   std::error_code ec;
   const bool exists = fs::exists(path, ec);
   if (!exists && !create) throw core::InputError(path, "", "no such grasp database");
   const bool fresh = !exists || fs::file_size(path, ec) == 0;
   if (fresh && !create) throw core::InputError(path, "", "empty file: not a grasp database");
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+  const int flags =
+      read_only_ ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -214,10 +368,12 @@ GraspDatabase::GraspDatabase(const std::string& path, bool create) : path_(path)
     } else {
       VerifySchema();
     }
-    Exec("PRAGMA journal_mode=WAL");
-    // with WAL, NORMAL keeps every committed transaction across a process kill (only an OS
-    // crash or power loss may lose the last ones), at a fraction of FULL's fsyncs
-    Exec("PRAGMA synchronous=NORMAL");
+    if (!read_only_) {
+      Exec("PRAGMA journal_mode=WAL");
+      // with WAL, NORMAL keeps every committed transaction across a process kill (only an OS
+      // crash or power loss may lose the last ones), at a fraction of FULL's fsyncs
+      Exec("PRAGMA synchronous=NORMAL");
+    }
     Exec("PRAGMA foreign_keys=ON");
   } catch (...) {
     sqlite3_close(db_);
@@ -227,7 +383,20 @@ GraspDatabase::GraspDatabase(const std::string& path, bool create) : path_(path)
 }
 
 GraspDatabase::~GraspDatabase() {
-  if (db_) sqlite3_close(db_);
+  if (!db_) return;
+  if (!read_only_) {
+    // back to a rollback journal: the WAL is checkpointed into the file and removed, so the closed
+    // file is complete on its own and a read-only open finds nothing to recover. Only the last
+    // connection can switch; with another one open the file simply stays in WAL mode (no wait).
+    sqlite3_busy_timeout(db_, 0);
+    sqlite3_exec(db_, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
+  }
+  sqlite3_close(db_);
+}
+
+void GraspDatabase::RequireWritable(const char* what) const {
+  if (read_only_)
+    throw std::logic_error(path_ + ": " + what + " through a grasp database opened read-only");
 }
 
 void GraspDatabase::Exec(const char* sql) {
@@ -318,6 +487,32 @@ void GraspDatabase::VerifySchema() {
     result = sqlite3_errmsg(db_);
   sqlite3_finalize(st);
   if (result != "ok") throw core::InputError(path_, "", "corrupt grasp database: " + result);
+  // every table and column this program reads: a file lacking one is not a database it wrote
+  const std::vector<std::pair<const char*, std::vector<const char*>>> tables = {
+      {"meta", {"key", "value"}},
+      {"objects",
+       {"id", "name", "size_x", "size_y", "size_z", "mass", "friction", "hand_hash", "params_hash",
+        "params_json", "n_candidates", "complete"}},
+      {"candidates", {"object_id", "idx", "outcome"}},
+      {"grasps", {"id",       "object_id",    "candidate",   "face",          "u",
+                  "v",        "roll",         "preshape",    "standoff",      "x_oe",
+                  "q_pre",    "q_gr",         "q_gr_distal", "force_closure", "epsilon",
+                  "volume",   "torque_scale", "rank",        "n_primitives",  "reason",
+                  "n_planes", "planes",       "contacts"}}};
+  for (const auto& [table, columns] : tables) {
+    std::vector<std::string> have;
+    Statement info(db_, (std::string("PRAGMA table_info(") + table + ")").c_str());
+    while (info.Step()) have.push_back(info.Text(1));
+    if (have.empty())
+      throw core::InputError(path_, std::string("table ") + table,
+                             "missing: not a wrenchgrasp grasp database of schema version " +
+                                 std::to_string(kGraspDbSchemaVersion));
+    for (const char* column : columns)
+      if (std::find(have.begin(), have.end(), column) == have.end())
+        throw core::InputError(path_, std::string("table ") + table + ", column " + column,
+                               "missing: not a wrenchgrasp grasp database of schema version " +
+                                   std::to_string(kGraspDbSchemaVersion));
+  }
   try {
     Statement s(db_, "SELECT value FROM meta WHERE key = 'format'");
     if (!s.Step() || s.Text(0) != kFormat)
@@ -328,30 +523,41 @@ void GraspDatabase::VerifySchema() {
   }
 }
 
+std::string GraspDatabase::DescribeMismatch(const ObjectSummary& stored,
+                                            const ObjectKey& key) const {
+  const ObjectKey& s = stored.key;
+  std::vector<std::string> diff;
+  if ((s.size - key.size).cwiseAbs().maxCoeff() > 1e-12)
+    diff.push_back("size " + FormatVector(s.size) + " (wanted " + FormatVector(key.size) + ")");
+  if (std::abs(s.friction - key.friction) > 1e-12)
+    diff.push_back("friction " + std::to_string(s.friction) + " (wanted " +
+                   std::to_string(key.friction) + ")");
+  if (s.hand_hash != key.hand_hash)
+    diff.push_back("hand model " + s.hand_hash + " (this program's: " + key.hand_hash + ")");
+  if (s.params_hash != key.params_hash)
+    diff.push_back("generator parameters " + s.params_json + " (wanted " + key.params_json + ")");
+  else if (s.n_candidates != key.n_candidates)
+    diff.push_back("candidate count " + std::to_string(s.n_candidates) + " (wanted " +
+                   std::to_string(key.n_candidates) + ")");
+  std::string msg;
+  for (size_t i = 0; i < diff.size(); ++i) msg += (i ? "; " : "") + diff[i];
+  return msg;
+}
+
+std::optional<ObjectSummary> GraspDatabase::MatchObject(const ObjectKey& key) const {
+  std::optional<ObjectSummary> stored = FindObject(key.name);
+  if (!stored) return std::nullopt;
+  const std::string diff = DescribeMismatch(*stored, key);
+  if (!diff.empty())
+    throw core::InputError(path_, "objects." + key.name,
+                           "the grasps of object '" + key.name + "' were made for another " + diff +
+                               "; use another --db file or delete this one");
+  return stored;
+}
+
 int64_t GraspDatabase::EnsureObject(const ObjectKey& key) {
-  if (auto stored = FindObject(key.name)) {
-    const ObjectKey& s = stored->key;
-    std::vector<std::string> diff;
-    if ((s.size - key.size).cwiseAbs().maxCoeff() > 1e-12)
-      diff.push_back("size " + FormatVector(s.size) + " (wanted " + FormatVector(key.size) + ")");
-    if (std::abs(s.friction - key.friction) > 1e-12)
-      diff.push_back("friction " + std::to_string(s.friction) + " (wanted " +
-                     std::to_string(key.friction) + ")");
-    if (s.hand_hash != key.hand_hash)
-      diff.push_back("hand model " + s.hand_hash + " (this program's: " + key.hand_hash + ")");
-    if (s.params_hash != key.params_hash)
-      diff.push_back("generator parameters " + s.params_json + " (wanted " + key.params_json + ")");
-    else if (s.n_candidates != key.n_candidates)
-      diff.push_back("candidate count " + std::to_string(s.n_candidates) + " (wanted " +
-                     std::to_string(key.n_candidates) + ")");
-    if (!diff.empty()) {
-      std::string msg = "the grasps of object '" + key.name + "' were made for another ";
-      for (size_t i = 0; i < diff.size(); ++i) msg += (i ? "; " : "") + diff[i];
-      msg += "; use another --db file or delete this one";
-      throw core::InputError(path_, "objects." + key.name, msg);
-    }
-    return stored->id;
-  }
+  if (const std::optional<ObjectSummary> stored = MatchObject(key)) return stored->id;
+  RequireWritable("adding an object");
   Statement s(db_,
               "INSERT INTO objects(name, size_x, size_y, size_z, mass, friction, hand_hash, "
               "params_hash, params_json, n_candidates) VALUES (?,?,?,?,?,?,?,?,?,?)");
@@ -385,6 +591,21 @@ std::vector<ObjectSummary> GraspDatabase::ListObjects() const {
     o.key.n_candidates = static_cast<int>(s.Int(10));
     o.complete = s.Int(11) != 0;
     o.outcome_counts.assign(kNumCandidateOutcomes, 0);
+    auto fail = [&](const char* column, const std::string& message) {
+      throw core::InputError(path_,
+                             "table objects, row id " + std::to_string(o.id) + ", column " + column,
+                             message + " (corrupt database)");
+    };
+    for (int i = 0; i < 3; ++i)
+      if (!(o.key.size(i) > 0) || !std::isfinite(o.key.size(i)))
+        fail(i == 0 ? "size_x" : i == 1 ? "size_y" : "size_z", "not a finite length > 0");
+    if (!std::isfinite(o.key.mass) || o.key.mass < 0) fail("mass", "not a finite mass >= 0");
+    if (!std::isfinite(o.key.friction) || o.key.friction < 0)
+      fail("friction", "not a finite coefficient >= 0");
+    if (s.Int(10) < 0 || s.Int(10) > std::numeric_limits<int>::max())
+      fail("n_candidates", "out of range");
+    if (s.Int(11) != 0 && s.Int(11) != 1) fail("complete", "neither 0 nor 1");
+    if (!nlohmann::json::accept(o.key.params_json)) fail("params_json", "invalid JSON");
     out.push_back(o);
   }
   for (ObjectSummary& o : out) {
@@ -433,6 +654,12 @@ ObjectSummary GraspDatabase::RequireObject(const std::string& name, const Eigen:
     for (size_t i = 0; i < diff.size(); ++i) msg += (i ? "; " : "") + diff[i];
     throw core::InputError(path_, "objects." + name, msg);
   }
+  if (!o->complete)
+    throw core::InputError(path_, "objects." + name,
+                           "incomplete grasp set (" + std::to_string(o->candidates_done) + " of " +
+                               std::to_string(o->key.n_candidates) +
+                               " candidates simulated): finish it with `wrenchgrasp grasps "
+                               "generate` on the same file");
   return *o;
 }
 
@@ -445,6 +672,7 @@ std::vector<int> GraspDatabase::DoneCandidates(int64_t object_id) const {
 }
 
 void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateResult>& batch) {
+  RequireWritable("writing grasps");
   Exec("BEGIN IMMEDIATE");
   try {
     Statement done(db_, "INSERT OR IGNORE INTO candidates(object_id, idx, outcome) VALUES (?,?,?)");
@@ -496,6 +724,7 @@ void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateRe
 }
 
 void GraspDatabase::MarkComplete(int64_t object_id) {
+  RequireWritable("marking a set complete");
   Statement s(db_, "UPDATE objects SET complete = 1 WHERE id = ?");
   s.Bind(1, object_id);
   s.Step();
@@ -508,7 +737,7 @@ std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object) co
                     "ORDER BY g.id")
                        .c_str());
   s.Bind(1, object);
-  while (s.Step()) out.push_back(RowToRecord(s, path_));
+  while (s.Step()) out.push_back(DecodeGraspRow(ReadRow(s), path_));
   return out;
 }
 
@@ -518,11 +747,12 @@ std::optional<GraspRecord> GraspDatabase::LoadGrasp(int64_t id) const {
                        .c_str());
   s.Bind(1, id);
   if (!s.Step()) return std::nullopt;
-  return RowToRecord(s, path_);
+  return DecodeGraspRow(ReadRow(s), path_);
 }
 
 int64_t GraspDatabase::FileBytes() {
-  sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
+  if (!read_only_)
+    sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
   std::error_code ec;
   const auto n = std::filesystem::file_size(path_, ec);
   return ec ? -1 : static_cast<int64_t>(n);

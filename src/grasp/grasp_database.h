@@ -14,9 +14,12 @@
 // planes = n_planes rows of (n_1..n_6, d). contacts is the contacts.json document of
 // grasp/contacts_json.h (plus a "part" and "normal_force" per contact, ignored by the parser).
 //
-// Durability: WAL journal. A candidate's grasp row and its candidates row are written in the same
-// transaction (CommitBatch), so a kill at any moment leaves a valid file whose grasps are exactly
-// those of the candidates marked done; the rolled-back batch is simulated again on resume.
+// Durability: WAL journal while a writer has the file open. A candidate's grasp row and its
+// candidates row are written in the same transaction (CommitBatch), so a kill at any moment leaves
+// a valid file whose grasps are exactly those of the candidates marked done; the rolled-back batch
+// is simulated again on resume. A writer that closes normally switches the file back to a rollback
+// journal, so a closed file is one self-contained file: a reader (OpenMode::kReadOnly) then needs
+// no -wal or -shm beside it and writes nothing, which is what a shared, read-only data set needs.
 // Not thread-safe: one GraspDatabase per thread (the generator writes from one thread).
 #pragma once
 
@@ -46,6 +49,38 @@ enum class CandidateOutcome : int {
 };
 constexpr int kNumCandidateOutcomes = 5;
 const char* CandidateOutcomeName(CandidateOutcome outcome);
+
+// How a GraspDatabase opens its file.
+enum class OpenMode {
+  // SQLITE_OPEN_READONLY: no journal mode switch and no writes (the write calls throw), so the
+  // file's bytes and mtime stay as they were and no -wal/-shm/-journal file is made when the file
+  // is closed in rollback mode (see Durability above). A missing file is an error.
+  kReadOnly,
+  kReadWrite,  // an existing database; a missing file is an error
+  kCreate,     // creates a missing or empty file with the schema
+};
+
+// The columns of one grasps row as SQLite returns them, before any interpretation: blobs as raw
+// bytes, so a blob of the wrong size is seen as such rather than truncated.
+struct GraspRow {
+  int64_t id = 0;
+  std::string object;
+  int64_t candidate = 0, face = 0, preshape = 0;
+  double u = 0, v = 0, roll = 0, standoff = 0;
+  std::string x_oe, q_pre, q_gr, q_gr_distal, planes;  // blobs
+  int64_t force_closure = 0, rank = 0, n_primitives = 0, n_planes = 0;
+  double epsilon = 0, volume = 0, torque_scale = 0;
+  std::string reason, contacts;  // text
+};
+
+// Decodes and validates one grasps row: the only path from stored columns to a GraspRecord.
+// Throws core::InputError naming `path`, the table, the row id and the column for a value no
+// generator writes: face outside 0..5, a negative candidate or preshape, a non-finite number, a
+// blob of the wrong size, an X_OE whose rotation is not orthonormal with determinant +1, q outside
+// the BarrettHand's joint ranges (robot/barrett_hand.h, with a small tolerance for the simulated
+// joints' soft limits), n_planes disagreeing with the planes blob, a GWS measure out of range, or
+// contacts that are not a valid contacts.json document.
+GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path);
 
 // What a grasp set was made for: a stored set is used only when all of it matches.
 struct ObjectKey {
@@ -78,26 +113,31 @@ struct CandidateResult {
 
 class GraspDatabase {
  public:
-  // Opens `path`. create = true creates a missing or empty file with the schema; otherwise a
-  // missing file throws. Throws core::InputError naming the file when it is not an SQLite file,
-  // is corrupt (PRAGMA quick_check), is not a wrenchgrasp grasp database, or has another schema
-  // version.
-  GraspDatabase(const std::string& path, bool create);
+  // Opens `path` (see OpenMode). Throws core::InputError naming the file when it is missing
+  // (kReadOnly, kReadWrite), is not an SQLite file, is corrupt (PRAGMA quick_check), is not a
+  // wrenchgrasp grasp database (application id, meta.format, a missing table or column), or has
+  // another schema version.
+  GraspDatabase(const std::string& path, OpenMode mode);
   ~GraspDatabase();
   GraspDatabase(const GraspDatabase&) = delete;
   GraspDatabase& operator=(const GraspDatabase&) = delete;
 
   const std::string& path() const { return path_; }
+  bool read_only() const { return read_only_; }
 
   // Returns the object's id, inserting it when absent. Throws core::InputError naming the file,
   // the object and each mismatching item (size, friction, hand model, generator parameters,
   // candidate count) when a stored entry of that name was made for something else.
   int64_t EnsureObject(const ObjectKey& key);
+  // The stored entry `key.name`, checked against `key` as EnsureObject checks it, or nullopt when
+  // there is none. Reads only, so it serves read-only handles.
+  std::optional<ObjectSummary> MatchObject(const ObjectKey& key) const;
   // The stored summary of an object, or nullopt.
   std::optional<ObjectSummary> FindObject(const std::string& name) const;
   std::vector<ObjectSummary> ListObjects() const;
-  // Throws core::InputError naming the file when the stored object `name` is missing or its size
-  // or friction differ from the given ones (a database made for another object).
+  // Throws core::InputError naming the file when the stored object `name` is missing, its size
+  // or friction differ from the given ones (a database made for another object), or its set is
+  // incomplete (an interrupted generation: its grasps are not the set to evaluate or plan with).
   ObjectSummary RequireObject(const std::string& name, const Eigen::Vector3d& size,
                               double friction) const;
 
@@ -105,28 +145,37 @@ class GraspDatabase {
   std::vector<int> DoneCandidates(int64_t object_id) const;
   // Writes the results of a batch (grasps and done marks) in one transaction; a candidate already
   // marked done is skipped, so a batch written twice changes nothing. Throws std::runtime_error
-  // on an SQLite failure (the transaction is rolled back).
+  // on an SQLite failure (the transaction is rolled back). Every write (EnsureObject inserting,
+  // CommitBatch, MarkComplete) throws std::logic_error on a read-only handle, before SQLite.
   void CommitBatch(int64_t object_id, const std::vector<CandidateResult>& batch);
   // Marks the object's set complete (every candidate simulated).
   void MarkComplete(int64_t object_id);
 
-  // Every stored grasp of an object, by id.
+  // Every stored grasp of an object, by id, each through DecodeGraspRow.
   std::vector<GraspRecord> LoadGrasps(const std::string& object) const;
   std::optional<GraspRecord> LoadGrasp(int64_t id) const;
 
-  // Bytes of the database file (after a checkpoint of the WAL).
+  // Bytes of the database file (after a checkpoint of the WAL on a writable handle).
   int64_t FileBytes();
 
  private:
   void Exec(const char* sql);
   void CreateSchema();
   void VerifySchema();
+  void RequireWritable(const char* what) const;
+  std::string DescribeMismatch(const ObjectSummary& stored, const ObjectKey& key) const;
 
   std::string path_;
   sqlite3* db_ = nullptr;
+  bool read_only_ = false;
 };
 
 // A 64-bit FNV-1a hash of bytes as 16 hex digits (stable across platforms and runs).
 std::string StableHash(const std::string& bytes);
+
+// The file name of a grasp set's database in a cache folder: "<name>-<12 hex digits>.sqlite",
+// the digits a StableHash of every keyed item of `key` (size, friction, hand hash, parameter
+// hash), so a set made for other inputs lives in another file and is never picked up.
+std::string GraspSetFileName(const ObjectKey& key);
 
 }  // namespace wg::grasp

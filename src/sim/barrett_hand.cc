@@ -2,21 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "sim/mujoco_handle.h"
 
 namespace wg::sim {
-namespace {
-constexpr double kMotorKp = 20.0;   // [Nm/rad] motor position loop, at the joint
-constexpr double kMotorKd = 0.3;    // [Nm s/rad]
-constexpr double kBrakeKp = 150.0;  // [Nm/rad] stiffness of the worm's hold
-constexpr double kBrakeKd = 0.5;
-constexpr double kBrakeMax = 10.0;  // [Nm] the worm strips beyond this
-constexpr double kSpreadKp = 30.0, kSpreadKd = 0.5;
-}  // namespace
+std::string HandControllerParams::Serialise() const {
+  const double fields[] = {torque_per_amp,   motor_kp,         motor_kd,       spread_kp,
+                           spread_kd,        brake_kp,         brake_kd,       brake_max,
+                           preload_fraction, breakaway_torque, breakaway_time, blocked_speed,
+                           angle_tolerance};
+  // a field added to the struct but not listed above fails here, not silently in the key
+  static_assert(sizeof(HandControllerParams) == sizeof(fields),
+                "HandControllerParams::Serialise must list every field");
+  std::ostringstream s;
+  s.precision(17);
+  for (double x : fields) s << x << " ";
+  return s.str();
+}
 
-BarrettHandController::BarrettHandController(mjModel* m) : m_(m) {
+BarrettHandController::BarrettHandController(mjModel* m, const HandControllerParams& params)
+    : m_(m), params_(params) {
   auto joint = [&](const std::string& n) { return RequireId(m, mjOBJ_JOINT, n); };
   const int spread = joint("hand_spread_1_joint");
   spread_qpos_ = m->jnt_qposadr[spread];
@@ -62,7 +69,8 @@ void BarrettHandController::SetCommand(const HandCommand& command) {
 
 double BarrettHandController::MotorTorque(double theta, double theta_dot, double q, double qdot,
                                           double limit) const {
-  return std::clamp(kMotorKp * (theta - q) + kMotorKd * (theta_dot - qdot), -limit, limit);
+  return std::clamp(params_.motor_kp * (theta - q) + params_.motor_kd * (theta_dot - qdot), -limit,
+                    limit);
 }
 
 void BarrettHandController::Update(mjData* d, double dt) {
@@ -76,35 +84,40 @@ void BarrettHandController::Update(mjData* d, double dt) {
   // spread
   {
     const double q = d->qpos[spread_qpos_], qd = d->qvel[spread_dof_];
-    const double limit = command_.max_current(0) * kTorquePerAmp;
+    const double limit = command_.max_current(0) * params_.torque_per_amp;
     torque_(0) =
-        std::clamp(kSpreadKp * (theta_(0) - q) + kSpreadKd * (theta_dot_(0) - qd), -limit, limit);
+        std::clamp(params_.spread_kp * (theta_(0) - q) + params_.spread_kd * (theta_dot_(0) - qd),
+                   -limit, limit);
     d->ctrl[spread_act_] = torque_(0);
   }
   for (int k = 0; k < 3; ++k) {
     Finger& f = fingers_[k];
     const double th = theta_(k + 1), thd = theta_dot_(k + 1);
     const double q = d->qpos[f.prox_qpos], qd = d->qvel[f.prox_dof];
-    const double limit = command_.max_current(k + 1) * kTorquePerAmp;
+    const double limit = command_.max_current(k + 1) * params_.torque_per_amp;
     double tau_prox = 0, tau_dist = 0;
     if (!f.broken) {
       const double tau_motor = MotorTorque(th, thd, q, qd, limit);
       // worm brake: closing (setpoint ahead) holds the largest angle reached; opening releases it
-      const bool closing = th >= q - 1e-3;
+      const bool closing = th >= q - params_.angle_tolerance;
       f.q_hold = closing ? std::max(f.q_hold, q) : q;
       const double brake =
           closing && q < f.q_hold
-              ? std::clamp(kBrakeKp * (f.q_hold - q) - kBrakeKd * qd, 0.0, kBrakeMax)
+              ? std::clamp(params_.brake_kp * (f.q_hold - q) - params_.brake_kd * qd, 0.0,
+                           params_.brake_max)
               : 0;
       // the worm keeps the preload it was wound to while blocked, even if the current drops
-      if (closing && std::abs(qd) < kBlockedSpeed && tau_motor >= 0.95 * limit && limit > 0)
+      if (closing && std::abs(qd) < params_.blocked_speed &&
+          tau_motor >= params_.preload_fraction * limit && limit > 0)
         f.tau_locked = std::max(f.tau_locked, tau_motor);
       if (!closing) f.tau_locked = 0;
       tau_prox = (closing ? std::max(tau_motor, f.tau_locked) : tau_motor) + brake;
       // TorqueSwitch: blocked proximal link under the breakaway torque
-      const bool blocked = std::abs(qd) < kBlockedSpeed && tau_motor >= kBreakawayTorque && th > q;
+      const bool blocked =
+          std::abs(qd) < params_.blocked_speed && tau_motor >= params_.breakaway_torque && th > q;
       f.blocked_time = blocked ? f.blocked_time + dt : 0;
-      if (f.blocked_time >= kBreakawayTime && d->qpos[f.dist_qpos] < kDistalMax - 1e-3) {
+      if (f.blocked_time >= params_.breakaway_time &&
+          d->qpos[f.dist_qpos] < kDistalMax - params_.angle_tolerance) {
         f.broken = true;
         f.q_break = q;
         m_->eq_active[f.coupling_eq] = 0;
@@ -113,12 +126,13 @@ void BarrettHandController::Update(mjData* d, double dt) {
     }
     if (f.broken) {
       // the proximal link is locked by its worm at the break angle; the motor drives the distal
-      tau_prox = std::clamp(kBrakeKp * (f.q_break - q) - kBrakeKd * qd, -kBrakeMax, kBrakeMax);
+      tau_prox = std::clamp(params_.brake_kp * (f.q_break - q) - params_.brake_kd * qd,
+                            -params_.brake_max, params_.brake_max);
       const double qdist = d->qpos[f.dist_qpos], qdist_d = d->qvel[f.dist_dof];
       tau_dist = MotorTorque(robot::barrett::CoupledDistal(th), robot::barrett::CoupledDistal(thd),
                              qdist, qdist_d, limit);
       torque_(k + 1) = tau_dist;
-      if (th < f.q_break - 1e-3) {
+      if (th < f.q_break - params_.angle_tolerance) {
         // re-engage on opening: the distal has been driven back to th / 3, close to q_break / 3
         f.broken = false;
         f.q_hold = q;

@@ -5,16 +5,15 @@
 // Model, per finger (all angles are the proximal joint's, distal = proximal / 3 while coupled):
 // - the motor setpoint theta moves towards the target at most at the maximum velocity; the motor
 //   torque is tau = kp (theta - q) + kd (theta_dot - q_dot), clamped to +-(current limit x
-//   kTorquePerAmp); a blocked finger therefore squeezes with the current-limited torque;
+//   torque_per_amp); a blocked finger therefore squeezes with the current-limited torque;
 // - worm brake: while the motor closes the finger, the finger cannot be pushed back open beyond the
 //   largest angle it reached (a one-way stiff spring), and it keeps the torque it was wound to
 //   while blocked even when the current drops, as the real worm is not back-drivable; opening
 //   releases both;
-// - TorqueSwitch: when the proximal link is blocked (speed below kBlockedSpeed) with the motor
-// torque
-//   at or above kBreakawayTorque for kBreakawayTime, the clutch slips: the proximal link is locked
-//   at its break angle q_b, the distal coupling (an equality constraint) is switched off and the
-//   motor drives the distal alone towards theta / 3; it re-engages when the setpoint opens back
+// - TorqueSwitch: when the proximal link is blocked (speed below blocked_speed) with the motor
+//   torque at or above breakaway_torque for breakaway_time, the clutch slips: the proximal link is
+//   locked at its break angle q_b, the distal coupling (an equality constraint) is switched off and
+//   the motor drives the distal alone towards theta / 3; it re-engages when the setpoint opens back
 //   below q_b.
 // - spread: F1 and F2 mirrored through an equality, one position-controlled motor.
 #pragma once
@@ -23,17 +22,36 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 
 #include "robot/barrett_hand.h"
 
 namespace wg::sim {
 
-// Joint torque per ampere of motor current at the finger joints: 0.0177 Nm/A (motor constant)
-// x 125 (proximal reduction, libbarrett's J2_RATIO) x ~0.45 (worm efficiency).
-constexpr double kTorquePerAmp = 1.0;
-constexpr double kBreakawayTorque = 1.0;  // [Nm] proximal torque at which the clutch slips
-constexpr double kBreakawayTime = 0.02;   // [s] the torque must persist this long
-constexpr double kBlockedSpeed = 0.05;    // [rad/s]
+// Every constant of the controller model below, in one place: the controller reads them from here
+// and nowhere else, and the grasp generator keys its grasp sets on Serialise() (a changed hand must
+// never reuse grasps made with the old one). The defaults are the shipped hand.
+struct HandControllerParams {
+  // Joint torque per ampere of motor current at the finger joints: 0.0177 Nm/A (motor constant)
+  // x 125 (proximal reduction, libbarrett's J2_RATIO) x ~0.45 (worm efficiency).
+  double torque_per_amp = 1.0;     // [Nm/A]
+  double motor_kp = 20.0;          // [Nm/rad] motor position loop, at the joint
+  double motor_kd = 0.3;           // [Nm s/rad]
+  double spread_kp = 30.0;         // [Nm/rad] the spread motor's position loop
+  double spread_kd = 0.5;          // [Nm s/rad]
+  double brake_kp = 150.0;         // [Nm/rad] stiffness of the worm's hold
+  double brake_kd = 0.5;           // [Nm s/rad]
+  double brake_max = 10.0;         // [Nm] the worm strips beyond this
+  double preload_fraction = 0.95;  // a blocked motor at this share of its limit winds the worm
+  double breakaway_torque = 1.0;   // [Nm] proximal torque at which the clutch slips
+  double breakaway_time = 0.02;    // [s] the torque must persist this long
+  double blocked_speed = 0.05;     // [rad/s] a finger slower than this is blocked
+  double angle_tolerance = 1e-3;   // [rad] closing / distal-stop / re-engage hysteresis
+
+  // Every field, with full precision, in declaration order.
+  std::string Serialise() const;
+};
+
 using robot::barrett::kDistalMax;
 using robot::barrett::kProximalMax;
 using robot::barrett::kSpreadMax;
@@ -57,7 +75,8 @@ class BarrettHandController {
  public:
   // Looks the hand's joints, actuators and couplings up by name; throws std::runtime_error when
   // the model has no BarrettHand. `m` must outlive the controller (its eq_active is switched).
-  explicit BarrettHandController(mjModel* m);
+  explicit BarrettHandController(mjModel* m, const HandControllerParams& params = {});
+  const HandControllerParams& params() const { return params_; }
 
   // Sets the hand's configuration directly (before the simulation starts): joints, setpoints,
   // brakes.
@@ -82,6 +101,7 @@ class BarrettHandController {
   double MotorTorque(double theta, double theta_dot, double q, double qdot, double limit) const;
 
   mjModel* m_;
+  HandControllerParams params_;
   HandCommand command_;
   std::array<Finger, 3> fingers_{};
   int spread_qpos_, spread_dof_, spread_act_;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -17,6 +18,7 @@
 #include "core/error.h"
 #include "grasp/wrench_space.h"
 #include "robot/barrett_hand.h"
+#include "sim/scene_composer.h"
 
 namespace wg::sim {
 namespace {
@@ -214,34 +216,53 @@ core::Pose CandidatePose(const core::ObjectSpec& object, const grasp::GraspCandi
   return X;
 }
 
-std::string HandModelHash() {
+GraspSetInputs CurrentGraspSetInputs(const GeneratorParams& params) {
+  GraspSetInputs in;
   const std::string path = core::ResolvePath("models/barrett_hand.xml", WG_SOURCE_DIR);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, "", "cannot read the hand model");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw core::InputError(path, "", "cannot read the hand model");
   std::stringstream bytes;
-  bytes << in.rdbuf();
-  std::ostringstream constants;
-  constants.precision(17);
-  constants << kTorquePerAmp << " " << kBreakawayTorque << " " << kBreakawayTime << " "
-            << kBlockedSpeed << " " << kProximalMax << " " << kDistalMax << " " << kSpreadMax;
-  return grasp::StableHash(bytes.str() + "\n" + constants.str());
+  bytes << file.rdbuf();
+  in.hand_model = bytes.str();
+  // a fixed reference object: the real object's size and friction are keyed on their own
+  core::ObjectSpec reference;
+  reference.name = "reference";
+  reference.size = Eigen::Vector3d::Constant(0.1);
+  reference.mass = 1;
+  reference.friction = 1;
+  in.hand_scene = ComposeHandOnlyScene(reference, false).xml;
+  in.params = params;
+  return in;
 }
 
-grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params) {
+grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GraspSetInputs& inputs) {
   grasp::ObjectKey k;
   k.name = object.name;
   k.size = object.size;
   k.mass = object.mass;
   k.friction = object.friction;
-  k.hand_hash = HandModelHash();
-  k.params_json = params.ToJson().dump();
+  std::ostringstream limits;
+  limits.precision(17);
+  limits << kSpreadMax << " " << kProximalMax << " " << kDistalMax << " "
+         << robot::barrett::kProximalPerDistal;
+  k.hand_hash = grasp::StableHash(inputs.hand_model + "\n" + inputs.hand_scene + "\n" +
+                                  inputs.params.hand.Serialise() + "\n" + limits.str());
+  nlohmann::json params = inputs.params.ToJson();
+  params["generator_version"] = inputs.generator_version;
+  k.params_json = params.dump();
   k.params_hash = grasp::StableHash(k.params_json);
-  k.n_candidates = static_cast<int>(EnumerateCandidates(object, params).size());
+  k.n_candidates = static_cast<int>(EnumerateCandidates(object, inputs.params).size());
   return k;
 }
 
+grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params) {
+  return MakeObjectKey(object, CurrentGraspSetInputs(params));
+}
+
 GraspGenerator::GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params)
-    : object_(object), params_(params), sim_(std::make_unique<HandSimulation>(object)) {
+    : object_(object),
+      params_(params),
+      sim_(std::make_unique<HandSimulation>(object, false, params.hand)) {
   FindJoints();
 }
 
@@ -570,13 +591,16 @@ std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(const std::string& db_pat
                                                        const core::ObjectSpec& object,
                                                        const GeneratorParams& params,
                                                        const GenerateOptions& options) {
-  grasp::GraspDatabase db(db_path, true);
-  const std::optional<grasp::ObjectSummary> stored = db.FindObject(object.name);
-  if (stored && stored->complete) {
-    db.EnsureObject(MakeObjectKey(object, params));  // refuses a stale set
-  } else {
-    GenerateGrasps(db, object, params, options);
+  const grasp::ObjectKey key = MakeObjectKey(object, params);
+  std::error_code ec;
+  if (std::filesystem::exists(db_path, ec)) {
+    // a complete set is only read: the file may sit in a shared, read-only data set
+    const grasp::GraspDatabase db(db_path, grasp::OpenMode::kReadOnly);
+    const std::optional<grasp::ObjectSummary> stored = db.MatchObject(key);  // refuses stale sets
+    if (stored && stored->complete) return db.LoadGrasps(object.name);
   }
+  grasp::GraspDatabase db(db_path, grasp::OpenMode::kCreate);
+  GenerateGrasps(db, object, params, options);
   return db.LoadGrasps(object.name);
 }
 

@@ -65,8 +65,13 @@ struct GeneratorParams {
   double min_contact_force = 0.01;  // [N] lighter contacts are not counted
   double merge_distance = 0.005;    // [m] contacts of one part closer than this are merged
   int cone_edges = 8;
+  // The simulated hand controller's constants. Not in ToJson: they are keyed with the hand model
+  // (GraspSetInputs, ObjectKey::hand_hash), as a changed hand is a changed hand whatever the
+  // generator's parameters.
+  HandControllerParams hand;
 
-  nlohmann::json ToJson() const;  // canonical: the database's params_json, hashed
+  // canonical: with the generator version, the database's params_json, hashed
+  nlohmann::json ToJson() const;
   // Throws core::InputError (source) for a value out of range (spacing <= 0, no rolls, ...).
   void Validate(const std::string& source) const;
 };
@@ -78,10 +83,29 @@ std::vector<grasp::GraspCandidate> EnumerateCandidates(const core::ObjectSpec& o
 core::Pose CandidatePose(const core::ObjectSpec& object, const grasp::GraspCandidate& c,
                          double palm_gap);
 
-// Hash of models/barrett_hand.xml and the gripper model constants of sim/barrett_hand.h: grasp
-// sets made with another hand are refused. Throws core::InputError when the model file is missing.
-std::string HandModelHash();
-// What a stored set for `object` made with `params` must match.
+// The version of the generator's code. Bump it with any change of the code that changes the grasps
+// it makes for the same parameters (the phases of Simulate, the merging, the record, the GWS):
+// it is part of every grasp set's key, so sets made by the old code are regenerated, never reused.
+constexpr int kGeneratorVersion = 1;
+
+// Everything that shapes a grasp set besides the object's size and friction (which ObjectKey holds
+// itself): the key of a set covers each of these, so changing any of them makes a new set.
+struct GraspSetInputs {
+  std::string hand_model;  // the bytes of models/barrett_hand.xml
+  // the hand-only scene as composed for a reference object: the simulation options, the mocap
+  // weld and the object's contact settings, which the model file does not hold
+  std::string hand_scene;
+  GeneratorParams params;  // with params.hand, the controller's constants
+  int generator_version = kGeneratorVersion;
+};
+// The inputs this program would generate with. Throws core::InputError when the model file is
+// missing or malformed.
+GraspSetInputs CurrentGraspSetInputs(const GeneratorParams& params);
+// What a stored set for `object` made from `inputs` must match: hand_hash covers the hand model,
+// the composed scene and the controller's constants; params_json the generator parameters and
+// the generator version.
+grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GraspSetInputs& inputs);
+// MakeObjectKey(object, CurrentGraspSetInputs(params)).
 grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params);
 
 // The hand-object contacts of one hand part at stall, merged (GraspGenerator::Simulate, step 5).

@@ -8,7 +8,9 @@
 
 namespace wg::sim {
 
-HandSimulation::HandSimulation(const core::ObjectSpec& object, bool free_object) {
+HandSimulation::HandSimulation(const core::ObjectSpec& object, bool free_object,
+                               const HandControllerParams& hand)
+    : hand_params_(hand) {
   core::ObjectSpec o = object;
   o.X_WO = core::Pose::Identity();
   composed_ = ComposeHandOnlyScene(o, free_object);
@@ -16,14 +18,15 @@ HandSimulation::HandSimulation(const core::ObjectSpec& object, bool free_object)
   Init();
 }
 
-HandSimulation::HandSimulation(const HandSimulation& other) : composed_(other.composed_) {
+HandSimulation::HandSimulation(const HandSimulation& other)
+    : composed_(other.composed_), hand_params_(other.hand_params_) {
   model_ = ModelPtr(mj_copyModel(nullptr, other.model_.get()));
   Init();
 }
 
 void HandSimulation::Init() {
   data_ = DataPtr(mj_makeData(model_.get()));
-  hand_ = std::make_unique<BarrettHandController>(model_.get());
+  hand_ = std::make_unique<BarrettHandController>(model_.get(), hand_params_);
   tactile_ = std::make_unique<TactileSensor>(model_.get());
   mocap_ = model_->body_mocapid[RequireId(model_.get(), mjOBJ_BODY, "hand_mocap")];
   const int free = RequireId(model_.get(), mjOBJ_JOINT, "hand_free");

@@ -29,7 +29,9 @@ class HandSimulation {
  public:
   // Compiles the hand-only model for `object`; the object sits at X_WO = identity, fixed in the
   // world, or free (free_object: Contacts() are then in world axes, which leave O as it moves).
-  explicit HandSimulation(const core::ObjectSpec& object, bool free_object = false);
+  // `hand` sets the simulated controller's constants (the grasp generator's are part of its key).
+  explicit HandSimulation(const core::ObjectSpec& object, bool free_object = false,
+                          const HandControllerParams& hand = {});
   // Shares an already compiled model layout: a fresh model copy (the hand controller switches
   // couplings in its model, so every simulation owns one) and data.
   HandSimulation(const HandSimulation& other);
@@ -61,6 +63,7 @@ class HandSimulation {
  private:
   void Init();
   ComposedScene composed_;
+  HandControllerParams hand_params_;
   ModelPtr model_;
   DataPtr data_;
   std::unique_ptr<BarrettHandController> hand_;

@@ -9,8 +9,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <thread>
 
 #include "core/error.h"
@@ -74,7 +77,7 @@ CandidateResult Synthetic(int i) {
       Eigen::AngleAxisd(0.3 + i, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   g.X_OE.translation() << 0.1, 0.02 * i, -0.03;
   g.q_pre << 0.5, 0.5, 0.5, 0.5;
-  g.q_gr << 0.5, 1.0 + 0.01 * i, 1.1, 1.2;
+  g.q_gr << 0.5, 1.0 + 0.001 * i, 1.1, 1.2;
   g.q_gr_distal << 0.3, 0.4, 0.5;
   g.contacts.params.mu = 0.8;
   g.contacts.r_max = 0.11;
@@ -138,11 +141,11 @@ TEST(GraspDatabase, RecordsRoundTripExactly) {
   std::vector<CandidateResult> batch;
   for (int i = 0; i < 10; ++i) batch.push_back(Synthetic(i));
   {
-    GraspDatabase db(path, true);
+    GraspDatabase db(path, OpenMode::kCreate);
     const int64_t id = db.EnsureObject(Key());
     db.CommitBatch(id, batch);
   }
-  GraspDatabase db(path, false);
+  GraspDatabase db(path, OpenMode::kReadWrite);
   const std::vector<GraspRecord> loaded = db.LoadGrasps("box");
   std::vector<GraspRecord> want;
   for (const auto& r : batch)
@@ -166,7 +169,7 @@ TEST(GraspDatabase, RecordsRoundTripExactly) {
 
 TEST(GraspDatabase, StoredPlanesEqualARecomputationFromTheStoredContacts) {
   const std::string path = TempPath("planes.sqlite");
-  GraspDatabase db(path, true);
+  GraspDatabase db(path, OpenMode::kCreate);
   const int64_t id = db.EnsureObject(Key());
   std::vector<CandidateResult> batch;
   for (int i = 0; i < 12; ++i) batch.push_back(Synthetic(i));
@@ -188,7 +191,7 @@ TEST(GraspDatabase, StoredPlanesEqualARecomputationFromTheStoredContacts) {
 
 TEST(GraspDatabase, ABatchWrittenTwiceAddsNothing) {
   const std::string path = TempPath("twice.sqlite");
-  GraspDatabase db(path, true);
+  GraspDatabase db(path, OpenMode::kCreate);
   const int64_t id = db.EnsureObject(Key());
   std::vector<CandidateResult> batch = {Synthetic(0), Synthetic(1), Synthetic(2)};
   db.CommitBatch(id, batch);
@@ -201,11 +204,16 @@ TEST(GraspDatabase, ABatchWrittenTwiceAddsNothing) {
 
 TEST(GraspDatabase, AStaleSetIsRefusedNamingTheFileAndTheMismatch) {
   const std::string path = TempPath("stale.sqlite");
-  GraspDatabase db(path, true);
-  db.EnsureObject(Key());
+  GraspDatabase db(path, OpenMode::kCreate);
+  const int64_t id = db.EnsureObject(Key());
+  // an interrupted set is not one to evaluate or plan with
+  std::string m = Message([&] { db.RequireObject("box", Key().size, 0.8); });
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("incomplete"), std::string::npos) << m;
+  db.MarkComplete(id);
   ObjectKey k = Key();
   k.size.z() = 0.25;
-  std::string m = Message([&] { db.EnsureObject(k); });
+  m = Message([&] { db.EnsureObject(k); });
   EXPECT_NE(m.find(path), std::string::npos) << m;
   EXPECT_NE(m.find("size"), std::string::npos) << m;
   k = Key();
@@ -241,7 +249,7 @@ TEST(GraspDatabase, AStaleSetIsRefusedNamingTheFileAndTheMismatch) {
 TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
   // missing, without create
   const std::string missing = TempPath("missing.sqlite");
-  std::string m = Message([&] { GraspDatabase db(missing, false); });
+  std::string m = Message([&] { GraspDatabase db(missing, OpenMode::kReadWrite); });
   EXPECT_NE(m.find(missing), std::string::npos) << m;
   EXPECT_FALSE(fs::exists(missing)) << "a read must not create the file";
   // not SQLite at all
@@ -250,9 +258,9 @@ TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
     std::ofstream out(garbage, std::ios::binary);
     for (int i = 0; i < 5000; ++i) out << "not a database " << i << "\n";
   }
-  m = Message([&] { GraspDatabase db(garbage, false); });
+  m = Message([&] { GraspDatabase db(garbage, OpenMode::kReadWrite); });
   EXPECT_NE(m.find(garbage), std::string::npos) << m;
-  m = Message([&] { GraspDatabase db(garbage, true); });
+  m = Message([&] { GraspDatabase db(garbage, OpenMode::kCreate); });
   EXPECT_NE(m.find("SQLite"), std::string::npos) << m;
   // an SQLite file of someone else
   const std::string foreign = TempPath("foreign.sqlite");
@@ -262,23 +270,23 @@ TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
     sqlite3_exec(db, "CREATE TABLE t(x); INSERT INTO t VALUES (1);", nullptr, nullptr, nullptr);
     sqlite3_close(db);
   }
-  m = Message([&] { GraspDatabase db(foreign, true); });
+  m = Message([&] { GraspDatabase db(foreign, OpenMode::kCreate); });
   EXPECT_NE(m.find("not a wrenchgrasp grasp database"), std::string::npos) << m;
   // a wrenchgrasp file of another schema version
   const std::string old = TempPath("old.sqlite");
-  { GraspDatabase db(old, true); }
+  { GraspDatabase db(old, OpenMode::kCreate); }
   {
     sqlite3* db = nullptr;
     sqlite3_open(old.c_str(), &db);
     sqlite3_exec(db, "PRAGMA user_version=99", nullptr, nullptr, nullptr);
     sqlite3_close(db);
   }
-  m = Message([&] { GraspDatabase db(old, false); });
+  m = Message([&] { GraspDatabase db(old, OpenMode::kReadWrite); });
   EXPECT_NE(m.find("schema version 99"), std::string::npos) << m;
   // a valid file whose pages were overwritten in the middle
   const std::string damaged = TempPath("damaged.sqlite");
   {
-    GraspDatabase db(damaged, true);
+    GraspDatabase db(damaged, OpenMode::kCreate);
     const int64_t id = db.EnsureObject(Key());
     std::vector<CandidateResult> batch;
     for (int i = 0; i < 30; ++i) batch.push_back(Synthetic(i));
@@ -291,7 +299,7 @@ TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
     f.write(junk.data(), std::streamsize(junk.size()));
   }
   m = Message([&] {
-    GraspDatabase db(damaged, false);
+    GraspDatabase db(damaged, OpenMode::kReadWrite);
     db.LoadGrasps("box");
   });
   EXPECT_NE(m.find(damaged), std::string::npos) << m;
@@ -304,13 +312,13 @@ TEST(GraspDatabase, SigkillWhileWritingLeavesAValidResumableFile) {
   constexpr int kTotal = 400, kBatch = 5;
   const std::string path = TempPath("killed.sqlite");
   {
-    GraspDatabase db(path, true);
+    GraspDatabase db(path, OpenMode::kCreate);
     db.EnsureObject(Key());
   }
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    GraspDatabase db(path, true);
+    GraspDatabase db(path, OpenMode::kCreate);
     const int64_t id = db.EnsureObject(Key());
     for (int i = 0; i < kTotal; i += kBatch) {
       std::vector<CandidateResult> batch;
@@ -324,7 +332,7 @@ TEST(GraspDatabase, SigkillWhileWritingLeavesAValidResumableFile) {
   for (int tries = 0; tries < 2000 && done < 60; ++tries) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     try {
-      GraspDatabase reader(path, false);
+      GraspDatabase reader(path, OpenMode::kReadOnly);
       done = static_cast<int>(reader.DoneCandidates(1).size());
     } catch (const std::exception&) {
     }
@@ -334,7 +342,7 @@ TEST(GraspDatabase, SigkillWhileWritingLeavesAValidResumableFile) {
   waitpid(child, &status, 0);
   ASSERT_GT(done, 0) << "the child wrote nothing";
 
-  GraspDatabase db(path, false);
+  GraspDatabase db(path, OpenMode::kReadWrite);
   const int64_t id = db.EnsureObject(Key());
   const std::vector<int> marked = db.DoneCandidates(id);
   ASSERT_GE(marked.size(), size_t(done));
@@ -356,6 +364,287 @@ TEST(GraspDatabase, SigkillWhileWritingLeavesAValidResumableFile) {
     EXPECT_EQ(all[i].id, int64_t(i + 1));
     ExpectSameGrasp(all[i], want[i]);
   }
+}
+
+// ------------------------------------------------------------------------- read-only opens
+
+std::string FileBytesOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::vector<std::string> SideFiles(const std::string& path) {
+  std::vector<std::string> out;
+  for (const char* suffix : {"-wal", "-shm", "-journal"})
+    if (fs::exists(path + suffix)) out.push_back(path + suffix);
+  return out;
+}
+
+// A closed database of `n` synthetic candidates, complete when `complete`.
+void WriteSet(const std::string& path, int n, bool complete) {
+  GraspDatabase db(path, OpenMode::kCreate);
+  const int64_t id = db.EnsureObject(Key());
+  std::vector<CandidateResult> batch;
+  for (int i = 0; i < n; ++i) batch.push_back(Synthetic(i));
+  db.CommitBatch(id, batch);
+  if (complete) db.MarkComplete(id);
+}
+
+TEST(GraspDatabase, AClosedWriterLeavesOneSelfContainedFile) {
+  const std::string path = TempPath("closed.sqlite");
+  WriteSet(path, 12, true);
+  EXPECT_EQ(SideFiles(path), std::vector<std::string>{}) << "the WAL is folded back on close";
+}
+
+TEST(GraspDatabase, AReadOnlyOpenWritesNothing) {
+  const std::string path = TempPath("shared.sqlite");
+  WriteSet(path, 20, true);
+  const std::string bytes = FileBytesOf(path);
+  const auto mtime = fs::last_write_time(path);
+  // a later write would show in the mtime even on a coarse clock
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  {
+    GraspDatabase db(path, OpenMode::kReadOnly);
+    EXPECT_TRUE(db.read_only());
+    EXPECT_EQ(db.ListObjects().size(), 1u);
+    EXPECT_EQ(db.LoadGrasps("box").size(), 14u);
+    EXPECT_TRUE(db.LoadGrasp(3).has_value());
+    EXPECT_NO_THROW(db.RequireObject("box", Key().size, 0.8));
+    ASSERT_TRUE(db.MatchObject(Key()).has_value());
+    EXPECT_EQ(db.EnsureObject(Key()), db.MatchObject(Key())->id) << "finding needs no write";
+    EXPECT_EQ(db.DoneCandidates(1).size(), 20u);
+    EXPECT_EQ(db.FileBytes(), static_cast<int64_t>(bytes.size()));
+    EXPECT_EQ(SideFiles(path), std::vector<std::string>{}) << "while open";
+    // every write is refused before SQLite sees it, and the handle stays usable
+    EXPECT_THROW(db.CommitBatch(1, {Synthetic(100)}), std::logic_error);
+    EXPECT_THROW(db.MarkComplete(1), std::logic_error);
+    ObjectKey other = Key();
+    other.name = "cup";
+    try {
+      db.EnsureObject(other);
+      ADD_FAILURE() << "no error";
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("read-only"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(db.LoadGrasps("box").size(), 14u);
+  }
+  EXPECT_EQ(SideFiles(path), std::vector<std::string>{}) << "after close";
+  EXPECT_EQ(FileBytesOf(path), bytes) << "the file's bytes are unchanged";
+  EXPECT_EQ(fs::last_write_time(path), mtime) << "the file's mtime is unchanged";
+}
+
+TEST(GraspDatabase, AReadOnlyHandleCannotWriteEvenThroughSqlite) {
+  // the read-only flag is SQLite's, not only this class's: a raw write on the same kind of open
+  // fails with SQLITE_READONLY and leaves the file as it was
+  const std::string path = TempPath("raw.sqlite");
+  WriteSet(path, 3, true);
+  const std::string bytes = FileBytesOf(path);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, "UPDATE objects SET complete = 0", nullptr, nullptr, nullptr),
+            SQLITE_READONLY);
+  sqlite3_close(db);
+  EXPECT_EQ(FileBytesOf(path), bytes);
+  EXPECT_EQ(SideFiles(path), std::vector<std::string>{});
+}
+
+TEST(GraspDatabase, AReadOnlyOpenOfAMissingFileOrAnIncompleteSetNamesTheFile) {
+  const std::string missing = TempPath("absent.sqlite");
+  std::string m = Message([&] { GraspDatabase db(missing, OpenMode::kReadOnly); });
+  EXPECT_NE(m.find(missing), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(missing)) << "a read-only open must not create the file";
+  EXPECT_EQ(SideFiles(missing), std::vector<std::string>{});
+  const std::string partial = TempPath("partial.sqlite");
+  WriteSet(partial, 7, false);
+  GraspDatabase db(partial, OpenMode::kReadOnly);
+  m = Message([&] { db.RequireObject("box", Key().size, 0.8); });
+  EXPECT_NE(m.find(partial), std::string::npos) << m;
+  EXPECT_NE(m.find("incomplete"), std::string::npos) << m;
+  EXPECT_NE(m.find("7 of 100"), std::string::npos) << m;
+}
+
+TEST(GraspDatabase, AReaderOpensAFileAWriterHasOpen) {
+  // the generator's file while it writes: in WAL mode, the reader sees what is committed
+  const std::string path = TempPath("busy.sqlite");
+  GraspDatabase writer(path, OpenMode::kCreate);
+  const int64_t id = writer.EnsureObject(Key());
+  writer.CommitBatch(id, {Synthetic(0), Synthetic(1)});
+  GraspDatabase reader(path, OpenMode::kReadOnly);
+  EXPECT_EQ(reader.LoadGrasps("box").size(), 2u);
+  writer.CommitBatch(id, {Synthetic(3)});
+  EXPECT_EQ(reader.LoadGrasps("box").size(), 3u);
+}
+
+// ------------------------------------------------------------------------- corrupt rows
+
+// Runs `sql` on a copy of `base` (plain SQLite, as a damaged or hand-edited file would be).
+std::string Corrupted(const std::string& base, const std::string& name, const std::string& sql) {
+  const std::string path = TempPath(name);
+  fs::copy_file(base, path, fs::copy_options::overwrite_existing);
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  char* err = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK)
+      << (err ? err : "") << " in " << sql;
+  sqlite3_free(err);
+  sqlite3_close(db);
+  return path;
+}
+
+// A blob literal of doubles, as SQL text (x'...'), in the file's little-endian layout.
+std::string DoublesLiteral(const std::vector<double>& v) {
+  std::string hex = "x'";
+  for (double x : v) {
+    unsigned char b[sizeof(double)];
+    std::memcpy(b, &x, sizeof(double));
+    for (unsigned char c : b) {
+      char two[3];
+      std::snprintf(two, sizeof(two), "%02x", c);
+      hex += two;
+    }
+  }
+  return hex + "'";
+}
+
+TEST(GraspDatabase, ACorruptRowIsBadInputNamingFileTableRowAndColumn) {
+  const std::string base = TempPath("base.sqlite");
+  WriteSet(base, 6, true);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> identity = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0.1, 0, 0};
+  std::vector<double> sheared = identity;
+  sheared[1] = 0.2;
+  std::vector<double> mirrored = identity;
+  mirrored[8] = -1;
+  struct Case {
+    const char* column;
+    std::string set;
+  };
+  const std::vector<Case> cases = {
+      {"face", "face = 6"},
+      {"face", "face = -1"},
+      {"candidate", "candidate = -3"},
+      {"preshape", "preshape = -1"},
+      {"standoff", "standoff = 9e999"},
+      {"x_oe", "x_oe = zeroblob(96)"},
+      {"x_oe", "x_oe = zeroblob(88)"},
+      {"x_oe", "x_oe = " + DoublesLiteral(sheared)},
+      {"x_oe", "x_oe = " + DoublesLiteral(mirrored)},
+      {"x_oe", "x_oe = 'text'"},
+      {"q_pre", "q_pre = zeroblob(24)"},
+      {"q_gr", "q_gr = " + DoublesLiteral({0.5, 1, nan, 1})},
+      {"q_gr", "q_gr = " + DoublesLiteral({0.5, 3.0, 1, 1})},
+      {"q_gr", "q_gr = " + DoublesLiteral({-0.5, 1, 1, 1})},
+      {"q_gr_distal", "q_gr_distal = " + DoublesLiteral({0.3, 0.3, 1.5})},
+      {"q_gr_distal", "q_gr_distal = zeroblob(32)"},
+      {"planes", "planes = zeroblob(57)"},
+      {"n_planes", "n_planes = n_planes + 1"},
+      {"epsilon", "epsilon = -9e999"},
+      {"volume", "volume = -1"},
+      {"torque_scale", "torque_scale = 9e999"},
+      {"rank", "rank = 7"},
+      {"force_closure", "force_closure = 2"},
+      {"n_primitives", "n_primitives = -1"},
+      {"contacts", "contacts = '{\"model\": '"},
+      {"contacts", "contacts = '[]'"},
+      {"contacts", "contacts = '{\"model\": \"pcwf\", \"mu\": 0.8, \"com\": [0, 0, 0]}'"},
+      {"contacts", "contacts = json_set(contacts, '$.contacts[0].n', json('[0, 0, 0]'))"},
+      {"contacts", "contacts = json_set(contacts, '$.contacts[0].part', 'thumb')"},
+      {"contacts", "contacts = json_set(contacts, '$.contacts[0].part', 3)"},
+      {"contacts", "contacts = json_set(contacts, '$.contacts[0].normal_force', -1)"},
+  };
+  int n = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.set);
+    const std::string path = Corrupted(base, "row" + std::to_string(n++) + ".sqlite",
+                                       "UPDATE grasps SET " + c.set + " WHERE id = 2");
+    GraspDatabase db(path, OpenMode::kReadOnly);
+    EXPECT_TRUE(db.LoadGrasp(1).has_value()) << "the other rows stay readable";
+    for (const auto& load : std::vector<std::function<void()>>{[&] { db.LoadGrasp(2); },
+                                                               [&] { db.LoadGrasps("box"); }}) {
+      const std::string m = Message(load);
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      EXPECT_NE(m.find("table grasps"), std::string::npos) << m;
+      EXPECT_NE(m.find("row id 2"), std::string::npos) << m;
+      EXPECT_NE(m.find(std::string("column ") + c.column), std::string::npos) << m;
+    }
+  }
+}
+
+TEST(GraspDatabase, ACorruptObjectRowIsBadInput) {
+  const std::string base = TempPath("objbase.sqlite");
+  WriteSet(base, 3, true);
+  const std::vector<std::pair<const char*, std::string>> cases = {
+      {"size_x", "size_x = -0.1"},          {"size_z", "size_z = 9e999"},
+      {"friction", "friction = -1"},        {"n_candidates", "n_candidates = -5"},
+      {"params_json", "params_json = '{'"}, {"complete", "complete = 7"}};
+  int n = 0;
+  for (const auto& [column, set] : cases) {
+    SCOPED_TRACE(set);
+    const std::string path = Corrupted(base, "obj" + std::to_string(n++) + ".sqlite",
+                                       "UPDATE objects SET " + set + " WHERE id = 1");
+    GraspDatabase db(path, OpenMode::kReadOnly);
+    const std::string m = Message([&] { db.ListObjects(); });
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("table objects, row id 1"), std::string::npos) << m;
+    EXPECT_NE(m.find(std::string("column ") + column), std::string::npos) << m;
+  }
+}
+
+TEST(GraspDatabase, AMissingTableOrColumnOrAForeignApplicationIdIsBadInput) {
+  const std::string base = TempPath("schemabase.sqlite");
+  WriteSet(base, 3, true);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"DROP TABLE candidates", "table candidates"},
+      {"DROP TABLE grasps", "table grasps"},
+      {"ALTER TABLE grasps RENAME TO old_grasps; CREATE TABLE grasps(id INTEGER PRIMARY KEY)",
+       "table grasps, column object_id"},
+      {"ALTER TABLE objects RENAME COLUMN hand_hash TO hand", "table objects, column hand_hash"},
+      {"PRAGMA application_id = 1", "application_id 1"},
+      {"PRAGMA user_version = 0", "schema version 0"},
+      {"DELETE FROM meta", "meta.format"},
+  };
+  int n = 0;
+  for (const auto& [sql, want] : cases) {
+    SCOPED_TRACE(sql);
+    const std::string path = Corrupted(base, "schema" + std::to_string(n++) + ".sqlite", sql);
+    for (OpenMode mode : {OpenMode::kReadOnly, OpenMode::kReadWrite}) {
+      const std::string m = Message([&] { GraspDatabase db(path, mode); });
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      EXPECT_NE(m.find(want), std::string::npos) << m;
+    }
+  }
+}
+
+TEST(GraspDatabase, DecodeGraspRowAcceptsWhatCommitBatchWrote) {
+  // the decoder is the only reader: a stored row decodes to the record that was written
+  const std::string path = TempPath("decode.sqlite");
+  WriteSet(path, 4, true);
+  GraspDatabase db(path, OpenMode::kReadOnly);
+  const std::vector<GraspRecord> loaded = db.LoadGrasps("box");
+  ASSERT_EQ(loaded.size(), 3u);
+  ExpectSameGrasp(loaded[0], *Synthetic(0).grasp);
+  // and a default row (all zeros, empty blobs) is refused, naming the first bad column
+  const std::string m = Message([] { DecodeGraspRow(GraspRow{}, "f.sqlite"); });
+  EXPECT_NE(m.find("f.sqlite: table grasps, row id 0, column x_oe"), std::string::npos) << m;
+}
+
+// ------------------------------------------------------------------------- file names
+
+TEST(GraspDatabase, TheFileNameCoversEveryKeyedItem) {
+  const std::string base = GraspSetFileName(Key());
+  EXPECT_EQ(base.rfind("box-", 0), 0u) << base;
+  EXPECT_EQ(base.size(), std::string("box-").size() + 12 + std::string(".sqlite").size()) << base;
+  EXPECT_EQ(GraspSetFileName(Key()), base) << "stable";
+  std::vector<ObjectKey> changed(6, Key());
+  changed[0].name = "box2";
+  changed[1].size.x() += 1e-9;
+  changed[2].friction = 0.81;
+  changed[3].hand_hash = "hand-2";
+  changed[4].params_hash = "other";
+  changed[5].mass = 3;  // not keyed: generation has no gravity
+  for (int i = 0; i < 5; ++i) EXPECT_NE(GraspSetFileName(changed[i]), base) << i;
+  EXPECT_EQ(GraspSetFileName(changed[5]), base);
 }
 
 TEST(GraspDatabase, StableHashIsFnv1a) {

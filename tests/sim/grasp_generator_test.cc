@@ -95,7 +95,7 @@ class GraspGeneration : public ::testing::Test {
           name.rfind(fs::path(ref_path_).filename().string(), 0) != 0)
         fs::remove(e.path(), ec);
     }
-    grasp::GraspDatabase db(ref_path_, true);
+    grasp::GraspDatabase db(ref_path_, grasp::OpenMode::kCreate);
     GenerateOptions options;
     options.jobs = 1;
     const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
@@ -199,24 +199,25 @@ TEST_F(GraspGeneration, StoredPlanesEqualARecomputationFromTheStoredContacts) {
 
 TEST_F(GraspGeneration, TheDatabaseIsTheSameForOneAndTwoJobs) {
   const std::string path = TempPath("jobs2.sqlite");
-  grasp::GraspDatabase db(path, true);
+  grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
   GenerateOptions options;
   options.jobs = 2;
   options.batch = 7;
   const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
   EXPECT_EQ(r.outcome_counts, summary_.outcome_counts);
   ExpectSameSet(db.LoadGrasps("box"), ref_);
-  EXPECT_EQ(db.DoneCandidates(1), grasp::GraspDatabase(ref_path_, false).DoneCandidates(1));
+  EXPECT_EQ(db.DoneCandidates(1),
+            grasp::GraspDatabase(ref_path_, grasp::OpenMode::kReadOnly).DoneCandidates(1));
 }
 
 TEST_F(GraspGeneration, KilledMidRunAndResumedGivesExactlyTheUninterruptedSet) {
   const std::string path = TempPath("killed.sqlite");
-  { grasp::GraspDatabase db(path, true); }
+  { grasp::GraspDatabase db(path, grasp::OpenMode::kCreate); }
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     try {
-      grasp::GraspDatabase db(path, true);
+      grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
       GenerateOptions options;
       options.batch = 3;
       GenerateGrasps(db, Box(), Coarse(), options);
@@ -229,7 +230,7 @@ TEST_F(GraspGeneration, KilledMidRunAndResumedGivesExactlyTheUninterruptedSet) {
   for (int tries = 0; tries < 3000 && done < 20; ++tries) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     try {
-      grasp::GraspDatabase reader(path, false);
+      grasp::GraspDatabase reader(path, grasp::OpenMode::kReadOnly);
       if (auto o = reader.FindObject("box")) done = o->candidates_done;
     } catch (const std::exception&) {
     }
@@ -239,7 +240,7 @@ TEST_F(GraspGeneration, KilledMidRunAndResumedGivesExactlyTheUninterruptedSet) {
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the child finished before it was killed";
   ASSERT_GT(done, 0);
-  grasp::GraspDatabase db(path, false);
+  grasp::GraspDatabase db(path, grasp::OpenMode::kReadWrite);
   const auto partial = db.FindObject("box");
   ASSERT_TRUE(partial.has_value());
   EXPECT_FALSE(partial->complete);
@@ -256,7 +257,7 @@ TEST_F(GraspGeneration, KilledMidRunAndResumedGivesExactlyTheUninterruptedSet) {
 
 TEST_F(GraspGeneration, ALimitedRunThenACancelledRunResume) {
   const std::string path = TempPath("limited.sqlite");
-  grasp::GraspDatabase db(path, true);
+  grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
   GenerateOptions options;
   options.limit = 10;
   GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
@@ -285,7 +286,7 @@ TEST_F(GraspGeneration, ALimitedRunThenACancelledRunResume) {
 }
 
 TEST_F(GraspGeneration, AStoredSetMadeWithOtherParametersIsRefused) {
-  grasp::GraspDatabase db(ref_path_, false);
+  grasp::GraspDatabase db(ref_path_, grasp::OpenMode::kReadWrite);
   GeneratorParams other = Coarse();
   other.standoffs = {0.06};
   try {

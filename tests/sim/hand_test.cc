@@ -124,7 +124,8 @@ TEST(Hand, CurrentLimitBoundsTheSqueezeAndTheWormHoldsWithoutCurrent) {
     squeeze[c] = hs.TotalContactForce();
     // blocked fingers: every motor at its current limit
     for (int k = 1; k < 4; ++k)
-      EXPECT_NEAR(hs.hand_state().torque(k), currents[c] * kTorquePerAmp, 1e-9);
+      EXPECT_NEAR(hs.hand_state().torque(k), currents[c] * HandControllerParams{}.torque_per_amp,
+                  1e-9);
     if (c == 1) {
       // switch the current off: the non-back-drivable worm keeps the fingers closed
       const Eigen::Vector4d q_before = hs.hand_state().q;
