@@ -12,7 +12,7 @@ std::string HandControllerParams::Serialise() const {
   const double fields[] = {torque_per_amp,   motor_kp,         motor_kd,       spread_kp,
                            spread_kd,        brake_kp,         brake_kd,       brake_max,
                            preload_fraction, breakaway_torque, breakaway_time, blocked_speed,
-                           angle_tolerance};
+                           angle_tolerance,  reset_velocity,   reset_current};
   // a field added to the struct but not listed above fails here, not silently in the key
   static_assert(sizeof(HandControllerParams) == sizeof(fields),
                 "HandControllerParams::Serialise must list every field");
@@ -58,6 +58,10 @@ void BarrettHandController::Reset(mjData* d, const Eigen::Vector4d& q) {
   }
   theta_ = q;
   theta_dot_.setZero();
+  // the limits of a previous command would make a reset hand depend on what it did before
+  command_ = HandCommand();
+  command_.max_velocity.setConstant(params_.reset_velocity);
+  command_.max_current.setConstant(params_.reset_current);
   command_.target = q;
 }
 

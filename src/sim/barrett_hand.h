@@ -47,6 +47,10 @@ struct HandControllerParams {
   double breakaway_time = 0.02;    // [s] the torque must persist this long
   double blocked_speed = 0.05;     // [rad/s] a finger slower than this is blocked
   double angle_tolerance = 1e-3;   // [rad] closing / distal-stop / re-engage hysteresis
+  // the motor limits Reset sets, held until the next SetCommand: they drive the hand while it
+  // holds its preshape, e.g. during the grasp generator's approach
+  double reset_velocity = 2.0;  // [rad/s]
+  double reset_current = 1.5;   // [A]
 
   // Every field, with full precision, in declaration order.
   std::string Serialise() const;
@@ -79,7 +83,7 @@ class BarrettHandController {
   const HandControllerParams& params() const { return params_; }
 
   // Sets the hand's configuration directly (before the simulation starts): joints, setpoints,
-  // brakes.
+  // brakes, and a command holding q with the reset limits (none of an earlier command survives).
   void Reset(mjData* d, const Eigen::Vector4d& q);
   void SetCommand(const HandCommand& command);
   const HandCommand& command() const { return command_; }
