@@ -62,7 +62,8 @@ json ReadJsonFile(const std::string& path) {
   text << in.rdbuf();
   try {
     return json::parse(text.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (e.g. 1e99999)
     throw core::InputError(path, "", std::string("invalid JSON: ") + e.what());
   }
 }

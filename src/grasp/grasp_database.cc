@@ -265,7 +265,8 @@ GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(row.contacts);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (e.g. 1e99999)
     check.Fail("contacts", std::string("invalid JSON: ") + e.what());
   }
   g.contacts = ParseContacts(doc, path + ": " + check.Where("contacts"));
