@@ -98,6 +98,7 @@ int RunSim(const SimOptions& o) {
   std::optional<core::Plan> plan;
   if (!o.script.empty()) plan = core::LoadPlan(o.script);
   sim::Simulation sim(scenario);
+  if (plan) sim.CheckPlanJointTargets(*plan, o.script);
   if (!o.save_model.empty()) {
     sim::SaveComposedScene(sim.composed(), o.save_model);
     spdlog::info("saved the composed model to {}", o.save_model);

@@ -69,6 +69,9 @@ class PlanReader {
     if (!(v > 0) || !std::isfinite(v))
       Fail(path + ".t",
            "segment durations must be positive (times must increase), got " + std::to_string(v));
+    if (v < kMinSegmentDuration)
+      Fail(path + ".t", "segment durations must be at least one control step (0.001 s), got " +
+                            std::to_string(v));
     return v;
   }
 

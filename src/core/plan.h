@@ -27,6 +27,10 @@
 
 namespace wg::core {
 
+// The shortest segment a plan may hold: one control step of the 1 kHz loop (a shorter one would
+// ask for a jump within a step; the planner never writes one).
+constexpr double kMinSegmentDuration = 0.001;  // [s]
+
 struct JointWaypoint {
   Vector7 q = Vector7::Zero();
   Vector7 qdot = Vector7::Zero();

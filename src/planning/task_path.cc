@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/interpolation.h"
+#include "core/plan.h"
 
 namespace wg::planning {
 namespace {
@@ -68,7 +69,7 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
     double t =
         std::max(d.position / options.max_linear_speed, d.rotation / options.max_angular_speed);
     if (k < durations.size() && durations[k] > 0) t = durations[k];
-    t = std::max(t, 1e-3);
+    t = std::max(t, core::kMinSegmentDuration);
     const double dt = t / n;
     for (int i = 1; i <= n; ++i) {
       const core::Pose X = core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n);

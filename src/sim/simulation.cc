@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <variant>
 
 #include "core/error.h"
 
@@ -43,20 +44,39 @@ Simulation::Simulation(const core::Scenario& scenario)
 
 // The arm's joint ranges are the model's (from the LWR's URDF limits): a q0 outside them would be
 // pushed back by the limit constraints at the first step.
-void Simulation::RejectQ0OutsideLimits() const {
+std::string Simulation::JointRangeViolation(int i, double q) const {
   const mjModel* m = model_.get();
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_qposadr[j] != arm_->qpos()[i] || !m->jnt_limited[j]) continue;
+    const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
+    if (q >= lo && q <= hi) return "";
+    std::ostringstream msg;
+    msg << "element " << i << " (" << mj_id2name(m, mjOBJ_JOINT, j) << ") = " << q
+        << " rad is outside its range [" << lo << ", " << hi << "]";
+    return msg.str();
+  }
+  return "";
+}
+
+void Simulation::RejectQ0OutsideLimits() const {
   for (int i = 0; i < 7; ++i) {
-    for (int j = 0; j < m->njnt; ++j) {
-      if (m->jnt_qposadr[j] != arm_->qpos()[i] || !m->jnt_limited[j]) continue;
-      const double q = scenario_.robot.q0(i), lo = m->jnt_range[2 * j],
-                   hi = m->jnt_range[2 * j + 1];
-      if (q < lo || q > hi) {
-        std::ostringstream msg;
-        msg << "element " << i << " (" << mj_id2name(m, mjOBJ_JOINT, j) << ") = " << q
-            << " rad is outside its range [" << lo << ", " << hi << "]";
-        throw core::InputError(scenario_.file, "robot.q0", msg.str());
+    const std::string why = JointRangeViolation(i, scenario_.robot.q0(i));
+    if (!why.empty()) throw core::InputError(scenario_.file, "robot.q0", why);
+  }
+}
+
+void Simulation::CheckPlanJointTargets(const core::Plan& plan, const std::string& source) const {
+  for (size_t a = 0; a < plan.actions.size(); ++a) {
+    const auto* move = std::get_if<core::MoveJointAction>(&plan.actions[a]);
+    if (!move) continue;
+    for (size_t w = 0; w < move->s_q.size(); ++w)
+      for (int i = 0; i < 7; ++i) {
+        const std::string why = JointRangeViolation(i, move->s_q[w].q(i));
+        if (!why.empty())
+          throw core::InputError(
+              source,
+              "actions[" + std::to_string(a) + "].MoveJoint.s_q[" + std::to_string(w) + "].q", why);
       }
-    }
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/plan.h"
 #include "core/pose.h"
 #include "core/scenario.h"
 #include "core/wrench.h"
@@ -26,6 +27,10 @@ class Simulation {
   // including an object that starts more than 1 mm inside the table, the floor, a wall, the robot
   // or another object, and SimulationError when the initial state already overflows a buffer.
   explicit Simulation(const core::Scenario& scenario);
+
+  // Throws core::InputError naming the action, waypoint and joint when a MoveJoint target of the
+  // plan is outside the arm's joint ranges (`source` names the plan file).
+  void CheckPlanJointTargets(const core::Plan& plan, const std::string& source) const;
 
   // One 1 ms step: controllers, then physics. Throws SimulationError on divergence (NaN,
   // instability) or contact/constraint overflow, naming the simulated time.
@@ -83,6 +88,8 @@ class Simulation {
 
   // Throws core::InputError naming the joint when robot.q0 is outside the arm's joint ranges.
   void RejectQ0OutsideLimits() const;
+  // Why arm joint i cannot be at q (outside the model's range), or "" when it can.
+  std::string JointRangeViolation(int i, double q) const;
   // Throws core::InputError naming the object when it starts inside another body.
   void RejectInitialPenetration() const;
 };

@@ -93,6 +93,11 @@ TEST(Plan, UnknownKeysAndNonMapsAreErrorsNamingTheKey) {
             std::string::npos);
   EXPECT_NE(ErrorOf("actions: []\n[a, b]: 1\n").find("keys must be plain names"),
             std::string::npos);
+  // shorter than a control step: the effector would have to jump within one step
+  EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [{q: [0,0,0,0,0,0,0], t: 1e-12}]}\n")
+                .find("actions[0].MoveJoint.s_q[0].t: segment durations must be at least one "
+                      "control step"),
+            std::string::npos);
   // a segment that is a scalar, not a map, is bad input, not an internal error
   EXPECT_NE(ErrorOf("actions:\n  - MoveJoint: {s_q: [1, 2]}\n")
                 .find("actions[0].MoveJoint.s_q[0]: must be a map"),

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/plan.h"
 #include "core/scenario.h"
 #include "sim/simulation.h"
 
@@ -59,6 +60,26 @@ TEST(SceneSanity, AnArmStartOutsideTheJointRangesIsRejected) {
   const std::string error = ErrorOf(s);
   EXPECT_NE(error.find("robot.q0: element 3"), std::string::npos) << error;
   EXPECT_NE(error.find("outside its range"), std::string::npos) << error;
+}
+
+TEST(SceneSanity, PlanJointTargetsOutsideTheRangesAreRejectedBeforeRunning) {
+  const Simulation sim(LiftUp());
+  core::Plan plan = core::ParsePlan(
+      "actions:\n  - MoveJoint: {s_q: [{q: [0, 0.5, 0, -1, 0, 1, 0], t: 1}, {q: [0, 0.5, 0, -1, "
+      "10, 1, 0], t: 1}]}\n",
+      "p.yaml");
+  try {
+    sim.CheckPlanJointTargets(plan, "p.yaml");
+    FAIL() << "a joint target of 10 rad was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field(), "actions[0].MoveJoint.s_q[1].q");
+    EXPECT_NE(std::string(e.what()).find("element 4"), std::string::npos) << e.what();
+  }
+  // the shipped hand-written plans are within range
+  for (const char* name : {"lift_up_top_grasp", "lift_rotate_side_grasp"}) {
+    const std::string path = std::string(WG_SOURCE_DIR) + "/scenes/" + name + ".plan.yaml";
+    EXPECT_NO_THROW(sim.CheckPlanJointTargets(core::LoadPlan(path), path)) << name;
+  }
 }
 
 TEST(SceneSanity, EveryShippedScenarioStartsClear) {
