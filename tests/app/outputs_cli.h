@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/run_command.h"
+#include "common/workcell_edits.h"
 
 namespace wg::testing {
 
@@ -77,19 +78,12 @@ class OutputsCli : public ::testing::Test {
   // Contact buffer of one contact: the box resting on the table overflows it at once.
   std::string OverflowingScenario() const {
     return ScenarioWithWorkcell("overflow", [](const std::string& xml) {
-      return std::regex_replace(xml, std::regex("<size [^>]*/>"),
-                                R"(<size njmax="500" nconmax="1"/>)");
+      return wg::testing::WithBufferSizes(xml, R"(<size njmax="500" nconmax="1"/>)");
     });
   }
-  // A hidden stiff spring integrated explicitly: the first steps of physics diverge (see
-  // tests/sim/divergence_test.cc).
+  // A hidden stiff spring: the first steps of physics diverge.
   std::string DivergingScenario() const {
-    return ScenarioWithWorkcell("diverge", [](std::string xml) {
-      return xml.insert(xml.rfind("</worldbody>"),
-                        R"(<body name="unstable" pos="0 0 -5"><joint type="hinge" axis="0 1 0"
-    stiffness="1e8" springref="0.01"/><geom type="sphere" size="0.05" mass="1" contype="0"
-    conaffinity="0" rgba="0 0 0 0"/></body>)");
-    });
+    return ScenarioWithWorkcell("diverge", wg::testing::WithUnstableSpring);
   }
 
   fs::path dir_;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/workcell_edits.h"
 #include "core/error.h"
 #include "episode/episode_report.h"
 #include "sim/simulation_error.h"
@@ -89,13 +90,7 @@ TEST(RunEpisode, ADivergingRunThrowsAndLeavesNoVideo) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   core::Scenario s = LiftUp();
-  std::ifstream in(s.workcell);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
-  xml.insert(xml.rfind("</worldbody>"), R"(<body name="unstable" pos="0 0 -5"><joint type="hinge"
-    axis="0 1 0" stiffness="1e8" springref="0.01"/><geom type="sphere" size="0.05" mass="1"
-    contype="0" conaffinity="0" rgba="0 0 0 0"/></body>)");
+  const std::string xml = testing::WithUnstableSpring(testing::ReadText(s.workcell));
   s.workcell = (dir / "workcell.xml").string();
   std::ofstream(s.workcell) << xml;
   EpisodeOptions options;

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "common/workcell_edits.h"
 #include "core/scenario.h"
 #include "sim/simulation.h"
 
@@ -20,11 +21,9 @@ namespace fs = std::filesystem;
 // The shipped scenario with its workcell's <size> replaced.
 core::Scenario WithBufferSizes(const std::string& size_element, const fs::path& dir) {
   core::Scenario s = core::LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/lift_up.yaml");
-  std::ifstream in(s.workcell);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string xml = std::regex_replace(text.str(), std::regex("<size [^>]*/>"), size_element);
-  EXPECT_NE(xml, text.str()) << "the workcell has no <size> element";
+  const std::string original = testing::ReadText(s.workcell);
+  const std::string xml = testing::WithBufferSizes(original, size_element);
+  EXPECT_NE(xml, original) << "the workcell has no <size> element";
   fs::create_directories(dir);
   s.workcell = (dir / "workcell.xml").string();
   std::ofstream(s.workcell) << xml;

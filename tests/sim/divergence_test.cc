@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/workcell_edits.h"
 #include "core/scenario.h"
 #include "sim/simulation.h"
 
@@ -65,15 +66,7 @@ TEST(Divergence, AnUnstableModelStopsWithinAFewSteps) {
       fs::temp_directory_path() / ("wg_divergence_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   core::Scenario s = LiftUp();
-  std::ifstream in(s.workcell);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
-  const size_t at = xml.rfind("</worldbody>");
-  ASSERT_NE(at, std::string::npos);
-  xml.insert(at, R"(<body name="unstable" pos="0 0 -5"><joint type="hinge" axis="0 1 0"
-    stiffness="1e8" springref="0.01"/><geom type="sphere" size="0.05" mass="1" contype="0"
-    conaffinity="0" rgba="0 0 0 0"/></body>)");
+  const std::string xml = testing::WithUnstableSpring(testing::ReadText(s.workcell));
   s.workcell = (dir / "workcell.xml").string();
   std::ofstream(s.workcell) << xml;
   Simulation sim(s);
