@@ -1,9 +1,10 @@
 #include "agent/control_subsystem.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
+#include "grasp/quality.h"
 #include "grasp/task_selection.h"
 #include "grasp/task_wrenches.h"
 
@@ -51,13 +52,14 @@ Behaviour NextBehaviour(Behaviour b) {
 ControlSubsystem::ControlSubsystem(const core::Scenario& scenario, MarkerReceptor& r_cam,
                                    GraspSource& grasps, TaskPlanner& planner,
                                    ManipulatorEffector& e_man, GripperEffector& e_gr,
-                                   ControlConfig config)
+                                   ControlConfig config, GraspTrialRunner* trials)
     : scenario_(scenario),
       r_cam_(r_cam),
       grasps_(grasps),
       planner_(planner),
       e_man_(e_man),
       e_gr_(e_gr),
+      trials_(trials),
       executor_(e_man, e_gr),
       config_(config) {}
 
@@ -143,19 +145,127 @@ core::Status ControlSubsystem::SelectGraspsForTask(const core::ObjectSpec& objec
   return selection.status;
 }
 
-core::Status ControlSubsystem::PlanBestGrasps() {
-  // the manipulation plan for each grasp of G_best; the lowest IK cost wins
+namespace {
+
+// The grasps of G outside G_best that may still be planned when no grasp of G_best yields a plan,
+// best first: the feasible ones in order of M, then the others; grasps with M = 0 cannot resist
+// some wrench of the task at all and are never tried.
+std::vector<int> FallbackOrder(const Memory& m) {
+  std::vector<bool> in_best(m.G.size(), false);
+  for (int i : m.G_best) in_best[i] = true;
+  std::vector<int> order;
+  for (int i = 0; i < int(m.G.size()); ++i)
+    if (!in_best[i] && m.M[i] > 0) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if (m.feasible[a].ok != m.feasible[b].ok) return m.feasible[a].ok;
+    return m.M[a] > m.M[b];
+  });
+  return order;
+}
+
+}  // namespace
+
+planning::ManipulationResult ControlSubsystem::PlanGrasps(const std::vector<int>& indices) {
   std::vector<planning::SelectedGrasp> candidates;
-  for (int i : memory_.G_best) candidates.push_back(PlannerGrasp(memory_.G[i], memory_.M[i]));
-  memory_.planning =
+  for (int i : indices) candidates.push_back(PlannerGrasp(memory_.G[i], memory_.M[i]));
+  planning::ManipulationResult result =
       planner_.Plan(memory_.environment, candidates, e_man_.reading().q, e_gr_.reading().q);
-  if (!memory_.planning.status.ok || memory_.planning.best < 0) {
-    return core::Status::Fail("no plan for any of the " + std::to_string(candidates.size()) +
-                              " grasps of G_best: " + memory_.planning.status.reason);
+  memory_.planning_outcomes.insert(memory_.planning_outcomes.end(), result.outcomes.begin(),
+                                   result.outcomes.end());
+  return result;
+}
+
+core::Wrench ControlSubsystem::WeakestWrench(int grasp) const {
+  // the column of W with the lowest WQ: the wrench that sets the grasp's M
+  const grasp::GraspRecord& g = memory_.G[grasp];
+  int weakest = 0;
+  double worst = INFINITY;
+  for (int k = 0; k < memory_.W.cols(); ++k) {
+    const double q = grasp::WrenchQuality(g.gws, memory_.W.col(k));
+    if (q < worst) worst = q, weakest = k;
   }
-  memory_.P = memory_.planning.plan;
-  memory_.chosen = memory_.G_best[memory_.planning.best];
-  return core::Status::Ok();
+  return memory_.W.col(weakest);
+}
+
+std::optional<TrialVerdict> ControlSubsystem::TrialOf(int grasp) {
+  if (!trials_ || int(memory_.trials.size()) >= config_.max_trials) return std::nullopt;
+  const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
+  const core::Pose X_WO = memory_.environment.Find(object.name)->X_WO;
+  TrialVerdict v = trials_->Trial(object, X_WO, memory_.G[grasp], WeakestWrench(grasp));
+  memory_.trials.push_back({grasp, v});
+  return v;
+}
+
+std::vector<int> ControlSubsystem::NextCandidates(const std::vector<int>& order,
+                                                  std::size_t* next) {
+  // the next batch of G outside G_best in order of M, within the fallback budget
+  const std::size_t budget = std::size_t(config_.fallback_budget);
+  if (*next >= order.size() || memory_.fallback_tried.size() >= budget) return {};
+  const std::size_t n = std::min({std::size_t(config_.fallback_batch), order.size() - *next,
+                                  budget - memory_.fallback_tried.size()});
+  std::vector<int> batch(order.begin() + *next, order.begin() + *next + n);
+  *next += n;
+  memory_.fallback_tried.insert(memory_.fallback_tried.end(), batch.begin(), batch.end());
+  return batch;
+}
+
+core::Status ControlSubsystem::PlanBestGrasps() {
+  // The paper: plan every grasp of G_best, the lowest IK cost wins. Beyond it: the winner is
+  // re-simulated in the hand-only task trial first; a grasp that fails there is set aside and the
+  // planner chooses again among the others. When no grasp of a batch yields a plan (or every
+  // planned one failed its trial), the next grasps of G in order of M, within the fallback budget.
+  const std::vector<int> order = FallbackOrder(memory_);
+  std::size_t next = 0;
+  std::vector<bool> set_aside(memory_.G.size(), false);
+  std::string first_failure;
+  bool g_best_done = false;
+  std::optional<std::pair<int, planning::ManipulationResult>> best_failed_trial;
+  double best_k = -1;
+  while (true) {
+    std::vector<int> batch = g_best_done ? NextCandidates(order, &next) : memory_.G_best;
+    g_best_done = true;
+    if (batch.empty()) break;
+    while (true) {
+      std::vector<int> candidates;
+      for (int i : batch)
+        if (!set_aside[i]) candidates.push_back(i);
+      if (candidates.empty()) break;
+      planning::ManipulationResult result = PlanGrasps(candidates);
+      if (!result.status.ok || result.best < 0) {
+        if (first_failure.empty()) first_failure = result.status.reason;
+        break;
+      }
+      const int chosen = candidates[result.best];
+      const std::optional<TrialVerdict> trial = TrialOf(chosen);
+      if (!trial || trial->passed) {
+        memory_.planning = std::move(result);
+        memory_.P = memory_.planning.plan;
+        memory_.chosen = chosen;
+        return core::Status::Ok();
+      }
+      set_aside[chosen] = true;
+      const double k = trial->held_task ? trial->k_star : -1;
+      if (trial->held_task && k > best_k) best_k = k, best_failed_trial.emplace(chosen, result);
+      if (int(memory_.trials.size()) >= config_.max_trials) break;
+    }
+    if (trials_ && int(memory_.trials.size()) >= config_.max_trials) break;
+  }
+  if (best_failed_trial) {
+    // no grasp passed with the safety factor: the planned one that held the task with the
+    // largest margin
+    memory_.chosen = best_failed_trial->first;
+    memory_.planning = std::move(best_failed_trial->second);
+    memory_.P = memory_.planning.plan;
+    return core::Status::Ok();
+  }
+  if (!memory_.trials.empty() && first_failure.empty())
+    return core::Status::Fail("none of the " + std::to_string(memory_.trials.size()) +
+                              " planned grasps held the task in the hand-only trial (first: " +
+                              memory_.trials.front().second.reason + ")");
+  return core::Status::Fail("no plan for any of the " + std::to_string(memory_.G_best.size()) +
+                            " grasps of G_best (" + first_failure + ") nor for the " +
+                            std::to_string(memory_.fallback_tried.size()) +
+                            " next grasps of G in order of M");
 }
 
 ControlSubsystem::Outcome ControlSubsystem::PlanningBehaviour() {
@@ -183,18 +293,17 @@ ControlSubsystem::Outcome ControlSubsystem::TaskExecutionBehaviour(double t_now)
 }
 
 ControlSubsystem::Outcome ControlSubsystem::GraspVerificationBehaviour() {
-  // B_grver: ||alpha - beta|| < D_max, beta read at the end of the plan
+  // B_grver: alpha (at the grasp) against beta (at the end of the plan), by the scenario's method
   if (!memory_.alpha)
     return core::Status::Fail("the plan had no Grasp action: no tactile snapshot alpha to compare");
   memory_.beta = e_gr_.reading().tactile;
-  memory_.tactile_distance = (*memory_.alpha - *memory_.beta).norm();
-  if (!(memory_.tactile_distance < scenario_.verify_d_max)) {
-    char msg[200];
-    std::snprintf(msg, sizeof(msg),
-                  "tactile readings changed: ||alpha - beta|| = %.3f N/cm^2 >= D_max = %.3f",
-                  memory_.tactile_distance, scenario_.verify_d_max);
-    return core::Status::Fail(msg);
-  }
+  VerificationParams params = config_.verification;
+  params.method = scenario_.verify_method == "distance" ? VerificationMethod::kPaperDistance
+                                                        : VerificationMethod::kPads;
+  params.d_max = scenario_.verify_d_max;
+  memory_.verification = VerifyGrasp(*memory_.alpha, *memory_.beta, params);
+  memory_.tactile_distance = memory_.verification->distance;
+  if (!memory_.verification->held) return core::Status::Fail(memory_.verification->reason);
   return core::Status::Ok();
 }
 

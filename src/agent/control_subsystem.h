@@ -10,12 +10,14 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agent/gripper_effector.h"
 #include "agent/manipulator_effector.h"
 #include "agent/plan_executor.h"
 #include "agent/services.h"
+#include "agent/tactile_verification.h"
 #include "core/scenario.h"
 #include "core/status.h"
 #include "grasp/wrench_space.h"
@@ -55,17 +57,33 @@ struct Memory {
   std::vector<core::Status> feasible;  // hand clear of the static workcell at the grasp
   std::vector<int> G_best;             // indices into G, best first
   double M_best = 0;
-  planning::ManipulationResult planning;  // per-grasp outcomes of the manipulation planner
+  // per-grasp outcomes of the manipulation planner, of the last batch planned (G_best, or the
+  // fallback batch that yielded the plan or was tried last)
+  planning::ManipulationResult planning;
+  std::vector<int> fallback_tried;  // indices into G planned after G_best had no plan, in order
+  // hand-only task trials of the grasps the planner chose, in order (index into G, verdict)
+  std::vector<std::pair<int, TrialVerdict>> trials;
+  // every grasp outcome of every batch planned, in the order planned
+  std::vector<planning::GraspOutcome> planning_outcomes;
   core::Plan P;
   int chosen = -1;                     // index into G of the executed grasp
   std::optional<TactileVector> alpha;  // tactile snapshot taken by Grasp
   double alpha_time = -1;
-  std::optional<TactileVector> beta;  // at the end of the plan
-  double tactile_distance = -1;       // ||alpha - beta||
+  std::optional<TactileVector> beta;               // at the end of the plan
+  double tactile_distance = -1;                    // ||alpha - beta||
+  std::optional<VerificationResult> verification;  // B_grver's pad-by-pad comparison
 };
 
 struct ControlConfig {
   perception::FusionConfig fusion;
+  // The method and D_max come from the scenario's verify: block; the pad thresholds from here.
+  VerificationParams verification;
+  // When no grasp of G_best yields a plan, up to fallback_budget further grasps of G are planned,
+  // fallback_batch at a time, best M first (the paper stops at G_best).
+  int fallback_budget = 30;
+  int fallback_batch = 10;
+  // At most this many hand-only task trials (each ~0.2 s of wall time) before the agent commits.
+  int max_trials = 6;
 };
 
 class ControlSubsystem {
@@ -73,7 +91,7 @@ class ControlSubsystem {
   // References must outlive the subsystem.
   ControlSubsystem(const core::Scenario& scenario, MarkerReceptor& r_cam, GraspSource& grasps,
                    TaskPlanner& planner, ManipulatorEffector& e_man, GripperEffector& e_gr,
-                   ControlConfig config = {});
+                   ControlConfig config = {}, GraspTrialRunner* trials = nullptr);
 
   // One control step at simulated time t_now (before the physics step).
   void Step(double t_now);
@@ -95,6 +113,10 @@ class ControlSubsystem {
   Outcome PlanningBehaviour();
   core::Status SelectGraspsForTask(const core::ObjectSpec& object);
   core::Status PlanBestGrasps();
+  planning::ManipulationResult PlanGrasps(const std::vector<int>& indices);
+  std::vector<int> NextCandidates(const std::vector<int>& order, std::size_t* next);
+  core::Wrench WeakestWrench(int grasp) const;
+  std::optional<TrialVerdict> TrialOf(int grasp);
   Outcome TaskExecutionBehaviour(double t_now);
   Outcome GraspVerificationBehaviour();
   Outcome RunBehaviour(Behaviour b, double t_now);
@@ -107,6 +129,7 @@ class ControlSubsystem {
   TaskPlanner& planner_;
   ManipulatorEffector& e_man_;
   GripperEffector& e_gr_;
+  GraspTrialRunner* trials_;  // none: the paper's choice, without a physics check
   PlanExecutor executor_;
   ControlConfig config_;
   Memory memory_;

@@ -8,12 +8,14 @@
 #include "core/camera.h"
 #include "core/image.h"
 #include "core/pose.h"
+#include "robot/tactile_pads.h"
 
 namespace wg::agent {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Vector7 = Eigen::Matrix<double, 7, 1>;
-using TactileVector = Eigen::Matrix<double, 96, 1>;  // palm, F1, F2, F3 x 24 cells [N/cm^2]
+// palm, F1, F2, F3 x 24 cells [N/cm^2]
+using TactileVector = Eigen::Matrix<double, robot::tactile::kTactileCells, 1>;
 
 struct ArmReading {
   double time = 0;

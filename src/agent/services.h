@@ -62,4 +62,27 @@ class TaskPlanner {
   }
 };
 
+// The physics check of a grasp before the agent commits to it: the hand-only task trial
+// (sim/task_trial.h) of grasp `g` on `object` resting at the perceived X_WO, through the task's
+// poses and wrenches; `weakest_O` is the wrench of W (object frame) with the grasp's lowest WQ.
+struct TrialVerdict {
+  bool passed = false;     // held the task, with the safety factor as margin
+  bool held_task = false;  // held the task itself
+  double k_star = 0;       // measured margin: extra multiples of the weakest wrench held
+  double safety_factor = 0;
+  double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift through the task
+  double normal_force = 0;            // [N] squeeze after closing
+  int contacts = 0;
+  double closed_offset_m = 0, closed_offset_deg = 0;  // hand in O after closing vs the stored X_OE
+  double simulated_seconds = 0, wall_seconds = 0;
+  std::string reason;  // why it did not pass
+};
+
+class GraspTrialRunner {
+ public:
+  virtual ~GraspTrialRunner() = default;
+  virtual TrialVerdict Trial(const core::ObjectSpec& object, const core::Pose& X_WO,
+                             const grasp::GraspRecord& g, const core::Wrench& weakest_O) = 0;
+};
+
 }  // namespace wg::agent

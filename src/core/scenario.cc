@@ -345,8 +345,13 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     if (!(s.planner.inflate >= 0) || !std::isfinite(s.planner.inflate))
       p.Fail("inflate", "must be a finite number >= 0");
   }
-  if (f.Has("verify"))
-    s.verify_d_max = f.Sub("verify").Known({"d_max"}).Positive("d_max", s.verify_d_max);
+  if (f.Has("verify")) {
+    const Fields v = f.Sub("verify").Known({"method", "d_max"});
+    s.verify_method = v.Get<std::string>("method", s.verify_method);
+    if (s.verify_method != "pads" && s.verify_method != "distance")
+      v.Fail("method", "'" + s.verify_method + "' is not one of pads, distance");
+    s.verify_d_max = v.Positive("d_max", s.verify_d_max);
+  }
   if (f.Has("expect")) {
     const Fields e = f.Sub("expect");
     e.Known({"outcome", "failed_behaviour", "held", "grasp_face", "grasp_face_not",

@@ -91,6 +91,9 @@ struct Scenario {
   CameraSpec camera;
   std::optional<TaskSpec> task;
   PlannerSpec planner;
+  // B_grver's test: "pads" (contact presence, pad force and pressure-centre shift) or "distance"
+  // (the paper's ||alpha - beta|| < verify_d_max)
+  std::string verify_method = "pads";
   double verify_d_max = 1.0;
   std::optional<ExpectSpec> expect;  // absent when the scenario has no expect: block
 

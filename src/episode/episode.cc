@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -51,6 +52,20 @@ EpisodeOutcome Outcome(const agent::ControlSubsystem& c, double max_time) {
   return out;
 }
 
+GraspExecution CompareWithStoredGrasp(const sim::Simulation& sim, const agent::Memory& m,
+                                      const std::string& object) {
+  const grasp::GraspRecord& g = m.G[m.chosen];
+  GraspExecution e;
+  const core::Pose X_OE_true = sim.ObjectPose(object).inverse() * sim.arm_state().X_WE;
+  e.X_OE_error = core::ComparePoses(X_OE_true, g.X_OE);
+  e.offset_E = (g.X_OE.inverse() * X_OE_true).translation();
+  e.parts_touching = sim.HandPartsTouching(object);
+  for (const char* part : {"palm", "f1", "f2", "f3"})
+    if (std::find(g.parts.begin(), g.parts.end(), part) != g.parts.end())
+      e.stored_parts.push_back(part);
+  return e;
+}
+
 }  // namespace
 
 EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o) {
@@ -69,7 +84,9 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   SimMarkerReceptor r_cam(sim, cam_config);
   DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, o.progress);
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
-  agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr);
+  SimGraspTrialRunner trials(scenario);
+  agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr, {},
+                            o.grasp_trials ? &trials : nullptr);
   std::unique_ptr<render::VideoRecorder> video = MakeVideo(sim, o);
 
   EpisodeResult r;
@@ -85,6 +102,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     const auto t_step = Clock::now();
     const size_t active = c.history().empty() ? 0 : c.history().size() - 1;
     if (step_seconds.size() <= active) step_seconds.resize(active + 1, 0.0);
+    if (c.memory().alpha && !r.grasp_execution)
+      r.grasp_execution = CompareWithStoredGrasp(sim, c.memory(), object);
     drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
     if (c.finished() && t_finished < 0) t_finished = sim.time();
     if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9) break;

@@ -23,6 +23,9 @@ struct EpisodeOptions {
   double hold = 1.0;       // simulated seconds after the FSM ends, for the physics verdict
   double max_time = 90.0;  // simulated-time limit [s]
   double noise = 0;        // Gaussian pixel noise of the camera [grey levels]
+  // B_plan re-simulates the planner's choice in the hand-only task trial before committing
+  // (false: the paper's choice, unchecked).
+  bool grasp_trials = true;
   // The video: none when `video` is empty; the scenario's camera when `video_camera` is empty.
   std::string video, video_camera;
   double fps = 30;
@@ -56,6 +59,15 @@ struct VideoSummary {
   int frames = 0;
 };
 
+// The grasp as executed against the stored one, from the simulator's truth at the moment the
+// Grasp action took alpha: the hand pose in the object frame and the hand parts touching.
+struct GraspExecution {
+  core::PoseError X_OE_error;                          // true X_OE against the stored X_OE
+  Eigen::Vector3d offset_E = Eigen::Vector3d::Zero();  // the true E's origin in the stored E [m]
+  std::vector<std::string> parts_touching;             // "palm", "f1", "f2", "f3"
+  std::vector<std::string> stored_parts;               // the parts of the stored contacts
+};
+
 struct EpisodeResult {
   core::Scenario scenario;  // as run
   EpisodeOutcome outcome;
@@ -64,6 +76,7 @@ struct EpisodeResult {
   std::string grasp_database;                      // the database file of the task's object
   std::map<std::string, core::Pose> X_WO_initial;  // every object's true pose at t = 0
   PhysicsVerdict physics;
+  std::optional<GraspExecution> grasp_execution;  // when the Grasp action ran
   EpisodeTimings timings;
   std::optional<VideoSummary> video;
 };

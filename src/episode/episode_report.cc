@@ -1,5 +1,6 @@
 #include "episode/episode_report.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wg::episode {
@@ -67,6 +68,20 @@ json PerceptionJson(const EpisodeResult& e) {
   return perception;
 }
 
+double StoredNormalForce(const grasp::GraspRecord& g) {
+  double sum = 0;
+  for (double f : g.normal_forces) sum += f;
+  return sum;
+}
+
+json TrialJson(const agent::TrialVerdict& v);
+
+json ChosenTrialJson(const agent::Memory& m) {
+  for (const auto& [i, v] : m.trials)
+    if (i == m.chosen) return TrialJson(v);
+  return nullptr;  // not trialled (trials off)
+}
+
 json ChosenGraspJson(const agent::Memory& m) {
   const grasp::GraspRecord& g = m.G[m.chosen];
   const planning::GraspOutcome& out = m.planning.outcomes[m.planning.best];
@@ -82,12 +97,42 @@ json ChosenGraspJson(const agent::Memory& m) {
           {"X_OE", PoseJson(g.X_OE)},
           {"contact_centre_O", {centre.x(), centre.y(), centre.z()}},
           {"com_distance", centre.norm()},
-          {"force_closure", g.gws.force_closure}};
+          {"force_closure", g.gws.force_closure},
+          // the GWS's predicted margin: WQ of the weakest task wrench per newton of squeeze (the
+          // L1 GWS bounds the sum of normal forces to 1 N) times the stored squeeze
+          {"stored_normal_force_N", StoredNormalForce(g)},
+          {"k_predicted", m.M[m.chosen] * StoredNormalForce(g)},
+          {"trial", ChosenTrialJson(m)}};
+}
+
+json TrialJson(const agent::TrialVerdict& v) {
+  return {{"passed", v.passed},
+          {"held_task", v.held_task},
+          {"k_star", v.k_star},
+          {"safety_factor", v.safety_factor},
+          {"drift", {{"m", v.drift_m}, {"deg", v.drift_deg}}},
+          {"normal_force_N", v.normal_force},
+          {"contacts", v.contacts},
+          {"closed_vs_stored", {{"m", v.closed_offset_m}, {"deg", v.closed_offset_deg}}},
+          {"simulated_seconds", v.simulated_seconds},
+          {"wall_seconds", v.wall_seconds},
+          {"reason", v.reason}};
+}
+
+json TrialsJson(const agent::Memory& m) {
+  json trials = json::array();
+  for (const auto& [i, v] : m.trials) {
+    json t = TrialJson(v);
+    t["grasp_id"] = m.G[i].id;
+    t["M"] = m.M[i];
+    trials.push_back(t);
+  }
+  return trials;
 }
 
 json PlanningJson(const agent::Memory& m) {
   json outcomes = json::array();
-  for (const auto& out : m.planning.outcomes)
+  for (const auto& out : m.planning_outcomes)
     outcomes.push_back({{"grasp_id", out.grasp_id},
                         {"M", out.M},
                         {"planned", out.planned},
@@ -95,7 +140,13 @@ json PlanningJson(const agent::Memory& m) {
                         {"ik_cost", out.ik_cost},
                         {"failed_step", planning::StepName(out.failed_step)},
                         {"reason", out.status.reason}});
-  return {{"outcomes", outcomes}};
+  std::vector<int> fallback_ids;
+  for (int i : m.fallback_tried) fallback_ids.push_back(m.G[i].id);
+  return {{"outcomes", outcomes},
+          {"G_best_planned",
+           m.fallback_tried.empty() || m.chosen < 0 ||
+               std::find(m.G_best.begin(), m.G_best.end(), m.chosen) != m.G_best.end()},
+          {"fallback_grasp_ids", fallback_ids}};
 }
 
 json PlanJson(const core::Plan& P) {
@@ -104,14 +155,32 @@ json PlanJson(const core::Plan& P) {
   return {{"actions", actions}, {"document", json::parse(core::PlanToJson(P))}};
 }
 
-json VerificationJson(const agent::Memory& m, double d_max) {
-  json v = {{"alpha", std::vector<double>(m.alpha->data(), m.alpha->data() + 96)},
+json PadJson(const agent::PadSummary& p) {
+  json v = {{"force_N", p.force}, {"contact", p.contact}};
+  if (p.force > 0)
+    v["centroid_mm"] =
+        std::vector<double>{p.centroid.x() * 1e3, p.centroid.y() * 1e3, p.centroid.z() * 1e3};
+  return v;
+}
+
+json VerificationJson(const agent::Memory& m, const core::Scenario& s) {
+  json v = {{"alpha", std::vector<double>(m.alpha->data(), m.alpha->data() + m.alpha->size())},
             {"alpha_time", m.alpha_time},
-            {"d_max", d_max}};
-  if (m.beta) {
-    v["beta"] = std::vector<double>(m.beta->data(), m.beta->data() + 96);
-    v["distance"] = m.tactile_distance;
-    v["passed"] = m.tactile_distance < d_max;
+            {"method", s.verify_method},
+            {"d_max", s.verify_d_max}};
+  if (m.beta) v["beta"] = std::vector<double>(m.beta->data(), m.beta->data() + m.beta->size());
+  if (const auto& r = m.verification) {
+    v["distance"] = r->distance;
+    v["passed"] = r->held;
+    v["reason"] = r->reason;
+    json pads = json::array();
+    for (int p = 0; p < int(r->pads.size()); ++p) {
+      pads.push_back({{"pad", agent::PadName(p)},
+                      {"alpha", PadJson(r->pads[p].alpha)},
+                      {"beta", PadJson(r->pads[p].beta)},
+                      {"centroid_shift_mm", r->pads[p].shift * 1e3}});
+    }
+    v["pads"] = pads;
   }
   return v;
 }
@@ -142,9 +211,18 @@ json EpisodeReportJson(const EpisodeResult& e) {
                  {"generated", m.grasps_generated},
                  {"database", e.grasp_database}};
   if (m.chosen >= 0) r["chosen_grasp"] = ChosenGraspJson(m);
+  r["grasp_trials"] = TrialsJson(m);
+  if (const auto& x = e.grasp_execution) {
+    r["grasp_execution"] = {
+        {"X_OE_error", ErrorJson(x->X_OE_error)},
+        {"offset_in_stored_E_m", {x->offset_E.x(), x->offset_E.y(), x->offset_E.z()}},
+        {"parts_touching", x->parts_touching},
+        {"stored_parts", x->stored_parts},
+        {"parts_agree", x->parts_touching == x->stored_parts}};
+  }
   r["planning"] = PlanningJson(m);
   r["plan"] = PlanJson(m.P);
-  if (m.alpha) r["verification"] = VerificationJson(m, e.scenario.verify_d_max);
+  if (m.alpha) r["verification"] = VerificationJson(m, e.scenario);
   r["physics"] = PhysicsJson(e.physics);
   if (e.video) r["video"] = {{"path", e.video->path}, {"frames", e.video->frames}};
   return r;

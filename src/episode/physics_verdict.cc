@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/hold_criterion.h"
+
 namespace wg::episode {
 
 void HandDriftMonitor::Update(bool grasped, const core::Pose& X_WE, const core::Pose& X_WO) {
@@ -22,7 +24,8 @@ PhysicsVerdict JudgePhysics(const HandDriftMonitor& drift, const core::Pose& X_W
   v.final_pose_error = core::ComparePoses(X_WO_final, X_WO_goal);
   v.X_WO_final = X_WO_final;
   v.lifted_m = X_WO_final.translation().z() - X_WO_initial.translation().z();
-  v.held = v.grasped && v.drift_m < 0.01 && v.drift_deg < 10 && v.final_pose_error.position < 0.03;
+  v.held =
+      v.grasped && core::WithinHold(v.drift_m, v.drift_deg) && v.final_pose_error.position < 0.03;
   return v;
 }
 

@@ -90,4 +90,43 @@ planning::ManipulationResult EnvironmentTaskPlanner::Plan(
   return planner.Plan(problem);
 }
 
+SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scenario_(scenario) {
+  const planning::ManipulationOptions planner;  // the values EnvironmentTaskPlanner plans with
+  params_.close_velocity = planner.grasp_finger_velocity;
+  params_.close_current = planner.grasp_finger_current;
+  params_.squeeze = planner.finger_squeeze;
+  params_.spread_velocity = planner.preshape_velocity;
+  params_.spread_current = planner.preshape_current;
+  params_.max_linear_speed = planner.task.max_linear_speed;
+  params_.max_angular_speed = planner.task.max_angular_speed;
+}
+
+agent::TrialVerdict SimGraspTrialRunner::Trial(const core::ObjectSpec& object,
+                                               const core::Pose& X_WO, const grasp::GraspRecord& g,
+                                               const core::Wrench& weakest_O) {
+  sim::TaskTrialSpec spec;
+  spec.object = object;
+  spec.object.X_WO = X_WO;
+  spec.X_WO_task = core::TaskObjectPoses(X_WO, *scenario_.task);
+  for (const core::TaskWrenchSpec& w : scenario_.task->wrenches)
+    if (!w.gravity) spec.user_wrenches.push_back(w);
+  spec.weakest_O = weakest_O;
+  const sim::TaskTrialResult r = sim::RunTaskTrial(spec, g, params_);
+  agent::TrialVerdict v;
+  v.passed = r.passed;
+  v.held_task = r.held_task;
+  v.k_star = r.k_star;
+  v.safety_factor = params_.safety_factor;
+  v.drift_m = r.drift_m;
+  v.drift_deg = r.drift_deg;
+  v.normal_force = r.normal_force;
+  v.contacts = r.contacts;
+  v.closed_offset_m = r.closed_vs_stored.position;
+  v.closed_offset_deg = r.closed_vs_stored.rotation * 180 / M_PI;
+  v.simulated_seconds = r.simulated_seconds;
+  v.wall_seconds = r.wall_seconds;
+  v.reason = r.reason;
+  return v;
+}
+
 }  // namespace wg::episode

@@ -13,6 +13,7 @@
 #include "robot/arm_model.h"
 #include "sim/grasp_generator.h"
 #include "sim/simulation.h"
+#include "sim/task_trial.h"
 
 namespace wg::episode {
 
@@ -74,6 +75,20 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
   planning::LwrIk ik_;
   planning::CollisionWorld world_;
   unsigned seed_;
+};
+
+// The hand-only task trial (sim/task_trial.h) with the scenario's task and the planner's closing
+// and carrying constants, so that the trial grasps and moves as the executed plan will.
+class SimGraspTrialRunner : public agent::GraspTrialRunner {
+ public:
+  explicit SimGraspTrialRunner(const core::Scenario& scenario);
+  agent::TrialVerdict Trial(const core::ObjectSpec& object, const core::Pose& X_WO,
+                            const grasp::GraspRecord& g, const core::Wrench& weakest_O) override;
+  const sim::TaskTrialParams& params() const { return params_; }
+
+ private:
+  const core::Scenario& scenario_;
+  sim::TaskTrialParams params_;
 };
 
 }  // namespace wg::episode

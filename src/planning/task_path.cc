@@ -16,6 +16,32 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
+std::optional<IkSolution> SolveAcrossFreeJoint(const LwrIk& ik, const core::Pose& X_WB,
+                                               const core::Pose& X_from, const core::Pose& X_to,
+                                               const core::Vector7& q_from,
+                                               const TaskPathOptions& options,
+                                               std::vector<core::Vector7>* q_between) {
+  // Before a path is called discontinuous: every free-joint value the arm can reach within one
+  // jump (not only the nearest few increments), and, should the closest solution still be too far,
+  // the sample split into finer steps so the free joint can follow a fast-turning branch.
+  const int wide =
+      static_cast<int>(std::ceil(options.max_joint_jump / ik.options().free_increment));
+  std::optional<IkSolution> s = SolveNear(ik, X_WB, X_to, q_from, options.max_joint_jump, wide);
+  if (s) return s;
+  std::vector<core::Vector7> path;
+  core::Vector7 q = q_from;
+  for (int i = 1; i <= options.split_steps; ++i) {
+    const double u = static_cast<double>(i) / options.split_steps;
+    s = SolveNear(ik, X_WB, core::InterpolatePose(X_from, X_to, u), q, options.max_joint_jump,
+                  wide);
+    if (!s) return std::nullopt;
+    q = s->q;
+    if (i < options.split_steps) path.push_back(q);
+  }
+  q_between->insert(q_between->end(), path.begin(), path.end());
+  return s;
+}
+
 std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, const core::Pose& X_WE,
                                     const core::Vector7& q_prev, double max_jump,
                                     int free_neighbours) {
@@ -74,8 +100,9 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
     for (int i = 1; i <= n; ++i) {
       const core::Pose X = core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n);
       const auto t0 = std::chrono::steady_clock::now();
-      const std::optional<IkSolution> s =
+      std::optional<IkSolution> s =
           SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump, options.free_neighbours);
+      if (!s) s = SolveAcrossFreeJoint(ik, X_WB, X_prev, X, q_prev, options, &out.q);
       ik_time += Seconds(t0);
       ++out.samples;
       if (!s) {

@@ -24,6 +24,9 @@ struct TaskPathOptions {
   double rotation_step = 2.0 * M_PI / 180;  // [rad] between samples
   double max_joint_jump = 0.15;             // [rad] largest joint change between two samples
   int free_neighbours = 2;  // free joint tried at q_prev +- k increments, k = 0..free_neighbours
+  // When no solution is near enough at a sample: every free value within max_joint_jump is
+  // tried, then the sample is split into this many finer steps (see SolveAcrossFreeJoint).
+  int split_steps = 4;
   double max_linear_speed = 0.05;  // [m/s] of E
   double max_angular_speed = 0.5;  // [rad/s] of E
   // The joint speeds implied by the samples must stay below this fraction of the limits.
@@ -56,5 +59,14 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
 std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, const core::Pose& X_WE,
                                     const core::Vector7& q_prev, double max_jump,
                                     int free_neighbours);
+
+// The retry of a sample X_to that SolveNear could not reach from q_from (at X_from): the whole
+// free-joint range within one jump, then the step split into options.split_steps; the split's
+// intermediate configurations are appended to q_between. nullopt: the path is discontinuous here.
+std::optional<IkSolution> SolveAcrossFreeJoint(const LwrIk& ik, const core::Pose& X_WB,
+                                               const core::Pose& X_from, const core::Pose& X_to,
+                                               const core::Vector7& q_from,
+                                               const TaskPathOptions& options,
+                                               std::vector<core::Vector7>* q_between);
 
 }  // namespace wg::planning

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "sim/arm_controller.h"
 
@@ -15,6 +16,13 @@ HandSimulation::HandSimulation(const core::ObjectSpec& object, bool free_object,
   o.X_WO = core::Pose::Identity();
   composed_ = ComposeHandOnlyScene(o, free_object);
   model_ = CompileModel(composed_.xml, composed_.files, "hand-only model of " + object.name);
+  Init();
+}
+
+HandSimulation::HandSimulation(ComposedScene scene, const std::string& what,
+                               const HandControllerParams& hand)
+    : composed_(std::move(scene)), hand_params_(hand) {
+  model_ = CompileModel(composed_.xml, composed_.files, what);
   Init();
 }
 
@@ -80,6 +88,14 @@ core::Pose HandSimulation::ObjectPose() const {
 
 void HandSimulation::PushObject(const Eigen::Vector3d& f_W) {
   for (int i = 0; i < 3; ++i) data_->xfrc_applied[6 * object_body_ + i] = f_W(i);
+}
+
+void HandSimulation::ApplyObjectWrench(const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W) {
+  // xfrc_applied acts at the body's centre of mass (xipos), here the cuboid's centre
+  for (int i = 0; i < 3; ++i) {
+    data_->xfrc_applied[6 * object_body_ + i] = f_W(i);
+    data_->xfrc_applied[6 * object_body_ + 3 + i] = tau_W(i);
+  }
 }
 
 void HandSimulation::Step() {

@@ -32,6 +32,9 @@ class HandSimulation {
   // `hand` sets the simulated controller's constants (the grasp generator's are part of its key).
   explicit HandSimulation(const core::ObjectSpec& object, bool free_object = false,
                           const HandControllerParams& hand = {});
+  // A task trial's model (ComposeHandTaskScene): the object free, gravity on, world axes
+  // everywhere (PlaceHand and SetHandTarget take world poses of E).
+  HandSimulation(ComposedScene scene, const std::string& what, const HandControllerParams& hand);
   // Shares an already compiled model layout: a fresh model copy (the hand controller switches
   // couplings in its model, so every simulation owns one) and data.
   HandSimulation(const HandSimulation& other);
@@ -45,6 +48,8 @@ class HandSimulation {
   core::Pose ObjectPose() const;  // the object's pose in the world
   // Applies a force [N] at the object's centre of mass, world axes (free object only).
   void PushObject(const Eigen::Vector3d& f_W);
+  // Applies a force [N] and a torque [Nm] at the object's centre of mass, world axes.
+  void ApplyObjectWrench(const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W);
 
   // One physics step. Throws SimulationError on divergence (MuJoCo's warning), naming the time.
   void Step();

@@ -199,6 +199,41 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_obj
   return scene;
 }
 
+ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_top_z) {
+  ComposedScene scene;
+  XMLDocument doc, hand;
+  // the hand-only model with gravity and a table under the object, whose contact settings are the
+  // workcell's table_top (a low friction, so that the object's friction decides)
+  doc.Parse(R"(<mujoco model="hand_task_trial">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" impratio="10" noslip_iterations="5"
+          solver="Newton" iterations="50" tolerance="1e-8"/>
+  <size njmax="600" nconmax="150"/>
+  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>
+  <worldbody>
+    <light directional="true" pos="0 0 3" dir="0 0 -1"/>
+    <body name="hand_mocap" mocap="true"/>
+    <body name="hand_base"><freejoint name="hand_free"/></body>
+  </worldbody>
+  <equality><weld name="hand_mocap_weld" body1="hand_mocap" body2="hand_base" solref="0.002 1"/></equality>
+</mujoco>)");
+  XMLElement* table = Add(Section(doc, "worldbody"), "geom");
+  table->SetAttribute("name", "trial_table");
+  table->SetAttribute("type", "box");
+  const Eigen::Vector3d p = object.X_WO.translation();
+  table->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), table_top_z - 0.025)).c_str());
+  table->SetAttribute("size", "0.5 0.5 0.025");
+  table->SetAttribute("friction", "0.1 0.005 0.0001");
+  table->SetAttribute("solref", "0.005 1");
+  table->SetAttribute("solimp", "0.95 0.99 0.001");
+  table->SetAttribute("condim", "4");
+  LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
+  Attach(doc, "hand_only", "hand_base", hand);
+  AddObject(doc, object, scene, true);
+  scene.xml = Print(doc);
+  return scene;
+}
+
 void SaveComposedScene(const ComposedScene& scene, const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   // every file is written before any appears, so a failure leaves none of them

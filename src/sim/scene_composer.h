@@ -24,6 +24,10 @@ ComposedScene ComposeWorkcellScene(const core::Scenario& scenario);
 // or, with free_object, the object on a free joint (the grasp benchmark pulls it out of the hand).
 ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_object = false);
 
+// The hand-only model for a task trial: gravity on, the object free at object.X_WO, resting on a
+// table whose top is at height table_top_z (world z up).
+ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_top_z);
+
 // Writes xml to `path` and the generated files next to it, so that the saved model loads on its
 // own.
 void SaveComposedScene(const ComposedScene& scene, const std::string& path);

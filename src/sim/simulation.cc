@@ -154,6 +154,25 @@ core::Pose Simulation::ObjectPose(const std::string& name) const {
   return BodyPose(name);
 }
 
+std::vector<std::string> Simulation::HandPartsTouching(const std::string& object) const {
+  const int body = RequireId(model_.get(), mjOBJ_BODY, object);
+  std::vector<std::string> out;
+  for (const char* part : {"palm", "f1", "f2", "f3"}) {
+    const std::string prefix = std::string("hand_") + part + "_";
+    for (int i = 0; i < data_->ncon; ++i) {
+      const mjContact& c = data_->contact[i];
+      const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
+      if (b1 != body && b2 != body) continue;
+      const char* other = mj_id2name(model_.get(), mjOBJ_BODY, b1 == body ? b2 : b1);
+      if (other && std::string(other).rfind(prefix, 0) == 0) {
+        out.push_back(part);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void Simulation::SetObjectPose(const std::string& name, const core::Pose& X_WO) {
   if (!scenario_.FindObject(name))
     throw core::InputError(scenario_.file, "objects", "no object named " + name);

@@ -56,6 +56,8 @@ class Simulation {
   // Places a free scenario object at X_WO at rest and recomputes the derived state (positions,
   // contacts, sensors) without advancing time. Throws core::InputError for an unknown object.
   void SetObjectPose(const std::string& name, const core::Pose& X_WO);
+  // The parts of the hand touching the object now, each once, in the order palm, f1, f2, f3.
+  std::vector<std::string> HandPartsTouching(const std::string& object) const;
   // Whether the model has a camera of this name.
   bool HasCamera(const std::string& name) const;
   // Wrench the hand exerts on the arm's flange, from the wrist F/T sensor, expressed in frame E

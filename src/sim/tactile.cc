@@ -6,54 +6,6 @@
 #include "sim/mujoco_handle.h"
 
 namespace wg::sim {
-namespace {
-
-std::array<TactileCell, kCellsPerPad> MakeFingertipCells() {
-  // RCPRG barrett_hand_tactile/src/tactile_geometry.h, mm in the distal (KnuckleThree) frame
-  const double row_x[8] = {22.25, 28.25, 34.25, 40.23, 46.19, 51.08, 53.81, 55.42};
-  const double row_y[8] = {-9.5, -9.5, -9.41, -9.06, -8.36, -7.19, -5.14, -2.13};
-  const double col_z[3] = {5.2, 0.0, -5.2};
-  std::array<TactileCell, kCellsPerPad> cells{};
-  for (int r = 0; r < 8; ++r) {
-    // the pad wraps round the tip: normals of the curved rows point from the tip's centre of
-    // curvature
-    Eigen::Vector3d normal(0, -1, 0);
-    if (r >= 5) normal = Eigen::Vector3d(row_x[r] - 46.0, row_y[r], 0).normalized();
-    for (int c = 0; c < 3; ++c) {
-      TactileCell& cell = cells[3 * r + c];
-      cell.center = Eigen::Vector3d(row_x[r], row_y[r], col_z[c]) * 1e-3;
-      cell.normal = normal;
-      cell.area_cm2 = r < 5 ? 0.55 * 0.47 : 0.30 * 0.47;
-    }
-  }
-  return cells;
-}
-
-std::array<TactileCell, kCellsPerPad> MakePalmCells() {
-  const double row_y[4] = {15.9, 5.3, -5.3, -15.9};
-  const int row_n[4] = {5, 7, 7, 5};
-  std::array<TactileCell, kCellsPerPad> cells{};
-  int i = 0;
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < row_n[r]; ++k) {
-      const double x = (k - (row_n[r] - 1) / 2.0) * 11.0;
-      cells[i++] = {Eigen::Vector3d(x, row_y[r], 77.5) * 1e-3, Eigen::Vector3d::UnitZ(),
-                    1.0 * 0.97};
-    }
-  return cells;
-}
-
-}  // namespace
-
-const std::array<TactileCell, kCellsPerPad>& FingertipCells() {
-  static const auto cells = MakeFingertipCells();
-  return cells;
-}
-const std::array<TactileCell, kCellsPerPad>& PalmCells() {
-  static const auto cells = MakePalmCells();
-  return cells;
-}
-
 TactileSensor::TactileSensor(const mjModel* m) {
   const char* pads[4] = {"palm", "f1", "f2", "f3"};
   for (int p = 0; p < 4; ++p) {

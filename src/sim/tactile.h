@@ -18,25 +18,19 @@
 #include <array>
 #include <vector>
 
+#include "robot/tactile_pads.h"
+
 namespace wg::sim {
 
-constexpr int kCellsPerPad = 24;
-constexpr int kTactileCells = 96;             // order: palm, F1, F2, F3 (the pad index * 24 + cell)
-constexpr double kSpreadSigma = 0.0025;       // [m]
-constexpr double kPressureLsb = 1.0 / 256.0;  // [N/cm^2] per 12-bit count
-constexpr int kPressureMaxCount = 4095;
-
-struct TactileCell {
-  Eigen::Vector3d center;  // in the pad's link frame [m]
-  Eigen::Vector3d normal;  // outward surface normal in the link frame
-  double area_cm2;
-};
-
-// The 24 cells of a fingertip pad in the distal link frame (index = 3 * row + column) and of the
-// palm pad in the palm frame (rows y = +15.9, +5.3, -5.3, -15.9 mm with 5, 7, 7, 5 cells, x
-// ascending).
-const std::array<TactileCell, kCellsPerPad>& FingertipCells();
-const std::array<TactileCell, kCellsPerPad>& PalmCells();
+// The pad layout and the sensor's quantisation are the hand's facts (robot/tactile_pads.h).
+using robot::tactile::FingertipCells;
+using robot::tactile::kCellsPerPad;
+using robot::tactile::kPressureLsb;
+using robot::tactile::kPressureMaxCount;
+using robot::tactile::kTactileCells;
+using robot::tactile::PalmCells;
+using TactileCell = robot::tactile::Cell;
+constexpr double kSpreadSigma = 0.0025;  // [m]
 
 struct TactileReading {
   Eigen::Matrix<double, kTactileCells, 1> pressure;  // [N/cm^2], 12-bit quantised

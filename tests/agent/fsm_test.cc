@@ -283,8 +283,9 @@ class SlippingHand : public testing::FakeHand {
   bool slipped = false;
 };
 
-TEST(Fsm, ChangedTactileReadingFailsInBgrver) {
+void RunSlippingHand(const std::string& method, const std::string& expected_reason) {
   Rig rig;
+  rig.scenario.verify_method = method;
   SlippingHand hand;
   hand.obstacle_ << 1.0, 1.0, 1.0;
   GripperEffector e_gr(hand);
@@ -299,9 +300,18 @@ TEST(Fsm, ChangedTactileReadingFailsInBgrver) {
   }
   ASSERT_NE(c.failure(), nullptr);
   EXPECT_EQ(c.failure()->behaviour, Behaviour::kGraspVerification);
-  EXPECT_NE(c.failure()->reason().find("||alpha - beta||"), std::string::npos)
+  EXPECT_NE(c.failure()->reason().find(expected_reason), std::string::npos)
       << c.failure()->reason();
   EXPECT_GT(c.memory().tactile_distance, 1.0);
+}
+
+TEST(Fsm, ChangedTactileReadingFailsInBgrver) {
+  // the pads that pressed at the grasp are empty at the end: the pad test names the first one
+  RunSlippingHand("pads", "pad F1 lost its contact");
+}
+
+TEST(Fsm, ThePapersDistanceTestIsKeptAsAnOption) {
+  RunSlippingHand("distance", "||alpha - beta||");
 }
 
 TEST(Fsm, ScenarioWithoutTaskFailsAtOnce) {

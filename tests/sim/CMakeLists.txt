@@ -9,6 +9,7 @@ target_compile_definitions(sim_grasp_generator_test PRIVATE WG_BINARY="$<TARGET_
 add_dependencies(sim_grasp_generator_test wrenchgrasp)
 wg_test(sim_grasp_set_key_test SOURCES grasp_set_key_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_grasp_benchmark_test SOURCES grasp_benchmark_test.cc LIBS wg_sim LABELS sim)
+wg_test(sim_task_trial_test SOURCES task_trial_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_xml_test SOURCES xml_wellformed_test.cc LIBS wg_sim tinyxml2 LABELS sim)
 wg_test(sim_buffers_test SOURCES buffers_test.cc LIBS wg_sim LABELS sim)
 wg_test(sim_scene_sanity_test SOURCES scene_sanity_test.cc LIBS wg_sim LABELS sim)

@@ -1,0 +1,70 @@
+// B_grver's test: did the hand keep the object through the task? It compares the tactile snapshot
+// alpha (taken by Grasp) with beta (at the end of the plan).
+//
+// The paper's test, ||alpha - beta|| < D_max over the 96 cells, depends on where a contact sits
+// relative to the 5 mm cells: a fingertip contact that rolls by half a cell as the load comes on
+// moves its pressure from one cell to the next and changes the distance by tens of N/cm^2 while the
+// object is held, so D_max had to be tuned per scenario (1 for a lift, 30 for a push). The pad test
+// here looks at what a slip or a loss does physically instead:
+//   - contact presence: every pad that pressed on the object at the grasp still presses on it
+//     (a lost object leaves its pads empty; a slipping one unloads the pads it slides away from),
+//   - the force each pad carries, relative to alpha (a finger that the object slid out of loses
+//     most of its force; a held grasp under the task's load redistributes, within a factor),
+//   - the shift of each pad's pressure centroid, in millimetres on the pad (an object that slides
+//     or turns in the hand drags the contact along the pad; a held one rolls it by a fraction of a
+//     cell).
+// The thresholds are calibrated on simulated truth (docs/architecture.md, "Tactile verification").
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+#include "agent/hardware.h"
+
+namespace wg::agent {
+
+struct PadSummary {
+  double force = 0;                                    // [N]: sum over cells of pressure x area
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // pressure centroid, pad link frame [m]
+  bool contact = false;                                // force >= the contact threshold
+};
+
+// The four pads (palm, F1, F2, F3) of a tactile vector.
+std::array<PadSummary, robot::tactile::kPads> SummarisePads(const TactileVector& psi,
+                                                            double contact_force);
+
+enum class VerificationMethod {
+  kPads,          // contact presence, pad force ratio and centroid shift (the default)
+  kPaperDistance  // the paper's ||alpha - beta|| < D_max
+};
+// "pads", "distance"
+const char* VerificationMethodName(VerificationMethod m);
+
+struct VerificationParams {
+  VerificationMethod method = VerificationMethod::kPads;
+  double d_max = 1.0;                 // [N/cm^2], the paper's test only
+  double contact_force = 0.25;        // [N] a pad carrying less touches nothing
+  double min_force_ratio = 0.2;       // beta / alpha force of a pad that touched at the grasp
+  double max_centroid_shift = 0.005;  // [m] of a pad's pressure centroid
+};
+
+struct PadChange {
+  PadSummary alpha, beta;
+  double shift = 0;  // [m] |centroid(beta) - centroid(alpha)| when the pad touches in both
+};
+
+struct VerificationResult {
+  bool held = false;
+  std::string reason;  // why not, naming the pad and the figure
+  std::array<PadChange, robot::tactile::kPads> pads;
+  double distance = 0;  // ||alpha - beta|| [N/cm^2], for every method
+};
+
+VerificationResult VerifyGrasp(const TactileVector& alpha, const TactileVector& beta,
+                               const VerificationParams& params);
+
+// "palm", "F1", "F2", "F3"
+const char* PadName(int pad);
+
+}  // namespace wg::agent

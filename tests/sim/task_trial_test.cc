@@ -1,0 +1,119 @@
+// The hand-only task trial against physics outcomes with a known answer: a generated top grasp of
+// the paper's cuboid lifts it with margin; the same grasp on a slippery or a much heavier cuboid,
+// or under a push far beyond the squeeze, loses it; the margin grows as the load shrinks.
+#include "sim/task_trial.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/grasp_generator.h"
+
+namespace wg::sim {
+namespace {
+
+core::ObjectSpec Box() {
+  core::ObjectSpec o;
+  o.name = "box";
+  o.size << 0.06, 0.06, 0.20;
+  o.mass = 0.5;
+  o.friction = 0.8;
+  return o;
+}
+
+const grasp::GraspRecord& TopGrasp() {
+  static const grasp::GraspRecord top = [] {
+    GeneratorParams params;
+    params.rolls_deg = {0};
+    params.standoffs = {0.04};
+    GraspGenerator generator(Box(), params);
+    for (const auto& c : EnumerateCandidates(Box(), params)) {
+      if (c.face != 4 || params.preshapes[c.preshape](0) != 0) continue;  // +z, fingers across
+      const grasp::CandidateResult r = generator.Simulate(c);
+      if (r.grasp && r.grasp->gws.force_closure) return *r.grasp;
+    }
+    throw std::runtime_error("no force-closure top grasp among the candidates");
+  }();
+  return top;
+}
+
+// The cuboid resting on the table at (0.6, 0, 0.85), turned 20 deg about z, lifted by `lift`.
+TaskTrialSpec Lift(const core::ObjectSpec& object, double lift = 0.1) {
+  TaskTrialSpec spec;
+  spec.object = object;
+  spec.object.X_WO = core::Pose::Identity();
+  spec.object.X_WO.linear() =
+      Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitZ()).matrix();
+  spec.object.X_WO.translation() << 0.6, 0, 0.75 + object.size.z() / 2;
+  core::Pose up = spec.object.X_WO;
+  up.translation().z() += lift;
+  spec.X_WO_task = {up};
+  // gravity in O at the lifted pose: the wrench that sets a lift's M
+  spec.weakest_O.setZero();
+  spec.weakest_O.head<3>() = up.linear().transpose() * Eigen::Vector3d(0, 0, -9.81 * object.mass);
+  return spec;
+}
+
+TEST(TaskTrial, TopGraspLiftsThePapersCuboidWithMargin) {
+  const TaskTrialResult r = RunTaskTrial(Lift(Box()), TopGrasp());
+  EXPECT_TRUE(r.closed);
+  EXPECT_TRUE(r.held_task) << r.reason;
+  EXPECT_TRUE(r.passed) << r.reason;
+  EXPECT_GE(r.k_star, TaskTrialParams{}.safety_factor);
+  EXPECT_LT(r.drift_m, 0.01);
+  EXPECT_GT(r.normal_force, 5.0);
+  EXPECT_GE(r.contacts, 2);
+  // closing (<= 3 s), settling, 2 s of lift at 5 cm/s, the margin ramp
+  EXPECT_GT(r.simulated_seconds, 2.0);
+  std::printf(
+      "top grasp %lld: k* %.2f, drift %.1f mm %.1f deg, squeeze %.1f N, %.2f s wall for "
+      "%.1f s simulated\n",
+      (long long)TopGrasp().id, r.k_star, r.drift_m * 1e3, r.drift_deg, r.normal_force,
+      r.wall_seconds, r.simulated_seconds);
+}
+
+TEST(TaskTrial, ASlipperyCuboidSlidesOutOfTheSameGrasp) {
+  core::ObjectSpec slippery = Box();
+  slippery.friction = 0.05;
+  const TaskTrialResult r = RunTaskTrial(Lift(slippery), TopGrasp());
+  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.held_task && r.k_star >= 1.5) << r.reason;
+}
+
+TEST(TaskTrial, ACuboidFarHeavierThanTheSqueezeCanHoldIsLost) {
+  core::ObjectSpec heavy = Box();
+  heavy.mass = 20.0;
+  const TaskTrialResult r = RunTaskTrial(Lift(heavy), TopGrasp());
+  EXPECT_FALSE(r.held_task) << "k* " << r.k_star;
+  EXPECT_FALSE(r.passed);
+}
+
+TEST(TaskTrial, APushFarBeyondTheGraspSlipsAtItsPose) {
+  TaskTrialSpec spec = Lift(Box());
+  core::TaskWrenchSpec push;
+  push.wrench << 0, 150, 0, 0, 0, 0;
+  spec.user_wrenches = {push};
+  const TaskTrialResult r = RunTaskTrial(spec, TopGrasp());
+  EXPECT_FALSE(r.held_task);
+  EXPECT_NE(r.reason.find("task wrench 0 at task pose 0"), std::string::npos) << r.reason;
+}
+
+TEST(TaskTrial, TheMarginGrowsAsTheLoadShrinks) {
+  core::ObjectSpec light = Box(), heavier = Box();
+  light.mass = 0.3;
+  heavier.mass = 1.2;
+  const TaskTrialResult a = RunTaskTrial(Lift(light), TopGrasp());
+  const TaskTrialResult b = RunTaskTrial(Lift(heavier), TopGrasp());
+  ASSERT_TRUE(a.held_task) << a.reason;
+  EXPECT_GE(a.k_star, b.k_star);
+  std::printf("k* %.2f at 0.3 kg, %.2f at 1.2 kg\n", a.k_star, b.k_star);
+}
+
+TEST(TaskTrial, IsDeterministic) {
+  const TaskTrialResult a = RunTaskTrial(Lift(Box()), TopGrasp());
+  const TaskTrialResult b = RunTaskTrial(Lift(Box()), TopGrasp());
+  EXPECT_EQ(a.k_star, b.k_star);
+  EXPECT_EQ(a.drift_m, b.drift_m);
+  EXPECT_EQ(a.normal_force, b.normal_force);
+}
+
+}  // namespace
+}  // namespace wg::sim
