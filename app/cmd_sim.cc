@@ -106,8 +106,9 @@ int RunSim(const SimOptions& o) {
   std::unique_ptr<render::VideoRecorder> video;
   if (!o.video.empty())
     video = std::make_unique<render::VideoRecorder>(
-        sim.model(), o.video, o.video_camera.empty() ? scenario.camera.name : o.video_camera,
-        o.width, o.height, o.fps, o.shadows);
+        sim.mutable_model(), o.video,
+        o.video_camera.empty() ? scenario.camera.name : o.video_camera, o.width, o.height, o.fps,
+        render::VideoStyle{o.shadows, false});
   // the task object (or the first object) is the one logged and judged
   std::string object;
   if (scenario.task)

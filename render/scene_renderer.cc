@@ -44,6 +44,8 @@ core::Image SceneRenderer::Render(const mjData* d, const std::string& camera,
   cam.fixedcamid = id;
   option_.sitegroup[4] = options.show_sites ? 1 : 0;
   for (int g = 0; g < 4; ++g) option_.sitegroup[g] = options.show_sites ? 1 : 0;
+  option_.flags[mjVIS_CONTACTFORCE] = options.contact_forces ? 1 : 0;
+  option_.flags[mjVIS_PERTFORCE] = options.applied_forces ? 1 : 0;
   mjv_updateScene(m_, const_cast<mjData*>(d), &option_, &perturb_, &cam, mjCAT_ALL, &scene_);
   scene_.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = 0;

@@ -15,6 +15,9 @@ namespace wg::render {
 struct RenderOptions {
   bool shadows = false;
   bool show_sites = false;
+  // MuJoCo's arrows for contact forces and for applied external forces (xfrc_applied), scaled by
+  // the model's vis.map.force and vis.scale.forcewidth
+  bool contact_forces = false, applied_forces = false;
   std::string overlay;  // text drawn at the top left (behaviour, time), empty for none
 };
 

@@ -9,6 +9,7 @@ void PlanExecutor::Start(const core::Plan& plan, double t_now) {
   plan_ = plan;
   grasp_.reset();
   grasp_time_ = -1;
+  action_start_time_ = -1;
   manipulator_.SetGrasping(false);
   status_ = {ExecutionState::kRunning, 0, ""};
   action_started_ = false;
@@ -27,6 +28,7 @@ void PlanExecutor::Fail(const std::string& why) {
 void PlanExecutor::StartAction(double t_now) {
   const core::PlanAction& a = plan_.actions[status_.action];
   action_started_ = true;
+  action_start_time_ = t_now;
   if (const auto* mj = std::get_if<core::MoveJointAction>(&a))
     manipulator_.StartJoint(*mj, t_now);
   else if (const auto* mt = std::get_if<core::MoveTaskAction>(&a))

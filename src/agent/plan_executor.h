@@ -29,6 +29,9 @@ class PlanExecutor {
   // One control step: advances the plan, steps both effectors (they command the hardware).
   ExecutionStatus Step(double t_now);
   const ExecutionStatus& status() const { return status_; }
+  // The plan being executed and when its current action (status().action) started, simulated [s].
+  const core::Plan& plan() const { return plan_; }
+  double action_start_time() const { return action_start_time_; }
 
   // The tactile snapshot alpha taken by the Grasp action, when it ran.
   const std::optional<GraspCheck>& grasp() const { return grasp_; }
@@ -44,6 +47,7 @@ class PlanExecutor {
   ExecutionStatus status_;
   std::optional<GraspCheck> grasp_;
   double grasp_time_ = -1;
+  double action_start_time_ = -1;
   bool action_started_ = false;
 };
 

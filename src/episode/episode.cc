@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "episode/run_services.h"
+#include "episode/task_wrench_applier.h"
 #include "render/video_recorder.h"
 #include "sim/agent_hardware.h"
 
@@ -20,20 +21,25 @@ double SecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::unique_ptr<render::VideoRecorder> MakeVideo(const sim::Simulation& sim,
-                                                 const EpisodeOptions& o) {
+// The run's video shows the contact forces and the applied task wrench as MuJoCo's arrows, and
+// the tactile pads as an inset, so a viewer sees why a grasp held or slipped.
+std::unique_ptr<render::VideoRecorder> MakeVideo(sim::Simulation& sim, const EpisodeOptions& o) {
   if (o.video.empty()) return nullptr;
+  render::VideoStyle style;
+  style.forces = true;
   return std::make_unique<render::VideoRecorder>(
-      sim.model(), o.video, o.video_camera.empty() ? sim.scenario().camera.name : o.video_camera,
-      o.width, o.height, o.fps);
+      sim.mutable_model(), o.video,
+      o.video_camera.empty() ? sim.scenario().camera.name : o.video_camera, o.width, o.height,
+      o.fps, style);
 }
 
 void RecordFrame(render::VideoRecorder* video, const sim::Simulation& sim,
                  const agent::ControlSubsystem& c) {
-  if (!video) return;
+  if (!video || !video->Due(sim.time())) return;
   char text[160];
   std::snprintf(text, sizeof(text), "%s   t = %.2f s", agent::BehaviourName(c.state()), sim.time());
-  video->Record(sim.data(), sim.time(), text);
+  const render::TactilePressures pressure = sim.tactile().pressure;
+  video->Record(sim.data(), sim.time(), text, &pressure);
 }
 
 EpisodeOutcome Outcome(const agent::ControlSubsystem& c, double max_time) {
@@ -77,6 +83,7 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   const std::string object = scenario.task->object;
   for (const auto& ob : scenario.objects) r.X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
   HandDriftMonitor drift;
+  TaskWrenchApplier wrenches(sim, *scenario.task);
   double t_finished = -1, physics_seconds = 0;
   std::vector<double> step_seconds;  // per history record: wall time of the steps it was active
   // lockstep: one control step of the agent, then one physics step
@@ -86,8 +93,11 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     const size_t active = c.history().empty() ? 0 : c.history().size() - 1;
     if (step_seconds.size() <= active) step_seconds.resize(active + 1, 0.0);
     drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
+    wrenches.Step(c.executor());
     if (c.finished() && t_finished < 0) t_finished = sim.time();
-    if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9) break;
+    // a wrench window that has begun is judged to its end, even past the hold
+    if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9 && !wrenches.active()) break;
+    if (o.on_step) o.on_step(sim);
     RecordFrame(video.get(), sim, c);
     const auto t0 = Clock::now();
     sim.Step();
@@ -113,7 +123,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   r.grasp_database = grasps.DatabasePath(*scenario.FindObject(object));
   const core::Pose& X_WO_true0 = r.X_WO_initial.at(object);
   const core::Pose X_WO_goal = core::TaskObjectPoses(X_WO_true0, *scenario.task).back();
-  r.physics = JudgePhysics(drift, X_WO_true0, sim.ObjectPose(object), X_WO_goal);
+  r.physics = JudgePhysics(drift, X_WO_true0, sim.ObjectPose(object), X_WO_goal, wrenches.applied(),
+                           wrenches.scheduled());
   if (video) r.video = VideoSummary{o.video, video->frames()};
   return r;
 }

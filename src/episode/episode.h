@@ -4,6 +4,7 @@
 // held for a while; the verdict comes from the simulator's truth, not the agent's belief.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "core/scenario.h"
 #include "episode/physics_verdict.h"
 #include "sim/grasp_generator.h"
+#include "sim/simulation.h"
 
 namespace wg::episode {
 
@@ -29,6 +31,9 @@ struct EpisodeOptions {
   int width = 640, height = 480;
   // Called while a missing grasp set is generated (the caller's progress bar); may be empty.
   sim::ProgressFn progress;
+  // Called once per step with the state the next physics step starts from (the agent's commands
+  // and the task's wrench set), for tests and tools that watch the physics; may be empty.
+  std::function<void(const sim::Simulation&)> on_step;
 };
 
 // How the FSM ended. A run that did not finish within max_time is a failure of the behaviour it

@@ -116,13 +116,34 @@ json VerificationJson(const agent::Memory& m, double d_max) {
   return v;
 }
 
+// each window of the task's user wrenches: where and when it acted, and what it did to the grasp
+json AppliedWrenchesJson(const std::vector<AppliedWrench>& wrenches) {
+  json out = json::array();
+  for (const AppliedWrench& a : wrenches)
+    out.push_back({{"pose", a.window.pose},
+                   {"wrench", a.window.wrench},
+                   {"force", {a.w(0), a.w(1), a.w(2)}},
+                   {"torque", {a.w(3), a.w(4), a.w(5)}},
+                   {"frame", a.frame},
+                   {"t_start", a.window.t_start},
+                   {"t_end", a.window.t_end},
+                   {"started", a.started},
+                   {"completed", a.completed},
+                   {"drift", {{"m", a.drift_m}, {"deg", a.drift_deg}}},
+                   {"peak_force", a.peak_force},
+                   {"peak_torque", a.peak_torque}});
+  return out;
+}
+
 json PhysicsJson(const PhysicsVerdict& p) {
   return {{"held", p.held},
           {"grasped", p.grasped},
           {"object_to_hand_drift", {{"m", p.drift_m}, {"deg", p.drift_deg}}},
           {"final_pose_error", ErrorJson(p.final_pose_error)},
           {"object_final", PoseJson(p.X_WO_final)},
-          {"lifted_m", p.lifted_m}};
+          {"lifted_m", p.lifted_m},
+          {"wrenches_scheduled", p.wrenches_scheduled},
+          {"applied_wrenches", AppliedWrenchesJson(p.wrenches)}};
 }
 
 }  // namespace

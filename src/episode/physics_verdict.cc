@@ -14,7 +14,8 @@ void HandDriftMonitor::Update(bool grasped, const core::Pose& X_WE, const core::
 }
 
 PhysicsVerdict JudgePhysics(const HandDriftMonitor& drift, const core::Pose& X_WO_initial,
-                            const core::Pose& X_WO_final, const core::Pose& X_WO_goal) {
+                            const core::Pose& X_WO_final, const core::Pose& X_WO_goal,
+                            const std::vector<AppliedWrench>& wrenches, int scheduled) {
   PhysicsVerdict v;
   v.grasped = drift.grasped();
   v.drift_m = drift.worst_m();
@@ -22,7 +23,14 @@ PhysicsVerdict JudgePhysics(const HandDriftMonitor& drift, const core::Pose& X_W
   v.final_pose_error = core::ComparePoses(X_WO_final, X_WO_goal);
   v.X_WO_final = X_WO_final;
   v.lifted_m = X_WO_final.translation().z() - X_WO_initial.translation().z();
-  v.held = v.grasped && v.drift_m < 0.01 && v.drift_deg < 10 && v.final_pose_error.position < 0.03;
+  v.wrenches_scheduled = scheduled;
+  v.wrenches = wrenches;
+  // a grasp is judged under the task's wrenches only when every one of them has acted in full
+  const bool all_applied = int(wrenches.size()) == scheduled &&
+                           std::all_of(wrenches.begin(), wrenches.end(),
+                                       [](const AppliedWrench& a) { return a.completed; });
+  v.held = v.grasped && v.drift_m < 0.01 && v.drift_deg < 10 &&
+           v.final_pose_error.position < 0.03 && all_applied;
   return v;
 }
 

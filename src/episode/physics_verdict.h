@@ -3,20 +3,43 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/pose.h"
+#include "core/task_wrench_schedule.h"
+#include "core/wrench.h"
 
 namespace wg::episode {
 
+// One window of the schedule and what happened in it.
+struct AppliedWrench {
+  core::WrenchWindow window;  // task pose, index into task.wrenches, t_start / t_end (simulated)
+  core::Wrench w = core::Wrench::Zero();  // as stated: [f; tau] about the centre of mass
+  std::string frame;                      // "world" or "object"
+  // started: the carry was still running when the window began (a window, once begun, runs to
+  // its end whatever the agent does: the push is external); completed: its end was reached
+  bool started = false, completed = false;
+  // worst object-to-hand drift during the window against the object's pose in the hand just
+  // before it
+  double drift_m = 0, drift_deg = 0;
+  // largest applied force [N] and torque [Nm], read back from the simulator's external wrench
+  double peak_force = 0, peak_torque = 0;
+  core::Pose X_EO_before = core::Pose::Identity();  // the drift's reference
+};
+
 struct PhysicsVerdict {
-  // grasped, never more than 1 cm / 10 deg off its place in the hand, and where the task wanted
-  // it at the end (within 3 cm: the impedance sag of a lift is ~1 cm)
+  // grasped, never more than 1 cm / 10 deg off its place in the hand (the task's wrench windows
+  // included), every scheduled wrench applied to its end, and where the task wanted it at the end
+  // (within 3 cm: the impedance sag of a lift is ~1 cm)
   bool held = false;
   bool grasped = false;  // the agent took its tactile snapshot alpha (the Grasp action ended)
   double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift since the grasp
   core::PoseError final_pose_error;   // final object pose against the task's goal
   core::Pose X_WO_final = core::Pose::Identity();
-  double lifted_m = 0;  // final minus initial height of the object
+  double lifted_m = 0;                  // final minus initial height of the object
+  int wrenches_scheduled = 0;           // task poses x user wrenches
+  std::vector<AppliedWrench> wrenches;  // the task's user wrenches as applied
 };
 
 // Follows the object's pose in the hand E from the grasp on.
@@ -34,8 +57,9 @@ class HandDriftMonitor {
 };
 
 // X_WO_initial and X_WO_final: the object's true poses at the start and the end; X_WO_goal: the
-// last pose of the task.
+// last pose of the task; `wrenches` the windows of the task's user wrenches, of `scheduled`.
 PhysicsVerdict JudgePhysics(const HandDriftMonitor& drift, const core::Pose& X_WO_initial,
-                            const core::Pose& X_WO_final, const core::Pose& X_WO_goal);
+                            const core::Pose& X_WO_final, const core::Pose& X_WO_goal,
+                            const std::vector<AppliedWrench>& wrenches = {}, int scheduled = 0);
 
 }  // namespace wg::episode

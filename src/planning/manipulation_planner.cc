@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/task_wrench_schedule.h"
 #include "planning/reach.h"
 #include "robot/barrett_hand.h"
 
@@ -61,6 +62,7 @@ ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const Co
                            "'" + scenario.task->object + "' is not an object of the scenario");
   p.X_WO_task = core::TaskObjectPoses(world.objects()[p.object].X_WO, *scenario.task);
   for (const core::TaskPoseSpec& t : scenario.task->poses) p.task_durations.push_back(t.duration);
+  p.task_pose_dwell = core::TaskPoseDwell(*scenario.task);
   p.q_start = scenario.robot.q0;
   p.hand_start = scenario.robot.hand_q0;
   p.grasps = std::move(grasps);
@@ -182,7 +184,8 @@ class GraspSteps {
     close.current << options_.preshape_current, options_.grasp_finger_current,
         options_.grasp_finger_current, options_.grasp_finger_current;
     core::MoveTaskAction carry;
-    carry.s_r = m.task.s_r;
+    // the hand holds still at each task pose while the task's wrenches act (none for gravity only)
+    carry.s_r = core::WithTaskPoseDwells(m.task.s_r, problem_.task_pose_dwell);
     out_.plan.actions = {preshape, move, approach, close, core::GraspAction{}, carry};
     out_.status = core::Status::Ok();
     out_.failed_step = PlanStep::kNone;

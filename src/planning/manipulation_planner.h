@@ -11,7 +11,8 @@
 //      a pre-grasp configuration, then <MoveTask> the straight approach to the grasp pose;
 //   4. <MoveGripper, q_gr + squeeze> and <Grasp>: from here the object is attached to E;
 //   5. <MoveTask, s_r> along T with the object attached (X_WE_k = X_WO_k X_OE), sampled and checked
-//      with the IK closest to the previous sample.
+//      with the IK closest to the previous sample; when the task has user wrenches, a dwell at
+//      each task pose while they act (core/task_wrench_schedule.h).
 // Addition to the paper (steps 1/3): the paper's BiRRT goes straight to the grasp configuration,
 // i.e. it plans a joint-space motion whose last part wraps the open hand around the object, which
 // the inflated object model forbids and which, executed, sweeps the fingers sideways into the
@@ -55,6 +56,9 @@ struct ManipulationProblem {
   int object = -1;                     // index into the world's objects (its pose: the world's)
   std::vector<core::Pose> X_WO_task;   // T: object poses to move through
   std::vector<double> task_durations;  // per pose of T [s]; <= 0 or absent: speed limits decide
+  // [s] the carry holds still at each pose of T while the task's user wrenches act on the object
+  // (core/task_wrench_schedule.h); 0: no dwell (a task with gravity only)
+  double task_pose_dwell = 0;
   core::Vector7 q_start = core::Vector7::Zero();
   HandConfig hand_start = HandConfig::Zero();
   std::vector<SelectedGrasp> grasps;

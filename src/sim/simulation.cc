@@ -168,6 +168,20 @@ void Simulation::SetObjectPose(const std::string& name, const core::Pose& X_WO) 
   mj_forward(model_.get(), data_.get());
 }
 
+void Simulation::SetObjectExternalWrench(const std::string& name, const core::Wrench& w_W) {
+  if (!scenario_.FindObject(name))
+    throw core::InputError(scenario_.file, "objects", "no object named " + name);
+  const int b = RequireId(model_.get(), mjOBJ_BODY, name);
+  for (int i = 0; i < 6; ++i) data_->xfrc_applied[6 * b + i] = w_W(i);
+}
+
+core::Wrench Simulation::ObjectExternalWrench(const std::string& name) const {
+  if (!scenario_.FindObject(name))
+    throw core::InputError(scenario_.file, "objects", "no object named " + name);
+  const int b = RequireId(model_.get(), mjOBJ_BODY, name);
+  return Eigen::Map<const core::Wrench>(data_->xfrc_applied + 6 * b);
+}
+
 bool Simulation::HasCamera(const std::string& name) const {
   return mj_name2id(model_.get(), mjOBJ_CAMERA, name.c_str()) >= 0;
 }

@@ -56,6 +56,14 @@ class Simulation {
   // Places a free scenario object at X_WO at rest and recomputes the derived state (positions,
   // contacts, sensors) without advancing time. Throws core::InputError for an unknown object.
   void SetObjectPose(const std::string& name, const core::Pose& X_WO);
+  // The external wrench on a scenario object for the steps that follow (until set again): force
+  // and torque in world axes, the torque about the object's centre of mass. It is written to
+  // MuJoCo's xfrc_applied of the object's body, which MuJoCo applies at the body's centre of mass
+  // (xipos, in mj_xfrcAccumulate), and the composed object's inertial frame is its body frame O,
+  // so no lever arm is added. Throws core::InputError for an unknown object.
+  void SetObjectExternalWrench(const std::string& name, const core::Wrench& w_W);
+  // The wrench as MuJoCo holds it (xfrc_applied), in the same convention.
+  core::Wrench ObjectExternalWrench(const std::string& name) const;
   // Whether the model has a camera of this name.
   bool HasCamera(const std::string& name) const;
   // Wrench the hand exerts on the arm's flange, from the wrist F/T sensor, expressed in frame E
