@@ -10,6 +10,7 @@
 
 #include "common/workcell_edits.h"
 #include "core/error.h"
+#include "core/task_wrench_schedule.h"
 #include "episode/episode_report.h"
 #include "sim/simulation_error.h"
 
@@ -51,6 +52,14 @@ TEST(RunEpisode, LiftUpSucceedsHeldWithATopGrasp) {
   EXPECT_LT(p.drift_m, 0.01);
   EXPECT_LT(p.final_pose_error.position, 0.03);
   EXPECT_GT(p.lifted_m, 0.05);
+  // gravity only: no wrench applied by the episode, and a carry without dwells (one waypoint per
+  // task pose, as before wrenches were applied)
+  EXPECT_EQ(p.wrenches_scheduled, 0);
+  EXPECT_TRUE(p.wrenches.empty());
+  const int carry = core::CarryActionIndex(result.memory.P);
+  ASSERT_GE(carry, 0);
+  EXPECT_EQ(std::get<core::MoveTaskAction>(result.memory.P.actions[carry]).s_r.size(),
+            result.scenario.task->poses.size());
 
   // the grasp the scenario expects: on the top face
   const agent::Memory& m = result.memory;
@@ -67,6 +76,7 @@ TEST(RunEpisode, LiftUpSucceedsHeldWithATopGrasp) {
   EXPECT_EQ(r.at("grasps").at("database"), result.grasp_database);
   EXPECT_EQ(r.at("behaviours").size(), result.history.size());
   EXPECT_FALSE(r.contains("video"));
+  EXPECT_TRUE(r.at("physics").at("applied_wrenches").empty());
 }
 
 TEST(RunEpisode, RejectsAScenarioWithoutATask) {

@@ -180,6 +180,38 @@ TEST_F(Manipulation, PlanningStopsWhenNoGraspLeftCanWinAndChoosesAsIfAllWerePlan
   for (const GraspOutcome& o : all.outcomes) EXPECT_TRUE(o.planned);
 }
 
+// A task with a user wrench holds the hand still at each task pose while it acts (a dwell of the
+// window's length after the task-pose waypoint); everything else of the plan is the gravity-only
+// plan's, and a gravity-only task gets no dwell.
+TEST_F(Manipulation, UserWrenchesAddADwellAtEachTaskPoseAndNothingElse) {
+  const SelectedGrasp g = TopGrasp(world_, 0);
+  const ManipulationResult plain = planner_.Plan(ProblemFromScenario(scenario_, world_, {g}));
+  core::Scenario pushed = scenario_;
+  core::TaskWrenchSpec push;
+  push.wrench << 0, 10, 0, 0, 0, 0;
+  pushed.task->wrenches.push_back(push);
+  const ManipulationResult dwelling = planner_.Plan(ProblemFromScenario(pushed, world_, {g}));
+  ASSERT_TRUE(plain.status.ok) << plain.status.reason;
+  ASSERT_TRUE(dwelling.status.ok) << dwelling.status.reason;
+  const auto& a = plain.plan.actions;
+  const auto& b = dwelling.plan.actions;
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i + 1 < a.size(); ++i) {
+    core::Plan pa, pb;
+    pa.actions = {a[i]};
+    pb.actions = {b[i]};
+    EXPECT_EQ(core::PlanToJson(pa), core::PlanToJson(pb)) << i;
+  }
+  const auto& carry = std::get<core::MoveTaskAction>(a.back());
+  const auto& carry_pushed = std::get<core::MoveTaskAction>(b.back());
+  ASSERT_EQ(carry.s_r.size(), scenario_.task->poses.size());
+  ASSERT_EQ(carry_pushed.s_r.size(), 2 * scenario_.task->poses.size());
+  EXPECT_EQ(carry_pushed.s_r[0].t, carry.s_r[0].t);
+  EXPECT_TRUE(carry_pushed.s_r[0].X_WE.isApprox(carry.s_r[0].X_WE));
+  EXPECT_TRUE(carry_pushed.s_r[1].X_WE.isApprox(carry.s_r[0].X_WE));
+  EXPECT_DOUBLE_EQ(carry_pushed.s_r[1].t, 2.0);  // ramp on 0.5 s, hold 1 s, ramp off 0.5 s
+}
+
 TEST_F(Manipulation, TaskPathThroughTheTableFailsAtStepFive) {
   core::Scenario s = scenario_;
   s.task->poses = {core::TaskPoseSpec{}};
