@@ -20,7 +20,7 @@ struct VideoStyle {
   bool forces = false;
 };
 
-constexpr double kArrowMetresPerNewton = 0.005;  // a 10 N push: 5 cm; a 40 N contact: 20 cm
+constexpr double kArrowMetresPerNewton = 0.01;  // a 10 N push: 10 cm; a 30 N contact: 30 cm
 constexpr double kArrowWidth = 0.008;            // [m]
 
 class VideoRecorder {
