@@ -21,7 +21,7 @@ struct VideoStyle {
 };
 
 constexpr double kArrowMetresPerNewton = 0.01;  // a 10 N push: 10 cm; a 30 N contact: 30 cm
-constexpr double kArrowWidth = 0.008;            // [m]
+constexpr double kArrowWidth = 0.008;           // [m]
 
 class VideoRecorder {
  public:
