@@ -25,7 +25,6 @@ task:
     - gravity
     - {force: [0, 10, 0], torque: [0, 0, 0], frame: world}
 planner: {gamma: 0.9, free_joint: 2, free_joint_increment: 0.01, inflate: 0.01}
-# the side grasp re-seats its fingertips as the load comes on (||alpha - beta|| = 23 N/cm^2 with the
-# object held, 0.2 mm drift); a dropped object gives ||alpha|| = 40 N/cm^2, so 30 still tells them apart
-verify: {d_max: 30.0}
+# The push acts in the physics (ramped on over 0.5 s, held 1 s, ramped off) at the task pose;
+# the agent re-simulates its choice in the hand-only task trial and takes a grasp that holds it.
 expect: {outcome: success, held: true, grasp_face_not: +z}

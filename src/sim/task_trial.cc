@@ -121,7 +121,7 @@ TaskTrialResult RunTaskTrial(const TaskTrialSpec& spec, const grasp::GraspRecord
     X_WE = X_next;
     for (std::size_t j = 0; j < spec.user_wrenches.size(); ++j) {
       const core::TaskWrenchSpec& w = spec.user_wrenches[j];
-      for (double t = 0; t < core::kWrenchWindowSeconds; t += dt) {
+      for (double t = 0; t < core::kWrenchWindow; t += dt) {
         const double s = core::WrenchProfile(t);
         if (!trial.Step(UserWrenchAt(w, s, true), UserWrenchAt(w, s, false)))
           return finish("slipped under task wrench " + std::to_string(j) + " at task pose " +
