@@ -39,6 +39,8 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# PLplot (Debian libplplot-dev; PNG through plplot-driver-cairo) for src/plot.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 # Warnings for project code only (third-party headers come in as SYSTEM).
 set(WG_WARNINGS -Wall -Wextra)
@@ -67,7 +69,7 @@ function(wg_module name)
   target_compile_definitions(wg_${name} PUBLIC WG_SOURCE_DIR="${WG_SOURCE_DIR}")
 endfunction()
 
-foreach(module core robot grasp planning perception sim agent episode)
+foreach(module core robot grasp planning perception sim agent episode variants plot benchmark)
   add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(render)

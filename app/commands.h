@@ -22,5 +22,7 @@ void RegisterGws(CLI::App& root, Registry& registry);
 void RegisterPlan(CLI::App& root, Registry& registry);
 void RegisterPerceive(CLI::App& root, Registry& registry);
 void RegisterGrasps(CLI::App& root, Registry& registry);
+void RegisterScenarios(CLI::App& root, Registry& registry);
+void RegisterBench(CLI::App& root, Registry& registry);
 
 }  // namespace wg::app

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   wg::app::RegisterPlan(root, registry);
   wg::app::RegisterPerceive(root, registry);
   wg::app::RegisterGrasps(root, registry);
+  wg::app::RegisterScenarios(root, registry);
+  wg::app::RegisterBench(root, registry);
 
   try {
     root.parse(argc, argv);

@@ -11,7 +11,7 @@ packages=(
   libosmesa6-dev libopencv-dev libapriltag-dev libqhull-dev libgtest-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libsqlite3-dev libcli11-dev libspdlog-dev ffmpeg
-  libglpk-dev liborocos-kdl-dev clang-format clang libclang-rt-14-dev
+  libglpk-dev liborocos-kdl-dev clang-format clang libclang-rt-14-dev libplplot-dev plplot-driver-cairo
 )
 
 missing=()

@@ -50,4 +50,22 @@ double UpperMedian(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * double(v.size() - 1);
+  const size_t below = static_cast<size_t>(std::floor(rank));
+  const size_t above = std::min(below + 1, v.size() - 1);
+  return v[below] + (rank - double(below)) * (v[above] - v[below]);
+}
+
+ProportionInterval WilsonInterval(int successes, int trials, double z) {
+  assert(successes >= 0 && successes <= trials);
+  if (trials <= 0) return {0, 1};
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 }  // namespace wg::core

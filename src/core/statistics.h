@@ -1,4 +1,5 @@
-// Summary statistics of samples for the benchmarks and tests: ranks, rank correlation, medians.
+// Summary statistics of samples for the benchmarks and tests: ranks, rank correlation, medians,
+// percentiles and binomial confidence intervals.
 #pragma once
 
 #include <vector>
@@ -16,5 +17,18 @@ double SpearmanCorrelation(const std::vector<double>& a, const std::vector<doubl
 double Median(std::vector<double> v);
 // The middle value, the upper of the two middle values for an even count; 0 when empty.
 double UpperMedian(std::vector<double> v);
+
+// The p-th percentile (p in [0, 100]) by linear interpolation between closest ranks (the
+// "linear" method of NumPy and R's type 7); 0 when empty.
+double Percentile(std::vector<double> v, double p);
+
+// A two-sided confidence interval of a binomial proportion.
+struct ProportionInterval {
+  double lo = 0, hi = 0;
+};
+// Wilson's score interval for `successes` of `trials` at the normal quantile z (1.959964 for
+// 95 %): unlike the Wald interval it stays within [0, 1] and keeps its coverage near 0 and 1 and
+// for few trials. [0, 1] when there are no trials. Precondition: 0 <= successes <= trials.
+ProportionInterval WilsonInterval(int successes, int trials, double z = 1.959963984540054);
 
 }  // namespace wg::core

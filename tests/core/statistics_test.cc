@@ -39,5 +39,37 @@ TEST(Median, OddEvenAndEmpty) {
   EXPECT_EQ(UpperMedian({}), 0);
 }
 
+TEST(Percentile, InterpolatesBetweenClosestRanks) {
+  // sorted 1 2 3 4: the 90th percentile sits at rank 0.9 * 3 = 2.7, between 3 and 4
+  EXPECT_DOUBLE_EQ(Percentile({4, 1, 3, 2}, 90), 3.7);
+  EXPECT_DOUBLE_EQ(Percentile({4, 1, 3, 2}, 50), Median({4, 1, 3, 2}));
+  EXPECT_DOUBLE_EQ(Percentile({4, 1, 3, 2}, 100), 4);
+  EXPECT_EQ(Percentile({}, 90), 0);
+}
+
+// Newcombe, "Two-sided confidence intervals for the single proportion: comparison of seven
+// methods", Statistics in Medicine 17 (1998), Table II, method 3 (score, no continuity
+// correction): 81/263 -> 0.2553-0.3662, 15/148 -> 0.0624-0.1605, 0/20 -> 0-0.1611.
+TEST(Wilson, MatchesNewcombesTable) {
+  const ProportionInterval a = WilsonInterval(81, 263);
+  EXPECT_NEAR(a.lo, 0.2553, 5e-5);
+  EXPECT_NEAR(a.hi, 0.3662, 5e-5);
+  const ProportionInterval b = WilsonInterval(15, 148);
+  EXPECT_NEAR(b.lo, 0.0624, 5e-5);
+  EXPECT_NEAR(b.hi, 0.1605, 5e-5);
+  const ProportionInterval c = WilsonInterval(0, 20);
+  EXPECT_NEAR(c.lo, 0.0, 1e-12);
+  EXPECT_NEAR(c.hi, 0.1611, 5e-5);
+}
+
+TEST(Wilson, SymmetricUnderSwappingSuccessesAndFailuresAndEmptyIsEverything) {
+  const ProportionInterval a = WilsonInterval(3, 10), b = WilsonInterval(7, 10);
+  EXPECT_NEAR(a.lo, 1 - b.hi, 1e-12);
+  EXPECT_NEAR(a.hi, 1 - b.lo, 1e-12);
+  const ProportionInterval none = WilsonInterval(0, 0);
+  EXPECT_EQ(none.lo, 0);
+  EXPECT_EQ(none.hi, 1);
+}
+
 }  // namespace
 }  // namespace wg::core
