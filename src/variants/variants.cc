@@ -96,7 +96,7 @@ std::vector<core::MarkerSpec> RescaleMarkers(const core::ObjectSpec& base,
     const double side = FaceSide(m.face, size);
     const double scaled = m.size * side / FaceSide(m.face, base.size);
     const double fits = (side - 2 * kMarkerMargin) * 8.0 / 10.0;
-    m.size = std::floor(std::min(scaled, fits) / kLengthSteps) * kLengthStep;
+    m.size = std::floor(std::min(scaled, fits) * kLengthSteps) / kLengthSteps;
     m.X_OM = core::MarkerPoseOnFace(m.face, size, "", "");
   }
   return out;
