@@ -27,10 +27,10 @@ std::string SelfPath() {
 }
 
 void PrintResult(const benchmark::BenchAgentOptions& o, const benchmark::BenchAgentResult& r) {
-  std::cout << "bench agent: " << r.scenarios << " scenarios, " << r.selected
-            << " in this shard, " << r.already_done << " already had a report, " << r.ran
-            << " run (" << r.errors << " ended in an error), " << r.grasp_sets << " grasp sets ("
-            << r.grasp_sets_generated << " generated)\n";
+  std::cout << "bench agent: " << r.scenarios << " scenarios, " << r.selected << " in this shard, "
+            << r.already_done << " already had a report, " << r.ran << " run (" << r.errors
+            << " ended in an error), " << r.grasp_sets << " grasp sets (" << r.grasp_sets_generated
+            << " generated)\n";
   if (o.generate_only) return;
   if (!r.summary_written) {
     std::cout << "  " << r.missing_reports.size()

@@ -12,7 +12,8 @@ function(wg_test name)
                        PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir core robot grasp planning perception sim agent episode app scenarios)
+foreach(dir core robot grasp planning perception sim agent episode app scenarios variants plot
+        benchmark)
   add_subdirectory(${dir})
 endforeach()
 

@@ -39,9 +39,9 @@ int MakeGraspSets(const std::vector<GraspSetNeed>& sets, const BenchAgentOptions
     const std::string label = "grasp set " + std::to_string(i + 1) + "/" +
                               std::to_string(sets.size()) + " " +
                               fs::path(sets[i].path).filename().string();
-    episode::DatabaseGraspSource source(DbDir(o), sim::GeneratorParams{}, o.jobs,
-                                        o.generation_progress ? o.generation_progress(label)
-                                                              : sim::ProgressFn{});
+    episode::DatabaseGraspSource source(
+        DbDir(o), sim::GeneratorParams{}, o.jobs,
+        o.generation_progress ? o.generation_progress(label) : sim::ProgressFn{});
     const agent::GraspSet set = source.Load(sets[i].object, [](int, int) {});
     if (!set.status.ok) throw std::runtime_error(label + ": " + set.status.reason);
     generated += set.generated;
@@ -64,12 +64,9 @@ std::string LastErrorLine(const std::string& log) {
 
 void WriteErrorRecord(const std::string& out, const BenchScenario& s, const ChildResult& r) {
   const std::string log = LogPath(out, s.scenario.name);
-  const json j = {{"scenario", s.scenario.name},
-                  {"outcome", "error"},
-                  {"exit_code", r.exit_code},
-                  {"signal", r.signal},
-                  {"reason", LastErrorLine(log)},
-                  {"log", log}};
+  const json j = {{"scenario", s.scenario.name},  {"outcome", "error"},
+                  {"exit_code", r.exit_code},     {"signal", r.signal},
+                  {"reason", LastErrorLine(log)}, {"log", log}};
   core::WriteFileAtomically(ReportPath(out, s.scenario.name), j.dump(2) + "\n", "bench agent");
 }
 
@@ -124,7 +121,8 @@ std::vector<std::string> MissingReports(const std::vector<BenchScenario>& all,
 void WriteSummary(const std::vector<BenchScenario>& all, const std::string& out,
                   BenchAgentResult& result) {
   std::vector<RunRecord> records;
-  for (const BenchScenario& s : all) records.push_back({s, ReadReport(ReportPath(out, s.scenario.name))});
+  for (const BenchScenario& s : all)
+    records.push_back({s, ReadReport(ReportPath(out, s.scenario.name))});
   result.summary = Summarise(records);
   core::WriteFileAtomically((fs::path(out) / "summary.json").string(),
                             result.summary.dump(2) + "\n", "--out");
@@ -162,10 +160,10 @@ BenchAgentResult BenchAgent(const BenchAgentOptions& o) {
     if (!result.missing_reports.empty()) {
       std::string names;
       for (const std::string& n : result.missing_reports) names += (names.empty() ? "" : ", ") + n;
-      throw core::InputError(
-          (fs::path(o.out) / "reports").string(), "",
-          std::to_string(result.missing_reports.size()) + " of " + std::to_string(all.size()) +
-              " scenarios have no report (a shard did not finish?): " + names);
+      throw core::InputError((fs::path(o.out) / "reports").string(), "",
+                             std::to_string(result.missing_reports.size()) + " of " +
+                                 std::to_string(all.size()) +
+                                 " scenarios have no report (a shard did not finish?): " + names);
     }
     WriteSummary(all, o.out, result);
     return result;

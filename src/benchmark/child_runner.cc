@@ -39,8 +39,7 @@ pid_t Spawn(const ChildJob& job) {
   pid_t pid = 0;
   const int err = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (err != 0)
-    throw std::runtime_error("cannot start " + job.argv[0] + ": " + std::strerror(err));
+  if (err != 0) throw std::runtime_error("cannot start " + job.argv[0] + ": " + std::strerror(err));
   return pid;
 }
 

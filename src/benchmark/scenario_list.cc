@@ -40,8 +40,8 @@ std::map<std::string, IndexEntry> ReadIndex(const fs::path& dir) {
   return out;
 }
 
-BenchScenario Load(const fs::path& file, std::map<std::string, std::map<std::string, IndexEntry>>&
-                                             indices) {
+BenchScenario Load(const fs::path& file,
+                   std::map<std::string, std::map<std::string, IndexEntry>>& indices) {
   BenchScenario b;
   b.path = file.string();
   b.scenario = core::LoadScenario(b.path);
@@ -115,14 +115,14 @@ std::vector<int> ShardIndices(int count, const Shard& shard) {
 
 Shard ParseShard(const std::string& text) {
   const auto bad = [&] {
-    return core::InputError("--shard", "",
-                            "'" + text + "' is not i/n with 1 <= i <= n (e.g. 2/4)");
+    return core::InputError("--shard", "", "'" + text + "' is not i/n with 1 <= i <= n (e.g. 2/4)");
   };
   const size_t slash = text.find('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) throw bad();
   const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
   const auto digits = [](const std::string& s) {
-    return s.size() <= 6 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+    return s.size() <= 6 &&
+           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
   };
   if (!digits(a) || !digits(b)) throw bad();
   const Shard s{std::stoi(a), std::stoi(b)};

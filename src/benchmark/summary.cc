@@ -67,7 +67,8 @@ Run ToRun(const RunRecord& rec) {
   }
   if (r.outcome != "success")
     r.reason_class = r.behaviour + ": " + NormaliseReason(j.value("reason", ""));
-  if (j.contains("physics") && j["physics"].contains("held")) r.held = j["physics"]["held"].get<bool>();
+  if (j.contains("physics") && j["physics"].contains("held"))
+    r.held = j["physics"]["held"].get<bool>();
   if (j.contains("timings") && j["timings"].contains("total_wall_seconds"))
     r.wall_seconds = j["timings"]["total_wall_seconds"].get<double>();
   r.matched = !r.expected.empty() && Matches(rec.scenario, r);
@@ -123,7 +124,7 @@ json FamilySummary(const std::vector<const Run*>& runs) {
 }
 
 json RunJson(const Run& r) {
-  json j = {{"name", r.name},         {"family", r.family},       {"outcome", r.outcome},
+  json j = {{"name", r.name},           {"family", r.family},     {"outcome", r.outcome},
             {"exit_code", r.exit_code}, {"expected", r.expected}, {"matched", r.matched}};
   if (!r.behaviour.empty()) j["failed_behaviour"] = r.behaviour;
   if (!r.reason_class.empty()) j["reason_class"] = r.reason_class;
@@ -137,7 +138,8 @@ json RunJson(const Run& r) {
 std::string NormaliseReason(const std::string& reason) {
   std::string out;
   for (size_t i = 0; i < reason.size();) {
-    const bool starts_token = i == 0 || !IsNameChar(reason[i - 1]);
+    // an exponent of a unit ("N/cm^2") is part of the unit
+    const bool starts_token = i == 0 || (!IsNameChar(reason[i - 1]) && reason[i - 1] != '^');
     const size_t len = starts_token ? NumberLength(reason, i) : 0;
     // a number that runs into a name ("3rd", "53a1c") is part of that name
     if (len > 0 && !(i + len < reason.size() && IsNameChar(reason[i + len]))) {

@@ -60,7 +60,8 @@ Figure::Figure(const std::string& path, int width, int height, const std::string
   pls_->adv(0);
 }
 
-Figure::~Figure() = default;  // ending the stream writes the (uncommitted) temp file; file_ removes it
+Figure::~Figure() =
+    default;  // ending the stream writes the (uncommitted) temp file; file_ removes it
 
 void Figure::Title(const std::string& text) {
   pls_->vpor(0, 1, 0, 1);
@@ -100,7 +101,7 @@ void Figure::Draw(const Rect& a, const BarChart& c) {
     }
     if (!b.annotation.empty()) {
       const double top = std::max(v, b.hi.value_or(v));
-      pls.ptex(i + 0.5, top + 0.03 * (y_max - c.y_min), 1, 0, 0.5,
+      pls.ptex(i + 0.5, top + 0.04 * (y_max - c.y_min), 1, 0, 0.5,
                EscapeText(b.annotation).c_str());
     }
   }
@@ -133,8 +134,7 @@ void Figure::Draw(const Rect& a, const CountGrid& g) {
   for (int r = 0; r < rows; ++r)
     pls.mtex("lv", 0.8, 1 - (r + 0.5) / rows, 1, EscapeText(g.rows[r]).c_str());
   pls.mtex("t", 1.0, 0.5, 0.5, EscapeText(g.title).c_str());
-  if (!g.column_label.empty())
-    pls.mtex("b", 2.8, 0.5, 0.5, EscapeText(g.column_label).c_str());
+  if (!g.column_label.empty()) pls.mtex("b", 2.8, 0.5, 0.5, EscapeText(g.column_label).c_str());
   pls.schr(0, 1.0);
 }
 

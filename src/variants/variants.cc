@@ -65,8 +65,9 @@ ObjectDraw DrawObject(const core::ObjectSpec& base, const VaryOptions& o, int k)
     }
     d.mass = DrawIn(rng, kPerturbMass, kMassSteps);
   } else {
-    d.size = Eigen::Vector3d(DrawIn(rng, kNewSide, kLengthSteps), DrawIn(rng, kNewSide, kLengthSteps),
-                             DrawIn(rng, kNewHeight, kLengthSteps));
+    d.size =
+        Eigen::Vector3d(DrawIn(rng, kNewSide, kLengthSteps), DrawIn(rng, kNewSide, kLengthSteps),
+                        DrawIn(rng, kNewHeight, kLengthSteps));
     d.mass = DrawIn(rng, kNewMass, kMassSteps);
   }
   d.friction = DrawIn(rng, kFriction, kFrictionSteps);
@@ -212,9 +213,9 @@ void CheckOptions(const core::Scenario& base, const VaryOptions& o) {
   if (o.families.empty()) throw core::InputError("--families", "", "names no family");
   for (const std::string& f : o.families)
     if (std::find(KnownFamilies().begin(), KnownFamilies().end(), f) == KnownFamilies().end())
-      throw core::InputError("--families", "",
-                             "unknown family '" + f +
-                                 "' (use lift, rotate_x, rotate_y, push, slippery, heavy, pull)");
+      throw core::InputError(
+          "--families", "",
+          "unknown family '" + f + "' (use lift, rotate_x, rotate_y, push, slippery, heavy, pull)");
   if (!base.task) throw core::InputError(base.file, "task", "the base scenario has no task");
 }
 
@@ -224,8 +225,7 @@ std::string Name(const std::string& family, int i) {
   return family + buf;
 }
 
-Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i,
-                    const ObjectDraw& d) {
+Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i, const ObjectDraw& d) {
   Variant v;
   v.family = o.families[size_t(i) % o.families.size()];
   v.name = Name(v.family, i);

@@ -47,15 +47,15 @@ std::string RangesText();
 enum class ObjectMode { kPerturb, kNew };
 
 struct VaryOptions {
-  int n = 1;           // variants
-  uint64_t seed = 1;   // the generator's seed
-  int objects = 0;     // K distinct cuboids shared round-robin (variant i uses i mod K); 0: K = n
+  int n = 1;          // variants
+  uint64_t seed = 1;  // the generator's seed
+  int objects = 0;    // K distinct cuboids shared round-robin (variant i uses i mod K); 0: K = n
   ObjectMode object_mode = ObjectMode::kPerturb;
   std::vector<std::string> families = DefaultFamilies();  // variant i has family i mod |families|
 };
 
 struct Variant {
-  std::string name;    // <family>_<NNNN>: the scenario's name and the file's stem
+  std::string name;  // <family>_<NNNN>: the scenario's name and the file's stem
   std::string family;
   int object_index = 0;
   core::Scenario scenario;  // workcell as the base's; the writer decides how to refer to it

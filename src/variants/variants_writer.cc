@@ -67,18 +67,17 @@ void WriteVariants(const core::Scenario& base, const std::string& base_path,
     index.push_back(entry);
   }
   std::vector<std::string> families = options.families;
-  const nlohmann::json j = {
-      {"generator", "wrenchgrasp scenarios vary"},
-      {"base", base_path},
-      {"base_name", base.name},
-      {"seed", options.seed},
-      {"n", options.n},
-      {"objects", options.objects > 0 ? options.objects : options.n},
-      {"object_mode", ObjectModeName(options.object_mode)},
-      {"families", families},
-      {"table_top_z", TableTopZ(*base.FindObject(base.task->object))},
-      {"workcell", workcell_name},
-      {"variants", index}};
+  const nlohmann::json j = {{"generator", "wrenchgrasp scenarios vary"},
+                            {"base", base_path},
+                            {"base_name", base.name},
+                            {"seed", options.seed},
+                            {"n", options.n},
+                            {"objects", options.objects > 0 ? options.objects : options.n},
+                            {"object_mode", ObjectModeName(options.object_mode)},
+                            {"families", families},
+                            {"table_top_z", TableTopZ(*base.FindObject(base.task->object))},
+                            {"workcell", workcell_name},
+                            {"variants", index}};
   core::WriteFileAtomically((fs::path(dir) / "variants.json").string(), j.dump(2) + "\n", "--out");
 }
 

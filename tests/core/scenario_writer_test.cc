@@ -16,9 +16,9 @@ namespace fs = std::filesystem;
 
 // A fresh folder under the system's temporary folder, removed at the end of the test.
 struct TempDir {
-  fs::path path = fs::temp_directory_path() /
-                  ("wg_writer_" + std::to_string(getpid()) + "_" +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path path =
+      fs::temp_directory_path() / ("wg_writer_" + std::to_string(getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   TempDir() { fs::create_directories(path); }
   ~TempDir() { fs::remove_all(path); }
 };
@@ -58,7 +58,8 @@ TEST(ScenarioWriter, UnusualFieldsRoundTrip) {
   o.markers[1].X_OM.translation() = Eigen::Vector3d(0.01, 0.0, 0.1);
   o.markers[1].X_OM.linear() = RotationFromRpy(0, 0, 0.5);
   s.task->poses[1].duration = 2.5;
-  s.task->wrenches.push_back({false, (Vector6() << 1, -2, 3.25, 0.1, 0, -0.3).finished(), "object"});
+  s.task->wrenches.push_back(
+      {false, (Vector6() << 1, -2, 3.25, 0.1, 0, -0.3).finished(), "object"});
   s.planner = {0.95, 4, 0.02, 0};
   s.verify_d_max = 12.5;
   s.expect = ExpectSpec{"failure", "B_plan", false, "+z", "-x", 0.025};

@@ -1,0 +1,1 @@
+wg_test(plot_test SOURCES plot_test.cc LIBS wg_plot wg_core LABELS plot)
