@@ -42,8 +42,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # Warnings for project code only (third-party headers come in as SYSTEM).
 set(WG_WARNINGS -Wall -Wextra)
-# Where models/ and scenes/ live; tests and the binary's defaults resolve relative paths here.
-set(WG_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+# The binary finds models/ and scenes/ relative to itself (src/core/data_dir.h): installed, in
+# ../share/wrenchgrasp; in a build tree, in the source folder this marker names. Only tests and
+# benchmarks see the source folder at compile time (wg_source_tree), the libraries never do.
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/wrenchgrasp-data-dir CONTENT "${PROJECT_SOURCE_DIR}\n")
+add_library(wg_source_tree INTERFACE)
+target_compile_definitions(wg_source_tree INTERFACE WG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # wg_require_sources(<what> <file>...): a listed source that is missing is a configure error, so
 # that deleting a file can never silently drop code or a test from the build.
@@ -64,7 +68,6 @@ function(wg_module name)
   target_include_directories(wg_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_compile_options(wg_${name} PRIVATE ${WG_WARNINGS})
   target_link_libraries(wg_${name} PUBLIC ${ARG_DEPS})
-  target_compile_definitions(wg_${name} PUBLIC WG_SOURCE_DIR="${WG_SOURCE_DIR}")
 endfunction()
 
 foreach(module core robot grasp planning perception sim agent episode)
@@ -72,6 +75,7 @@ foreach(module core robot grasp planning perception sim agent episode)
 endforeach()
 add_subdirectory(render)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(WG_BUILD_TESTS)
   enable_testing()

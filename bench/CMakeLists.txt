@@ -4,7 +4,7 @@ function(wg_bench name)
   wg_require_sources("benchmark ${name}" ${ARG_SOURCES})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${WG_WARNINGS})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} wg_source_tree benchmark::benchmark)
 endfunction()
 
 foreach(bench sim gws ik planning perception grasps)

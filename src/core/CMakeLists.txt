@@ -1,4 +1,4 @@
 wg_module(core
   SOURCES pose.cc error.cc image.cc scenario.cc plan.cc interpolation.cc number_list.cc known_keys.cc
-          statistics.cc atomic_file.cc
+          statistics.cc atomic_file.cc data_dir.cc
   DEPS Eigen3::Eigen spdlog::spdlog yaml-cpp nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/known_keys.h"
 #include "robot/barrett_hand.h"
@@ -377,12 +378,12 @@ const ObjectSpec* Scenario::FindObject(const std::string& object_name) const {
 std::string ResolvePath(const std::string& path, const std::string& relative_to_dir) {
   const fs::path p(path);
   if (p.is_absolute()) return path;
-  for (const fs::path& base :
-       {fs::path(relative_to_dir), fs::current_path(), fs::path(WG_SOURCE_DIR)}) {
+  for (const fs::path& base : {fs::path(relative_to_dir), fs::current_path()}) {
     const fs::path candidate = base / p;
     if (fs::exists(candidate)) return candidate.lexically_normal().string();
   }
-  return path;
+  const fs::path shipped = fs::path(DataDir()) / p;
+  return fs::exists(shipped) ? shipped.lexically_normal().string() : path;
 }
 
 Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size,

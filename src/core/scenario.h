@@ -98,7 +98,7 @@ struct Scenario {
 };
 
 // Loads and validates a scenario file. Relative paths inside it (workcell) resolve against the
-// scenario's folder, then the working directory, then the source tree.
+// scenario's folder, then the working directory, then the data folder (core/data_dir.h).
 // Throws InputError naming the file and the field (e.g. "objects[0].mass") on any bad input.
 Scenario LoadScenario(const std::string& path);
 // The same from YAML text; `source` names it in errors.

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 
 namespace wg::robot {
@@ -23,8 +24,8 @@ core::Pose FixedPose(const KinematicTree& tree, const std::string& from, const s
 
 }  // namespace
 
-std::string DefaultArmUrdf() { return std::string(WG_SOURCE_DIR) + "/models/lwr4plus.urdf"; }
-std::string DefaultHandUrdf() { return std::string(WG_SOURCE_DIR) + "/models/barrett_hand.urdf"; }
+std::string DefaultArmUrdf() { return core::DataPath("models/lwr4plus.urdf"); }
+std::string DefaultHandUrdf() { return core::DataPath("models/barrett_hand.urdf"); }
 
 ArmModel::ArmModel(const ArmModelConfig& config)
     : config_(config),

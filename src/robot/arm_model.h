@@ -12,8 +12,8 @@
 
 namespace wg::robot {
 
-std::string DefaultArmUrdf();   // <source dir>/models/lwr4plus.urdf
-std::string DefaultHandUrdf();  // <source dir>/models/barrett_hand.urdf
+std::string DefaultArmUrdf();   // <data dir>/models/lwr4plus.urdf (core/data_dir.h)
+std::string DefaultHandUrdf();  // <data dir>/models/barrett_hand.urdf
 
 using ArmJacobian = Eigen::Matrix<double, 6, 7>;
 

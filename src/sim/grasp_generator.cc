@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "grasp/wrench_space.h"
 #include "robot/barrett_hand.h"
@@ -218,7 +219,7 @@ core::Pose CandidatePose(const core::ObjectSpec& object, const grasp::GraspCandi
 
 GraspSetInputs CurrentGraspSetInputs(const GeneratorParams& params) {
   GraspSetInputs in;
-  const std::string path = core::ResolvePath("models/barrett_hand.xml", WG_SOURCE_DIR);
+  const std::string path = core::DataPath("models/barrett_hand.xml");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw core::InputError(path, "", "cannot read the hand model");
   std::stringstream bytes;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "sim/tag_image.h"
 
@@ -141,9 +142,7 @@ void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene
   }
 }
 
-std::string ModelPath(const std::string& file) {
-  return core::ResolvePath("models/" + file, WG_SOURCE_DIR);
-}
+std::string ModelPath(const std::string& file) { return core::DataPath("models/" + file); }
 
 std::string Print(XMLDocument& doc) {
   tinyxml2::XMLPrinter printer;

@@ -3,6 +3,6 @@
 foreach(target scenario plan contacts grasp_row)
   wg_require_sources("fuzz_${target}" ${target}_fuzz.cc)
   add_executable(fuzz_${target} ${target}_fuzz.cc)
-  target_link_libraries(fuzz_${target} PRIVATE wg_core wg_grasp)
+  target_link_libraries(fuzz_${target} PRIVATE wg_core wg_grasp wg_source_tree)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
