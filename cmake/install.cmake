@@ -8,3 +8,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenes
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/suites)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/suites DESTINATION ${WG_DATA_DESTINATION}/bench)
 endif()
+# The cluster recipe travels with the tree: P/share/wrenchgrasp/slurm/submit.sh finds P itself.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/slurm/submit.sh ${PROJECT_SOURCE_DIR}/scripts/slurm/task.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/slurm/local_cluster.sh
+        DESTINATION ${WG_DATA_DESTINATION}/slurm)

@@ -10,11 +10,12 @@
 #
 # Usage:
 #   submit.sh --prefix P --out OUT [--shards N] [--generate-shards G] [--grasp-db-dir D]
-#             [--partition X] [--time T] [--cpus-per-task C] [--mem M] SCENARIO_DIR_OR_FILE...
+#             [--partition X] [--time T] [--cpus-per-task C] [--mem M] [--hold]
+#             SCENARIO_DIR_OR_FILE...
 #   submit.sh --out OUT --status          how every task ended; failed ones by name (exit 1)
 #   submit.sh --out OUT --resubmit INDEX  rerun run-array index INDEX, then a new merge
 #   submit.sh --out OUT --wait [SECONDS]  wait until no job of OUT is queued (default 3600 s)
-# Defaults: N = 4, G = N, C = 1, D = OUT/grasps, P = the tree this script is installed in
+# --hold submits every job held (release them with the scontrol line it prints). Defaults: N = 4, G = N, C = 1, D = OUT/grasps, P = the tree this script is installed in
 # (P/share/wrenchgrasp/slurm). Reports appear in OUT/reports, job logs in OUT/slurm/logs. A task
 # that failed or was cancelled leaves its shard's reports missing; resubmit its index, or run the
 # same submit.sh again: reports and grasp sets that exist are kept, only what is missing runs.
@@ -26,7 +27,7 @@ die() {
   exit 2
 }
 
-prefix="" out="" shards=4 gen_shards="" db="" action=submit resubmit_index="" wait_s=3600
+hold=() prefix="" out="" shards=4 gen_shards="" db="" action=submit resubmit_index="" wait_s=3600
 sbatch_opts=()
 inputs=()
 while (($#)); do
@@ -37,6 +38,7 @@ while (($#)); do
     --generate-shards) gen_shards="${2:?}" && shift ;;
     --grasp-db-dir) db="${2:?}" && shift ;;
     --partition | --time | --cpus-per-task | --mem) sbatch_opts+=("$1=${2:?$1 needs a value}") && shift ;;
+    --hold) hold=(--hold) ;;
     --status) action=status ;;
     --resubmit) action=resubmit && resubmit_index="${2:?--resubmit needs an array index}" && shift ;;
     --wait)
@@ -94,7 +96,7 @@ submit() {
   rm -f "$slurm_dir/status/"*
   cp "$here/task.sh" "$slurm_dir/task.sh"
   local task="$slurm_dir/task.sh" logs="$slurm_dir/logs"
-  local common=("${sbatch_opts[@]}" --chdir="$out" --kill-on-invalid-dep=no)
+  local common=("${sbatch_opts[@]}" "${hold[@]}" --chdir="$out" --kill-on-invalid-dep=no)
   local gen run merge
   submit_job gen "${common[@]}" --job-name=wg-generate --array="0-$((gen_shards - 1))" \
     --output="$logs/generate_%A_%a.txt" "$task" generate "$gen_shards" "$binary" "$out" "$db" "${abs[@]}"
@@ -119,6 +121,7 @@ submit() {
   echo "  merge:      job $merge (--summarise-only), after $run"
   echo "results: $out/summary.json, $out/summary.png; reports in $out/reports; grasp sets in $db"
   echo "logs: $logs; watch: squeue -j $gen,$run,$merge; check: $0 --out $out --status"
+  ((${#hold[@]} == 0)) || echo "held: scontrol release $gen,$run,$merge"
 }
 
 load() {
