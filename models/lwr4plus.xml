@@ -1,12 +1,13 @@
 <!-- KUKA LWR 4+ for MuJoCo: the same kinematics and inertias as models/lwr4plus.urdf (proved by a test).
      Joint torque actuators (KUKA torque limits), joint position/velocity/torque sensors.
-     The flange body carries the tool; the scenario composer attaches the hand there. -->
+     The flange body carries the tool; the scenario composer attaches the hand there.
+     Arm geoms: contype 1, conaffinity 5 = 1 (the workcell, the hand) + 4 (the scenario objects). -->
 <mujoco model="lwr4plus">
   <compiler angle="radian" autolimits="true"/>
   <default>
     <default class="lwr">
       <joint damping="0.5" armature="0.05"/>
-      <geom type="capsule" rgba="1 0.45 0.1 1" contype="1" conaffinity="1" condim="3" group="1"/>
+      <geom type="capsule" rgba="1 0.45 0.1 1" contype="1" conaffinity="5" condim="3" group="1"/>
     </default>
   </default>
   <worldbody>

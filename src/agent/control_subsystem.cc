@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "grasp/quality.h"
 #include "grasp/task_selection.h"
@@ -148,8 +149,8 @@ core::Status ControlSubsystem::SelectGraspsForTask(const core::ObjectSpec& objec
 namespace {
 
 // The grasps of G outside G_best that may still be planned when no grasp of G_best yields a plan,
-// best first: the feasible ones in order of M, then the others; grasps with M = 0 cannot resist
-// some wrench of the task at all and are never tried.
+// best first: the feasible ones in order of M (a face at a time, see below), then the others;
+// grasps with M = 0 cannot resist some wrench of the task at all and are never tried.
 std::vector<int> FallbackOrder(const Memory& m) {
   std::vector<bool> in_best(m.G.size(), false);
   for (int i : m.G_best) in_best[i] = true;
@@ -160,7 +161,23 @@ std::vector<int> FallbackOrder(const Memory& m) {
     if (m.feasible[a].ok != m.feasible[b].ok) return m.feasible[a].ok;
     return m.M[a] > m.M[b];
   });
-  return order;
+  // round robin over the faces the hand approaches: neighbouring grasps of one face tend to fail
+  // the same way (the wrist meets the table on the same rotation), so the best of every face
+  // comes before the second best of any
+  std::vector<int> rank(order.size());
+  std::map<std::pair<bool, int>, int> taken;  // (feasible, face) -> grasps ranked so far
+  for (std::size_t k = 0; k < order.size(); ++k)
+    rank[k] = taken[{m.feasible[order[k]].ok, m.G[order[k]].candidate.face}]++;
+  std::vector<std::size_t> by_round(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) by_round[k] = k;
+  std::stable_sort(by_round.begin(), by_round.end(), [&](std::size_t a, std::size_t b) {
+    const bool fa = m.feasible[order[a]].ok, fb = m.feasible[order[b]].ok;
+    if (fa != fb) return fa;
+    return rank[a] < rank[b];
+  });
+  std::vector<int> out;
+  for (std::size_t k : by_round) out.push_back(order[k]);
+  return out;
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ struct ControlConfig {
   VerificationParams verification;
   // When no grasp of G_best yields a plan, up to fallback_budget further grasps of G are planned,
   // fallback_batch at a time, best M first (the paper stops at G_best).
-  int fallback_budget = 30;
+  int fallback_budget = 40;
   int fallback_batch = 10;
   // At most this many hand-only task trials (each ~0.2 s of wall time) before the agent commits.
   int max_trials = 6;

@@ -81,7 +81,16 @@ XMLElement* Add(XMLElement* parent, const char* name) {
   return parent->InsertNewChildElement(name);
 }
 
-void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene, bool free_joint) {
+// How an object's geom collides. kGeneral: with everything (contype 1, conaffinity 1). kOnSupport:
+// with the hand (contype 2), the arm (conaffinity 5), other objects and the support plane
+// (bit 4), not with the static boxes: MuJoCo 2.2's box-box collider launches a cuboid resting on
+// the table box at some poses (a variant at yaw -34.2 deg, (0.605, -0.030) m flew 1.5 m in 0.3 s),
+// while box-plane contacts are exact; the scene's invisible support plane at the table top
+// (conaffinity 4) carries the objects instead.
+enum class ObjectContacts { kGeneral, kOnSupport };
+
+void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene, bool free_joint,
+               ObjectContacts contacts = ObjectContacts::kGeneral) {
   XMLElement* world = Section(doc, "worldbody");
   XMLElement* asset = Section(doc, "asset");
   XMLElement* body = Add(world, "body");
@@ -106,8 +115,9 @@ void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene
   geom->SetAttribute("condim", "4");
   geom->SetAttribute("solref", "0.005 1");
   geom->SetAttribute("solimp", "0.95 0.99 0.001");
-  geom->SetAttribute("contype", "1");
-  geom->SetAttribute("conaffinity", "1");
+  const bool on_support = contacts == ObjectContacts::kOnSupport;
+  geom->SetAttribute("contype", on_support ? "4" : "1");
+  geom->SetAttribute("conaffinity", on_support ? "6" : "1");
   for (const auto& m : o.markers) {
     const std::string tex = "tag36h11_" + std::to_string(m.id);
     if (!scene.files.count(tex + ".png")) {
@@ -170,7 +180,7 @@ ComposedScene ComposeWorkcellScene(const core::Scenario& scenario) {
     ex->SetAttribute("body1", wrist);
     ex->SetAttribute("body2", "hand_mount_link");
   }
-  for (const auto& o : scenario.objects) AddObject(doc, o, scene, true);
+  for (const auto& o : scenario.objects) AddObject(doc, o, scene, true, ObjectContacts::kOnSupport);
   scene.xml = Print(doc);
   return scene;
 }
@@ -216,19 +226,22 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   </worldbody>
   <equality><weld name="hand_mocap_weld" body1="hand_mocap" body2="hand_base" solref="0.002 1"/></equality>
 </mujoco>)");
+  // the table: a support plane at its top (see ObjectContacts)
   XMLElement* table = Add(Section(doc, "worldbody"), "geom");
   table->SetAttribute("name", "trial_table");
-  table->SetAttribute("type", "box");
+  table->SetAttribute("type", "plane");
   const Eigen::Vector3d p = object.X_WO.translation();
-  table->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), table_top_z - 0.025)).c_str());
-  table->SetAttribute("size", "0.5 0.5 0.025");
+  table->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), table_top_z)).c_str());
+  table->SetAttribute("size", "0.5 0.5 0.01");
+  table->SetAttribute("contype", "0");
+  table->SetAttribute("conaffinity", "4");
   table->SetAttribute("friction", "0.1 0.005 0.0001");
   table->SetAttribute("solref", "0.005 1");
   table->SetAttribute("solimp", "0.95 0.99 0.001");
   table->SetAttribute("condim", "4");
   LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
   Attach(doc, "hand_only", "hand_base", hand);
-  AddObject(doc, object, scene, true);
+  AddObject(doc, object, scene, true, ObjectContacts::kOnSupport);
   scene.xml = Print(doc);
   return scene;
 }

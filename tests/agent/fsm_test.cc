@@ -61,13 +61,13 @@ class FakeReceptor : public MarkerReceptor {
 
 // Two grasps: a three-finger force-closure grasp and a one-contact grasp that resists nothing
 // but a push (M = 0 under gravity pulling away from it).
-grasp::GraspRecord Record(int id,
-                          std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts) {
+grasp::GraspRecord Record(int id, std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts,
+                          double mu = 0.8) {
   grasp::GraspRecord g;
   g.id = id;
   g.object = "box";
   grasp::ContactSet set;
-  set.params.mu = 0.8;
+  set.params.mu = mu;
   for (auto& [p, n] : contacts) set.contacts.push_back({p, n, std::nullopt, std::nullopt});
   g.contacts = set;
   g.gws = grasp::BuildWrenchSpace(set);
@@ -87,10 +87,18 @@ class FakeGrasps : public GraspSource {
     set.grasps.push_back(Record(2, {{{0.03, 0, 0}, {-1, 0, 0}},
                                     {{-0.03, 0.01, 0}, {1, 0, 0}},
                                     {{-0.03, -0.01, 0}, {1, 0, 0}}}));
+    // the same pinch on a slipperier surface model: a lower M, outside G_best at gamma 0.9
+    for (int k = 0; k < weaker; ++k)
+      set.grasps.push_back(Record(3 + k,
+                                  {{{0.03, 0, 0}, {-1, 0, 0}},
+                                   {{-0.03, 0.01, 0}, {1, 0, 0}},
+                                   {{-0.03, -0.01, 0}, {1, 0, 0}}},
+                                  0.5 - 0.1 * k));
     return set;
   }
   bool fail = false;
   bool only_useless = false;
+  int weaker = 0;  // further force-closure grasps, ids 3, 4, ... in decreasing M
 };
 
 class FakePlanner : public TaskPlanner {
@@ -100,12 +108,17 @@ class FakePlanner : public TaskPlanner {
                                     const core::Vector7&, const Eigen::Vector4d&) override {
     seen_grasps = grasps;
     seen_pose = env.Find("box")->X_WO;
+    ++calls;
     planning::ManipulationResult r;
-    if (fail) {
+    r.best = -1;
+    for (std::size_t k = 0; k < grasps.size() && r.best < 0; ++k)
+      if (plannable.empty() || std::count(plannable.begin(), plannable.end(), grasps[k].id))
+        r.best = int(k);
+    if (fail || r.best < 0) {
       r.status = core::Status::Fail("grasp 2: grasp_ik: no IK solution");
+      r.best = -1;
       return r;
     }
-    r.best = 0;
     r.plan = core::ParsePlan(
         "actions:\n  - MoveGripper: {q: [0, 1.5, 1.5, 1.5], qdot: [2, 2, 2, 2]}\n  - Grasp: {}\n"
         "  - MoveJoint: {s_q: [{q: [0.1, 0, 0, 0, 0, 0, 0], t: 0.3}]}\n",
@@ -123,6 +136,8 @@ class FakePlanner : public TaskPlanner {
     return out;
   }
   bool fail = false;
+  std::vector<int> plannable;  // ids that yield a plan (empty: every grasp does)
+  int calls = 0;
   std::vector<int> in_the_table;  // ids of the grasps whose hand CheckGrasps puts in the table
   std::vector<planning::SelectedGrasp> seen_grasps;
   core::Pose seen_pose;
@@ -140,8 +155,10 @@ struct Rig {
   std::unique_ptr<ControlSubsystem> c;
   double t = 0;
   Rig() { hand.obstacle_ << 1.0, 1.0, 1.0; }
+  GraspTrialRunner* trials = nullptr;
   void Run(double max_time = 10) {
-    c = std::make_unique<ControlSubsystem>(scenario, r_cam, grasps, planner, e_man, e_gr);
+    c = std::make_unique<ControlSubsystem>(scenario, r_cam, grasps, planner, e_man, e_gr,
+                                           ControlConfig{}, trials);
     while (!c->finished() && t < max_time) {
       c->Step(t);
       arm.Advance(kDt);
@@ -186,6 +203,82 @@ TEST(Fsm, SuccessRunsEveryBehaviourInOrder) {
   ASSERT_TRUE(m.alpha && m.beta);
   EXPECT_LT(m.tactile_distance, rig.scenario.verify_d_max);
   EXPECT_EQ(m.chosen, 1);
+}
+
+TEST(Fsm, WhenNoGraspOfGbestYieldsAPlanTheNextGraspsOfGInOrderOfMAreTried) {
+  Rig rig;
+  rig.grasps.weaker = 3;        // ids 3, 4, 5 with M decreasing
+  rig.planner.plannable = {4};  // only the second best of them can be planned
+  rig.Run();
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  const Memory& m = rig.c->memory();
+  EXPECT_EQ(m.G_best, std::vector<int>{1});  // grasp 2 alone is within gamma of M_best
+  EXPECT_GT(m.M[2], m.M[3]);
+  EXPECT_GT(m.M[3], m.M[4]);
+  EXPECT_EQ(m.G[m.chosen].id, 4);
+  // G_best, then one batch of the others (ids 3, 4, 5: grasp 1 has M = 0 and is never tried)
+  EXPECT_EQ(rig.planner.calls, 2);
+  EXPECT_EQ(m.fallback_tried, (std::vector<int>{2, 3, 4}));
+}
+
+TEST(Fsm, NoPlanWithinTheFallbackBudgetFailsNamingIt) {
+  Rig rig;
+  rig.grasps.weaker = 2;
+  rig.planner.plannable = {99};
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_NE(rig.c->failure()->reason().find("nor for the 2 next grasps of G in order of M"),
+            std::string::npos)
+      << rig.c->failure()->reason();
+}
+
+// A trial runner that fails the grasps it is told to, with a margin below the safety factor.
+class FakeTrials : public GraspTrialRunner {
+ public:
+  TrialVerdict Trial(const core::ObjectSpec&, const core::Pose&, const grasp::GraspRecord& g,
+                     const core::Wrench& weakest_O) override {
+    tried.push_back(int(g.id));
+    weakest.push_back(weakest_O);
+    TrialVerdict v;
+    v.passed = !std::count(failing.begin(), failing.end(), int(g.id));
+    v.held_task = true;
+    v.k_star = v.passed ? 3.0 : 1.1;
+    v.safety_factor = 1.5;
+    if (!v.passed) v.reason = "held the task but slipped at k = 1.10 < safety factor 1.50";
+    return v;
+  }
+  std::vector<int> failing, tried;
+  std::vector<core::Wrench> weakest;
+};
+
+TEST(Fsm, APlannedGraspThatFailsItsTrialIsSetAsideAndThePlannerChoosesAgain) {
+  Rig rig;
+  rig.grasps.weaker = 2;
+  FakeTrials trials;
+  trials.failing = {2};
+  rig.trials = &trials;
+  rig.Run();
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  const Memory& m = rig.c->memory();
+  EXPECT_EQ(trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(m.G[m.chosen].id, 3);
+  ASSERT_EQ(m.trials.size(), 2u);
+  EXPECT_FALSE(m.trials[0].second.passed);
+  // the weakest wrench of a lift is gravity: -m g along world z, in O (the box is not rotated)
+  EXPECT_NEAR(trials.weakest[0](2), -0.5 * 9.81, 1e-9);
+}
+
+TEST(Fsm, WhenEveryTrialFailsTheGraspWithTheLargestMarginIsTaken) {
+  Rig rig;
+  rig.grasps.weaker = 1;
+  FakeTrials trials;
+  trials.failing = {2, 3};
+  rig.trials = &trials;
+  rig.Run();
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  EXPECT_EQ(trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(rig.c->memory().G[rig.c->memory().chosen].id, 2);  // both k* 1.1: the first kept
 }
 
 TEST(Fsm, NoMarkerSeenFailsInBenv) {
