@@ -185,12 +185,12 @@ ComposedScene ComposeWorkcellScene(const core::Scenario& scenario) {
   return scene;
 }
 
-ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_object) {
-  ComposedScene scene;
-  XMLDocument doc, hand;
-  doc.Parse(R"(<mujoco model="hand_only">
+// The hand alone, its mount welded to a mocap body, in a model named `model` with `gravity`: the
+// common part of the generator's and the task trial's models.
+void ComposeHandRig(XMLDocument& doc, const std::string& model, const std::string& gravity) {
+  std::string xml = R"(<mujoco model="MODEL">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" gravity="0 0 0" cone="elliptic" impratio="10" noslip_iterations="5"
+  <option timestep="0.001" gravity="GRAVITY" cone="elliptic" impratio="10" noslip_iterations="5"
           solver="Newton" iterations="50" tolerance="1e-8"/>
   <size njmax="600" nconmax="150"/>
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>
@@ -200,9 +200,19 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_obj
     <body name="hand_base"><freejoint name="hand_free"/></body>
   </worldbody>
   <equality><weld name="hand_mocap_weld" body1="hand_mocap" body2="hand_base" solref="0.002 1"/></equality>
-</mujoco>)");
+</mujoco>)";
+  xml.replace(xml.find("MODEL"), 5, model);
+  xml.replace(xml.find("GRAVITY"), 7, gravity);
+  doc.Parse(xml.c_str());
+  XMLDocument hand;
   LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
   Attach(doc, "hand_only", "hand_base", hand);
+}
+
+ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_object) {
+  ComposedScene scene;
+  XMLDocument doc;
+  ComposeHandRig(doc, "hand_only", "0 0 0");
   AddObject(doc, object, scene, free_object);
   scene.xml = Print(doc);
   return scene;
@@ -210,22 +220,10 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_obj
 
 ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_top_z) {
   ComposedScene scene;
-  XMLDocument doc, hand;
+  XMLDocument doc;
   // the hand-only model with gravity and a table under the object, whose contact settings are the
   // workcell's table_top (a low friction, so that the object's friction decides)
-  doc.Parse(R"(<mujoco model="hand_task_trial">
-  <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" impratio="10" noslip_iterations="5"
-          solver="Newton" iterations="50" tolerance="1e-8"/>
-  <size njmax="600" nconmax="150"/>
-  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0" offsamples="0"/></visual>
-  <worldbody>
-    <light directional="true" pos="0 0 3" dir="0 0 -1"/>
-    <body name="hand_mocap" mocap="true"/>
-    <body name="hand_base"><freejoint name="hand_free"/></body>
-  </worldbody>
-  <equality><weld name="hand_mocap_weld" body1="hand_mocap" body2="hand_base" solref="0.002 1"/></equality>
-</mujoco>)");
+  ComposeHandRig(doc, "hand_task_trial", "0 0 -9.81");
   // the table: a support plane at its top (see ObjectContacts)
   XMLElement* table = Add(Section(doc, "worldbody"), "geom");
   table->SetAttribute("name", "trial_table");
@@ -239,8 +237,6 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   table->SetAttribute("solref", "0.005 1");
   table->SetAttribute("solimp", "0.95 0.99 0.001");
   table->SetAttribute("condim", "4");
-  LoadXmlFile(hand, ModelPath("barrett_hand.xml"));
-  Attach(doc, "hand_only", "hand_base", hand);
   AddObject(doc, object, scene, true, ObjectContacts::kOnSupport);
   scene.xml = Print(doc);
   return scene;

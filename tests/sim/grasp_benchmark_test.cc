@@ -4,19 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/paper_cuboid.h"
 #include "sim/grasp_generator.h"
 
 namespace wg::sim {
 namespace {
 
-core::ObjectSpec Box() {
-  core::ObjectSpec o;
-  o.name = "box";
-  o.size << 0.06, 0.06, 0.20;
-  o.mass = 0.5;
-  o.friction = 0.8;
-  return o;
-}
+core::ObjectSpec Box() { return testing::PaperCuboid(); }
 
 TEST(GraspBenchmark, TopGraspHoldsTheWeightAndSlipsEarlierWithLessSqueeze) {
   GeneratorParams params;
