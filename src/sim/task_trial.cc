@@ -72,6 +72,19 @@ bool Close(HandSimulation& hs, const grasp::GraspRecord& g, const TaskTrialParam
   return false;
 }
 
+// The first finger ("F1", "F2", "F3") with no contact on the object, or "".
+std::string FingerWithoutContact(const HandSimulation& hs) {
+  const std::vector<HandObjectContact> contacts = hs.Contacts();
+  for (const char* finger : {"f1", "f2", "f3"}) {
+    const std::string prefix = std::string("hand_") + finger + "_";
+    const bool touches = std::any_of(contacts.begin(), contacts.end(), [&](const auto& c) {
+      return c.hand_body.rfind(prefix, 0) == 0 && c.normal_force > 0;
+    });
+    if (!touches) return std::string("F") + finger[1];
+  }
+  return "";
+}
+
 core::Wrench UserWrenchAt(const core::TaskWrenchSpec& w, double scale, bool object_frame) {
   const bool in_object = w.frame == "object";
   return in_object == object_frame ? core::Wrench(scale * w.wrench) : core::Wrench::Zero();
@@ -104,6 +117,13 @@ TaskTrialResult RunTaskTrial(const TaskTrialSpec& spec, const grasp::GraspRecord
   r.closed = stalled && r.normal_force > 0.05;
   if (!r.closed)
     return finish(stalled ? "the fingers closed on nothing" : "the fingers did not stall");
+  // as the agent's Grasp action demands: every finger touches the object (closing on an object
+  // that stands free can push it out of one finger's reach)
+  const std::string missing = FingerWithoutContact(hs);
+  if (!missing.empty()) {
+    r.closed = false;
+    return finish("finger " + missing + " has no contact after closing");
+  }
 
   Trial trial(hs, r);
   trial.Reference();
