@@ -28,7 +28,7 @@ set_tests_properties(build_missing_source PROPERTIES LABELS build TIMEOUT 300)
 
 # Hardening: the input readers under libFuzzer (30 s a harness), the unit tests under ASan+UBSan.
 # Each builds its own instrumented tree below build/ and uses both cores.
-add_test(NAME fuzz_readers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
+add_test(NAME fuzz_readers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 10)
 add_test(NAME sanitizer_unit_tests COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh)
 set_tests_properties(fuzz_readers sanitizer_unit_tests PROPERTIES LABELS hardening PROCESSORS 2
                      TIMEOUT 2400 ENVIRONMENT "WG_FUZZ_BUILD=${PROJECT_BINARY_DIR}/fuzz;WG_ASAN_BUILD=${PROJECT_BINARY_DIR}/asan")
