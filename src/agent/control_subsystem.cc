@@ -275,10 +275,11 @@ core::Status ControlSubsystem::PlanBestGrasps() {
     memory_.P = memory_.planning.plan;
     return core::Status::Ok();
   }
-  if (!memory_.trials.empty() && first_failure.empty())
+  if (!memory_.trials.empty())
     return core::Status::Fail("none of the " + std::to_string(memory_.trials.size()) +
                               " planned grasps held the task in the hand-only trial (first: " +
-                              memory_.trials.front().second.reason + ")");
+                              memory_.trials.front().second.reason + ")" +
+                              (first_failure.empty() ? "" : "; no plan for the others"));
   return core::Status::Fail("no plan for any of the " + std::to_string(memory_.G_best.size()) +
                             " grasps of G_best (" + first_failure + ") nor for the " +
                             std::to_string(memory_.fallback_tried.size()) +
