@@ -1,7 +1,7 @@
 <!-- KUKA LWR 4+ for MuJoCo: the same kinematics and inertias as models/lwr4plus.urdf (proved by a test).
      Joint torque actuators (KUKA torque limits), joint position/velocity/torque sensors.
      The flange body carries the tool; the scenario composer attaches the hand there.
-     Arm geoms: contype 1, conaffinity 5 = 1 (the workcell, the hand) + 4 (the scenario objects). -->
+     Arm geoms: contype 1, conaffinity 5 = 1 (the workcell, the hand) + 4 (the scenario objects' boxes). -->
 <mujoco model="lwr4plus">
   <compiler angle="radian" autolimits="true"/>
   <default>

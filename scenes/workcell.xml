@@ -40,12 +40,10 @@
     <geom name="wall_side" class="static" type="box" pos="0.3 1.3 1.25" size="1.5 0.02 1.25" material="wall_mat"/>
     <geom name="pedestal" class="static" type="box" pos="0 0 0.39" size="0.15 0.15 0.39" rgba="0.35 0.35 0.4 1"/>
     <geom name="table_top" class="static" type="box" pos="0.62 0 0.725" size="0.35 0.5 0.025" material="table_mat"
-          solref="0.005 1" solimp="0.95 0.99 0.001" condim="4"/>
-    <!-- What the objects rest on: an invisible plane at the table top. Objects collide with it, the hand
-         and the arm, not with the static boxes (src/sim/scene_composer.cc, ObjectContacts: MuJoCo 2.2's
-         box-box collider launched a resting cuboid at some poses; box-plane contacts are exact). -->
-    <geom name="table_support" type="plane" pos="0.62 0 0.75" size="0.35 0.5 0.01" contype="0" conaffinity="4"
-          rgba="0 0 0 0" group="3" condim="4" friction="0.1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/>
+          solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="8" conaffinity="3"/>
+    <!-- table_top: contype 8 / conaffinity 3 touches the arm and the hand, and of a scenario object only the
+         small spheres at its corners, not its box (src/sim/scene_composer.cc, ObjectContacts: MuJoCo 2.2's
+         box-box collider launched a resting cuboid at some poses; sphere-box contacts are exact). -->
     <geom name="table_leg_1" class="static" type="cylinder" pos="0.32 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
     <geom name="table_leg_2" class="static" type="cylinder" pos="0.92 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
     <geom name="table_leg_3" class="static" type="cylinder" pos="0.32 0.45 0.35" size="0.025 0.35" material="table_mat"/>

@@ -81,13 +81,36 @@ XMLElement* Add(XMLElement* parent, const char* name) {
   return parent->InsertNewChildElement(name);
 }
 
-// How an object's geom collides. kGeneral: with everything (contype 1, conaffinity 1). kOnSupport:
-// with the hand (contype 2), the arm (conaffinity 5), other objects and the support plane
-// (bit 4), not with the static boxes: MuJoCo 2.2's box-box collider launches a cuboid resting on
-// the table box at some poses (a variant at yaw -34.2 deg, (0.605, -0.030) m flew 1.5 m in 0.3 s),
-// while box-plane contacts are exact; the scene's invisible support plane at the table top
-// (conaffinity 4) carries the objects instead.
+// How an object collides. kGeneral: its box with everything (contype 1, conaffinity 1).
+// kOnSupport: its box (contype 4, conaffinity 7) with the hand, the arm (conaffinity 5), the
+// floor, the walls and other objects, but not with the table top (contype 8, conaffinity 3); the
+// table top touches eight small spheres at the box's corners instead (contype 0, conaffinity 8).
+// Why: MuJoCo 2.2's box-box collider launched a cuboid resting on the table box at some poses (a
+// variant at yaw -34.2 deg, (0.605, -0.030) m flew 1.5 m in 0.3 s while the arm held still), while
+// sphere-box contacts are exact; the corners carry the object as the box's own corners would.
 enum class ObjectContacts { kGeneral, kOnSupport };
+
+// The spheres the table top carries an object by (see ObjectContacts), inside the box's corners.
+void AddCornerSpheres(XMLElement* body, const core::ObjectSpec& o) {
+  const double r = 0.001;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    const Eigen::Vector3d p = (0.5 * o.size - Eigen::Vector3d::Constant(r)).cwiseProduct(sign);
+    XMLElement* g = Add(body, "geom");
+    g->SetAttribute("name", (o.name + "_corner_" + std::to_string(i)).c_str());
+    g->SetAttribute("type", "sphere");
+    g->SetAttribute("size", Fmt(r).c_str());
+    g->SetAttribute("pos", FmtVec(p).c_str());
+    g->SetAttribute("mass", "0");
+    g->SetAttribute("friction", (Fmt(o.friction) + " 0.005 0.0001").c_str());
+    g->SetAttribute("condim", "4");
+    g->SetAttribute("solref", "0.005 1");
+    g->SetAttribute("solimp", "0.95 0.99 0.001");
+    g->SetAttribute("contype", "0");
+    g->SetAttribute("conaffinity", "8");
+    g->SetAttribute("group", "3");
+  }
+}
 
 void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene, bool free_joint,
                ObjectContacts contacts = ObjectContacts::kGeneral) {
@@ -117,7 +140,8 @@ void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene
   geom->SetAttribute("solimp", "0.95 0.99 0.001");
   const bool on_support = contacts == ObjectContacts::kOnSupport;
   geom->SetAttribute("contype", on_support ? "4" : "1");
-  geom->SetAttribute("conaffinity", on_support ? "6" : "1");
+  geom->SetAttribute("conaffinity", on_support ? "7" : "1");
+  if (on_support) AddCornerSpheres(body, o);
   for (const auto& m : o.markers) {
     const std::string tex = "tag36h11_" + std::to_string(m.id);
     if (!scene.files.count(tex + ".png")) {
@@ -224,15 +248,15 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   // the hand-only model with gravity and a table under the object, whose contact settings are the
   // workcell's table_top (a low friction, so that the object's friction decides)
   ComposeHandRig(doc, "hand_task_trial", "0 0 -9.81");
-  // the table: a support plane at its top (see ObjectContacts)
+  // the table, as the workcell's table_top touches objects (see ObjectContacts)
   XMLElement* table = Add(Section(doc, "worldbody"), "geom");
   table->SetAttribute("name", "trial_table");
-  table->SetAttribute("type", "plane");
+  table->SetAttribute("type", "box");
   const Eigen::Vector3d p = object.X_WO.translation();
-  table->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), table_top_z)).c_str());
-  table->SetAttribute("size", "0.5 0.5 0.01");
-  table->SetAttribute("contype", "0");
-  table->SetAttribute("conaffinity", "4");
+  table->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), table_top_z - 0.025)).c_str());
+  table->SetAttribute("size", "0.5 0.5 0.025");
+  table->SetAttribute("contype", "8");
+  table->SetAttribute("conaffinity", "3");
   table->SetAttribute("friction", "0.1 0.005 0.0001");
   table->SetAttribute("solref", "0.005 1");
   table->SetAttribute("solimp", "0.95 0.99 0.001");

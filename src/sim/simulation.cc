@@ -83,10 +83,47 @@ void Simulation::CheckPlanJointTargets(const core::Plan& plan, const std::string
 // A scene whose objects start inside the table, the floor, the robot or each other is a typo in
 // the scenario, not an experiment: MuJoCo would push them apart violently in the first steps.
 // Resting contact (touching within the solver's penetration of a fraction of a millimetre) is fine.
+namespace {
+
+// How deep the sphere geom s is inside the box geom b [m] (<= 0: not inside), from the geoms'
+// poses: MuJoCo reports no contact for a sphere sunk beyond a box's face it is nearest to, and an
+// object's corner spheres are what the table touches (scene_composer.cc, ObjectContacts).
+double SphereDepthInBox(const mjModel* m, const mjData* d, int s, int b) {
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * b);
+  const Eigen::Vector3d p =
+      R.transpose() * (Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * s) -
+                       Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * b));
+  const double r = m->geom_size[3 * s];
+  double depth = INFINITY;
+  for (int i = 0; i < 3; ++i) depth = std::min(depth, m->geom_size[3 * b + i] + r - std::abs(p(i)));
+  return depth;
+}
+
+}  // namespace
+
 void Simulation::RejectInitialPenetration() const {
   constexpr double kMaxInitialPenetration = 0.001;  // [m]
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
+  for (int s = 0; s < m->ngeom; ++s) {
+    if (m->geom_type[s] != mjGEOM_SPHERE || m->geom_bodyid[s] == 0) continue;
+    for (int b = 0; b < m->ngeom; ++b) {
+      if (m->geom_type[b] != mjGEOM_BOX || m->geom_bodyid[b] != 0) continue;
+      if (!(m->geom_contype[b] & m->geom_conaffinity[s])) continue;
+      const double depth = SphereDepthInBox(m, d, s, b);
+      if (depth <= kMaxInitialPenetration) continue;
+      const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[s]);
+      for (size_t i = 0; i < scenario_.objects.size(); ++i) {
+        if (!body || scenario_.objects[i].name != body) continue;
+        std::ostringstream msg;
+        msg << "object '" << body << "' starts " << depth * 1e3 << " mm inside "
+            << mj_id2name(m, mjOBJ_GEOM, b)
+            << " (place it on or above the table, clear of the robot and the other objects)";
+        throw core::InputError(scenario_.file, "objects[" + std::to_string(i) + "].pose",
+                               msg.str());
+      }
+    }
+  }
   auto object_index = [&](int geom) -> int {
     const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[geom]);
     for (size_t i = 0; i < scenario_.objects.size(); ++i)

@@ -27,8 +27,12 @@ struct Sample {
   double com_offset = 0;                     // |xipos - xpos|: where MuJoCo applies it
 };
 
-EpisodeResult RunRecording(const core::Scenario& s, std::vector<Sample>* samples) {
+// grasp_trials: B_plan's hand-only task trial (off: the agent takes the paper's choice unchecked,
+// so that a push beyond the grasp reaches the physics)
+EpisodeResult RunRecording(const core::Scenario& s, std::vector<Sample>* samples,
+                           bool grasp_trials = true) {
   EpisodeOptions options;
+  options.grasp_trials = grasp_trials;
   options.grasp_db_dir = WG_SCENARIO_GRASPS;
   options.on_step = [samples](const sim::Simulation& sim) {
     const int b = mj_name2id(sim.model(), mjOBJ_BODY, "box");
@@ -96,7 +100,9 @@ TEST(TaskWrenches, ThePushActsAtItsPoseWithTheStatedForceAndIsJudged) {
 
   // the verdict is judged under the push: held only when the window's drift stayed within limits
   const PhysicsVerdict& p = r.physics;
-  EXPECT_GE(p.drift_m, a.drift_m);
+  // the window's drift is against the pose just before it, the verdict's against the grasp: by the
+  // triangle inequality the first is at most twice the second
+  EXPECT_LE(a.drift_m, 2 * p.drift_m + 1e-12);
   if (a.drift_m >= 0.01 || a.drift_deg >= 10) {
     EXPECT_FALSE(p.held);
   }
@@ -127,7 +133,12 @@ TEST(TaskWrenches, APushTheGraspCanTakeLeavesItHeld) {
 
 TEST(TaskWrenches, A150NewtonPushPushesTheObjectOutOfTheHand) {
   std::vector<Sample> samples;
-  const EpisodeResult r = RunRecording(PushScenario(150), &samples);
+  // with the trial on, the agent refuses every grasp (B_plan); without it the push is applied
+  const EpisodeResult refused = RunRecording(PushScenario(150), &samples);
+  EXPECT_EQ(refused.outcome.failed_behaviour, "B_plan") << refused.outcome.reason;
+  EXPECT_FALSE(refused.physics.held);
+  samples.clear();
+  const EpisodeResult r = RunRecording(PushScenario(150), &samples, false);
   const AppliedWrench& a = OnlyWrench(r);
   EXPECT_TRUE(a.started);
   EXPECT_TRUE(a.completed);  // the push runs to its end even after the agent has failed

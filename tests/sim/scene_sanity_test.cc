@@ -27,7 +27,9 @@ std::string ErrorOf(const core::Scenario& s) {
 
 TEST(SceneSanity, AnObjectInsideTheTableIsRejected) {
   core::Scenario s = LiftUp();
-  s.objects[0].X_WO.translation().z() -= 0.05;  // 5 cm into the table top
+  // 2 cm into the 5 cm table top (the table touches an object's corner spheres, see
+  // sim/scene_composer.cc ObjectContacts: sunk a whole table thickness they would be outside it)
+  s.objects[0].X_WO.translation().z() -= 0.02;
   const std::string error = ErrorOf(s);
   EXPECT_NE(error.find("objects[0].pose: object 'box' starts"), std::string::npos) << error;
   EXPECT_NE(error.find("table_top"), std::string::npos) << error;
