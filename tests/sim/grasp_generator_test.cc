@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/paper_cuboid.h"
 #include "core/error.h"
 #include "core/statistics.h"
 #include "grasp/quality.h"
@@ -27,14 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-core::ObjectSpec Box() {
-  core::ObjectSpec o;
-  o.name = "box";
-  o.size << 0.06, 0.06, 0.20;
-  o.mass = 0.5;
-  o.friction = 0.8;
-  return o;
-}
+core::ObjectSpec Box() { return testing::PaperCuboid(); }
 
 GeneratorParams Coarse() {
   GeneratorParams p;

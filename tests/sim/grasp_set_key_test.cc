@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/paper_cuboid.h"
 #include "grasp/grasp_database.h"
 #include "sim/barrett_hand.h"
 #include "sim/grasp_generator.h"
@@ -16,14 +17,7 @@
 namespace wg::sim {
 namespace {
 
-core::ObjectSpec Box() {
-  core::ObjectSpec o;
-  o.name = "box";
-  o.size << 0.06, 0.06, 0.20;
-  o.mass = 0.5;
-  o.friction = 0.8;
-  return o;
-}
+core::ObjectSpec Box() { return testing::PaperCuboid(); }
 
 // The keyed items of a key, as one string; two keys select the same stored set iff these agree.
 std::string Keyed(const grasp::ObjectKey& k) {
