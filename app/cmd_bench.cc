@@ -1,5 +1,6 @@
 // wrenchgrasp bench agent: the agent on many scenarios, as child processes, then a summary
 // (src/benchmark).
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <iostream>
@@ -57,6 +58,13 @@ int BenchAgent(BenchAgentCli c) {
   c.o.run_progress = TaskProgressPrinter("bench agent");
   const benchmark::BenchAgentResult r = benchmark::BenchAgent(c.o);
   PrintResult(c.o, r);
+  if (r.stopped > 0) {
+    // the shard is incomplete: a scheduler must see this task as failed, and a resubmission runs
+    // just the scenarios that have no report
+    spdlog::error("{} runs were stopped from outside before they finished; run again to complete",
+                  r.stopped);
+    return 3;
+  }
   return 0;
 }
 

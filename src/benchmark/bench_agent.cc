@@ -82,7 +82,11 @@ void RunScenarios(const std::vector<BenchScenario>& todo, const BenchAgentOption
   RunChildren(jobs, o.jobs, [&](int i, const ChildResult& r) {
     const BenchScenario& s = todo[i];
     const bool result_code = r.signal == 0 && (r.exit_code == 0 || r.exit_code == 1);
-    if (!result_code || !fs::exists(ReportPath(o.out, s.scenario.name))) {
+    if (StoppedFromOutside(r)) {
+      ++result.stopped;
+      spdlog::warn("{}: stopped by signal {} before it finished: no report, run again to complete",
+                   s.scenario.name, r.signal);
+    } else if (!result_code || !fs::exists(ReportPath(o.out, s.scenario.name))) {
       ++result.errors;
       WriteErrorRecord(o.out, s, r);
       spdlog::warn("{}: exit {}{}; see {}", s.scenario.name, r.exit_code,

@@ -41,7 +41,8 @@ struct BenchAgentResult {
   int selected = 0;      // in this shard
   int already_done = 0;  // of the selection, with a report before this call (resumed)
   int ran = 0;           // children started
-  int errors = 0;        // children that ended otherwise than with exit 0 or 1
+  int errors = 0;        // children that ended otherwise than with exit 0 or 1 (error records)
+  int stopped = 0;       // children stopped from outside: no report, to run again
   int grasp_sets = 0;    // distinct grasp sets of the pre-pass (of this shard)
   int grasp_sets_generated = 0;
   std::vector<std::string> missing_reports;  // scenarios of the whole list still without a report

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -78,6 +79,10 @@ void RunChildren(const std::vector<ChildJob>& jobs, int parallel, const ChildDon
     running.erase(it);
     done(r.index, Finish(jobs[r.index], status, r.start));
   }
+}
+
+bool StoppedFromOutside(const ChildResult& r) {
+  return r.signal == SIGTERM || r.signal == SIGINT || r.signal == SIGHUP || r.signal == SIGKILL;
 }
 
 }  // namespace wg::benchmark

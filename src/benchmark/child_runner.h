@@ -20,6 +20,12 @@ struct ChildResult {
   double wall_seconds = 0;
 };
 
+// Whether a child was stopped from outside (SIGTERM, SIGINT, SIGHUP, SIGKILL: the scheduler, the
+// user, the OOM killer) rather than ending by itself: its run never finished, so it leaves no
+// report and a resumed or resubmitted shard runs it again. A crash (SIGSEGV, SIGABRT, ...) is an
+// outcome of the run and is recorded.
+bool StoppedFromOutside(const ChildResult& r);
+
 // Called in the calling thread as each child ends: its index in `jobs` and its result.
 using ChildDoneFn = std::function<void(int index, const ChildResult& result)>;
 

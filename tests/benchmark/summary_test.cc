@@ -13,6 +13,7 @@
 #include <set>
 
 #include "benchmark/bench_agent.h"
+#include "benchmark/child_runner.h"
 #include "benchmark/scenario_list.h"
 #include "core/error.h"
 #include "core/statistics.h"
@@ -193,6 +194,24 @@ TEST(GraspSets, VariantsSharingAnObjectShareASet) {
   TempDir other("_other");
   const auto slippery = MakeVariants(other.path, 4, {"lift", "slippery"});
   EXPECT_EQ(GraspSetsOf(slippery, "db").size(), 2u) << "friction shapes the grasps";
+}
+
+TEST(ChildRunner, AChildStoppedFromOutsideIsToldFromOneThatCrashedOrFailed) {
+  // real children: killed by SIGTERM and SIGKILL (as a scheduler does), crashed by SIGSEGV, failed
+  const std::string log =
+      (fs::temp_directory_path() / ("wg_child_" + std::to_string(getpid()))).string();
+  const std::vector<ChildJob> jobs = {{{"/bin/sh", "-c", "kill -TERM $$"}, log + "_0"},
+                                      {{"/bin/sh", "-c", "kill -KILL $$"}, log + "_1"},
+                                      {{"/bin/sh", "-c", "kill -SEGV $$"}, log + "_2"},
+                                      {{"/bin/sh", "-c", "exit 3"}, log + "_3"}};
+  std::vector<ChildResult> results(jobs.size());
+  RunChildren(jobs, 2, [&](int i, const ChildResult& r) { results[i] = r; });
+  EXPECT_TRUE(StoppedFromOutside(results[0])) << results[0].signal;
+  EXPECT_TRUE(StoppedFromOutside(results[1])) << results[1].signal;
+  EXPECT_FALSE(StoppedFromOutside(results[2])) << results[2].signal;
+  EXPECT_FALSE(StoppedFromOutside(results[3]));
+  EXPECT_EQ(results[3].exit_code, 3);
+  for (std::size_t i = 0; i < jobs.size(); ++i) fs::remove(jobs[i].log_path);
 }
 
 }  // namespace
