@@ -92,10 +92,13 @@ enum class ObjectContacts { kGeneral, kOnSupport };
 
 // The spheres the table top carries an object by (see ObjectContacts), inside the box's corners.
 void AddCornerSpheres(XMLElement* body, const core::ObjectSpec& o) {
-  const double r = 0.001;
+  // 1 um proud of the faces: a box resting on the table is then in contact from its first
+  // mj_forward on (at exactly zero distance MuJoCo reports no sphere-box contact)
+  const double r = 0.001, proud = 1e-6;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
-    const Eigen::Vector3d p = (0.5 * o.size - Eigen::Vector3d::Constant(r)).cwiseProduct(sign);
+    const Eigen::Vector3d p =
+        (0.5 * o.size - Eigen::Vector3d::Constant(r - proud)).cwiseProduct(sign);
     XMLElement* g = Add(body, "geom");
     g->SetAttribute("name", (o.name + "_corner_" + std::to_string(i)).c_str());
     g->SetAttribute("type", "sphere");

@@ -109,12 +109,7 @@ TEST_F(OutputsCli, AContactBufferOverflowExits3ForSimAndRunAndLeavesNothing) {
   EXPECT_EQ(run.code, 3) << run.output;
   EXPECT_NE(run.output.find("nconmax exceeded"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("success"), std::string::npos) << run.output;
-  // B_gengr makes the box's grasp set at t = 0, before the first physics step overflows: a whole
-  // set (written through its own transactions), a cache for the next run, not an output of this one
-  std::vector<std::string> outputs;
-  for (const std::string& e : Entries())
-    if (e.rfind("grasps", 0) != 0) outputs.push_back(e);
-  ExpectOnlyScenarioFiles(outputs, sim.output + run.output);
+  ExpectOnlyScenarioFiles(Entries(), sim.output + run.output);
 }
 
 TEST_F(OutputsCli, AFailedPlanWritesNoPlanFile) {
