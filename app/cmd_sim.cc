@@ -20,7 +20,7 @@
 #include "core/error.h"
 #include "core/plan.h"
 #include "core/scenario.h"
-#include "render/tool_force_plot.h"
+#include "plot/tool_force_plot.h"
 #include "render/video_recorder.h"
 #include "sim/agent_hardware.h"
 #include "sim/simulation.h"
@@ -86,7 +86,7 @@ void WritePlot(const std::vector<Sample>& samples,
     estimated.push_back(s.estimated);
     measured.push_back(s.truth);
   }
-  render::SaveToolForcePlot(t, estimated, measured, events, path);
+  plot::SaveToolForcePlot(t, estimated, measured, events, path);
 }
 
 int RunSim(const SimOptions& o) {

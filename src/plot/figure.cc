@@ -7,12 +7,10 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "plot/colours.h"
 
 namespace wg::plot {
 namespace {
-
-// Colour map 0 entries used here.
-enum Colour { kBackground = 0, kInk = 1, kBarFill = 2, kInterval = 3, kGridBase = 4 };
 
 std::string Number(double v) {
   char buf[32];
@@ -45,17 +43,14 @@ std::string EscapeText(const std::string& text) {
 }
 
 Figure::Figure(const std::string& path, int width, int height, const std::string& source)
-    : file_(path, source) {
+    : source_(source), file_(path, source) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     throw core::InputError(source, "", "image size must be within 16x16 .. 8192x8192");
   pls_ = std::make_unique<plstream>();
   pls_->sdev("pngcairo");
   pls_->sfnam(file_.temp_path().c_str());
   pls_->spage(0, 0, width, height, 0, 0);
-  pls_->scol0(kBackground, 255, 255, 255);
-  pls_->scol0(kInk, 0, 0, 0);
-  pls_->scol0(kBarFill, 70, 130, 180);
-  pls_->scol0(kInterval, 200, 60, 40);
+  SetColours(*pls_);
   pls_->init();
   pls_->adv(0);
 }

@@ -9,13 +9,13 @@
 
 #include "core/wrench.h"
 
-namespace wg::render {
+namespace wg::plot {
 
-// Precondition: t, estimated and measured have the same size. Writes a PNG to `path`; throws
-// std::runtime_error on failure.
+// Precondition: t, estimated and measured have the same size. Writes a PNG to `path` whole or not
+// at all; throws core::InputError naming `source` for a path that cannot be written.
 void SaveToolForcePlot(const std::vector<double>& t, const std::vector<core::Wrench>& estimated,
                        const std::vector<core::Wrench>& measured,
                        const std::vector<std::pair<double, std::string>>& events,
-                       const std::string& path);
+                       const std::string& path, const std::string& source = "--plot");
 
-}  // namespace wg::render
+}  // namespace wg::plot
