@@ -8,7 +8,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 tar -C "$source_dir" --exclude=./build --exclude=./.git --exclude=./out -cf - . | tar -C "$tmp" -xf -
 failures=0
-for victim in src/core/pose.cc src/sim/tactile.cc render/plot.cc app/cmd_ik.cc \
+for victim in src/core/pose.cc src/sim/tactile.cc render/tactile_inset.cc app/cmd_ik.cc \
   tests/core/pose_test.cc tests/sim/hand_test.cc bench/ik_bench.cc bench/ik.cmake; do
   mv "$tmp/$victim" "$tmp/$victim.away"
   if cmake -S "$tmp" -B "$tmp/build" -DCMAKE_BUILD_TYPE=Release >"$tmp/log" 2>&1; then
