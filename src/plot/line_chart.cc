@@ -228,8 +228,12 @@ void Figure::Draw(const Rect& a, const LineChart& c) {
 
   pls.vpor(a.x0, box_x1, a.y0, box_y1);
   pls.wind(xr.lo, xr.hi, yr.lo, yr.hi);
+  const double tick_mm = 0.8 * page.char_mm;
+  const double x_step = TickStep(xr, c.log_x, true, box_width_mm, tick_mm);
+  const double y_step = TickStep(yr, c.log_y, false, (box_y1 - a.y0) * page.height_mm, tick_mm);
   pls.col0(kGridLine);
-  pls.box(AxisOptions("g", c.log_x).c_str(), 0, 0, AxisOptions("g", c.log_y).c_str(), 0, 0);
+  pls.box(AxisOptions("g", c.log_x).c_str(), x_step, 0, AxisOptions("g", c.log_y).c_str(), y_step,
+          0);
   if (c.diagonal) {
     const double lo = std::max(xr.lo, yr.lo), hi = std::min(xr.hi, yr.hi);
     const PLFLT d[2] = {lo, hi};
@@ -246,10 +250,8 @@ void Figure::Draw(const Rect& a, const LineChart& c) {
   for (size_t i = 0; i < c.series.size(); ++i) DrawSeries(pls, c.series[i], shown[i]);
   pls.col0(kInk);
   pls.schr(0, 0.8);
-  const double tick_mm = 0.8 * page.char_mm;
-  pls.box(AxisOptions("bcnst", c.log_x).c_str(), TickStep(xr, c.log_x, true, box_width_mm, tick_mm),
-          0, AxisOptions("bcnstv", c.log_y).c_str(),
-          TickStep(yr, c.log_y, false, (box_y1 - a.y0) * page.height_mm, tick_mm), 0);
+  pls.box(AxisOptions("bcnst", c.log_x).c_str(), x_step, 0, AxisOptions("bcnstv", c.log_y).c_str(),
+          y_step, 0);
   pls.schr(0, 1.0);
   // closer than pllab's offsets (3.2 and 5): the tick labels are drawn smaller
   pls.mtex("b", 2.6, 0.5, 0.5, EscapeText(c.x_label).c_str());

@@ -98,7 +98,7 @@ LineChart Scatter() {
     e.x.push_back(k), e.y.push_back(i % 9 == 0 ? 0.0 : 0.3 * k * (1.5 + std::cos(3 * i)));
   }
   c.series = {m, e};
-  c.legend = LineChart::kInsideTopLeft;
+  c.legend = LineChart::kInsideTopLeft;  // points near the diagonal leave the corners free
   return c;
 }
 
@@ -119,7 +119,7 @@ LineChart Roc() {
   const core::RocCurve poor = core::ComputeRoc(score, positive);
   c.series = {{"M (AUC 0.83)", good.fpr, good.tpr, Series::kLine, 0},
               {"volume (AUC 0.52)", poor.fpr, poor.tpr, Series::kDashed, 1}};
-  c.legend = LineChart::kInsideBottomRight;
+  c.legend = LineChart::kInsideBottomRight;  // a useful ROC curve runs above the diagonal
   return c;
 }
 
