@@ -72,7 +72,8 @@ function(wg_module name)
   target_link_libraries(wg_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-foreach(module core robot grasp planning perception sim agent episode variants plot benchmark)
+foreach(module core robot grasp planning perception sim agent episode variants plot benchmark
+       grasp_bench)
   add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(render)

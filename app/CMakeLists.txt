@@ -1,5 +1,6 @@
 set(app_sources main.cc flags.cc progress.cc cmd_grasps.cc cmd_gws.cc cmd_ik.cc cmd_perceive.cc
-    cmd_plan.cc cmd_render.cc cmd_run.cc cmd_sim.cc cmd_scenarios.cc cmd_bench.cc)
+    cmd_plan.cc cmd_render.cc cmd_run.cc cmd_sim.cc cmd_scenarios.cc cmd_bench.cc
+    cmd_bench_grasps.cc)
 wg_require_sources("wrenchgrasp" ${app_sources})
 add_executable(wrenchgrasp ${app_sources})
 target_compile_options(wrenchgrasp PRIVATE ${WG_WARNINGS})

@@ -107,9 +107,11 @@ void RegisterBenchAgent(CLI::App& group, Registry& registry) {
 }  // namespace
 
 void RegisterBench(CLI::App& root, Registry& registry) {
-  CLI::App* group = root.add_subcommand("bench", "Benchmarks over many runs: `bench agent`");
+  CLI::App* group = root.add_subcommand(
+      "bench", "Benchmarks over many runs: `bench agent`, `bench grasps`, `bench merge`");
   group->require_subcommand(1);
   RegisterBenchAgent(*group, registry);
+  RegisterBenchGraspsCommands(*group, registry);
 }
 
 }  // namespace wg::app

@@ -23,6 +23,8 @@ void RegisterPlan(CLI::App& root, Registry& registry);
 void RegisterPerceive(CLI::App& root, Registry& registry);
 void RegisterGrasps(CLI::App& root, Registry& registry);
 void RegisterScenarios(CLI::App& root, Registry& registry);
+// bench grasps and bench merge (cmd_bench_grasps.cc), under the bench group.
+void RegisterBenchGraspsCommands(CLI::App& group, Registry& registry);
 void RegisterBench(CLI::App& root, Registry& registry);
 
 }  // namespace wg::app

@@ -12,4 +12,13 @@ inline bool WithinHold(double drift_m, double drift_deg) {
   return drift_m < kHeldMaxDrift && drift_deg < kHeldMaxDriftDeg;
 }
 
+// DexGraspBench's looser success criterion (object moved less than 5 cm and 15 degrees), which the
+// physics benchmark reports beside the run's so that its figures compare with that benchmark's.
+constexpr double kDexMaxDrift = 0.05;     // [m]
+constexpr double kDexMaxDriftDeg = 15.0;  // [deg]
+
+inline bool WithinDexHold(double drift_m, double drift_deg) {
+  return drift_m < kDexMaxDrift && drift_deg < kDexMaxDriftDeg;
+}
+
 }  // namespace wg::core

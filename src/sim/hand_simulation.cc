@@ -42,6 +42,8 @@ void HandSimulation::Init() {
   free_dof_ = model_->jnt_dofadr[free];
   palm_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_palm_site");
   object_body_ = model_->nbody - 1;  // the object is composed last
+  table_geom_ = mj_name2id(model_.get(), mjOBJ_GEOM, "trial_table");
+  fixture_ = mj_name2id(model_.get(), mjOBJ_EQUALITY, "object_fixture");
   mj_forward(model_.get(), data_.get());
   // E in the mount frame (the adapter), read from the compiled model
   const int mount = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
@@ -96,6 +98,26 @@ void HandSimulation::ApplyObjectWrench(const Eigen::Vector3d& f_W, const Eigen::
     data_->xfrc_applied[6 * object_body_ + i] = f_W(i);
     data_->xfrc_applied[6 * object_body_ + 3 + i] = tau_W(i);
   }
+}
+
+bool HandSimulation::HandTouchesTable() const {
+  if (table_geom_ < 0) return false;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.geom1 != table_geom_ && c.geom2 != table_geom_) continue;
+    const int other = c.geom1 == table_geom_ ? c.geom2 : c.geom1;
+    if (model_->geom_bodyid[other] != object_body_) return true;
+  }
+  return false;
+}
+
+void HandSimulation::HoldObject(bool hold) {
+  if (fixture_ < 0) throw SimulationError("HoldObject: the model has no object fixture");
+  model_->eq_active[fixture_] = hold ? 1 : 0;
+}
+
+Eigen::Vector3d HandSimulation::ObjectWeight() const {
+  return model_->body_mass[object_body_] * Eigen::Map<const Eigen::Vector3d>(model_->opt.gravity);
 }
 
 void HandSimulation::Step() {

@@ -50,6 +50,11 @@ class HandSimulation {
   void PushObject(const Eigen::Vector3d& f_W);
   // Applies a force [N] and a torque [Nm] at the object's centre of mass, world axes.
   void ApplyObjectWrench(const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W);
+  // A task trial's model only: switches on (off) the weld that holds the object at the pose it
+  // was composed at (the model's reference pose), a fixture. Throws SimulationError without one.
+  void HoldObject(bool hold);
+  // The object's weight m g [N], world axes (from the model's mass and gravity).
+  Eigen::Vector3d ObjectWeight() const;
 
   // One physics step. Throws SimulationError on divergence (MuJoCo's warning), naming the time.
   void Step();
@@ -60,6 +65,9 @@ class HandSimulation {
   std::vector<HandObjectContact> Contacts() const;
   // Normal force summed over every hand-object contact [N].
   double TotalContactForce() const;
+  // A task trial's model only: whether any hand geom touches or penetrates the table (after
+  // PlaceHand, whose mj_forward finds the contacts). False for a model without a table.
+  bool HandTouchesTable() const;
 
   const mjModel* model() const { return model_.get(); }
   mjData* data() { return data_.get(); }
@@ -74,6 +82,9 @@ class HandSimulation {
   std::unique_ptr<BarrettHandController> hand_;
   std::unique_ptr<TactileSensor> tactile_;
   int mocap_ = -1, free_qpos_ = -1, free_dof_ = -1, object_body_ = -1, palm_site_ = -1;
+  int fixture_ = -1;     // "object_fixture", -1 when the model has none
+  int table_geom_ = -1;  // "trial_table", -1 when the model has none  // the object's free joint,
+                         // -1 when it is fixed
   core::Pose X_mount_E_ = core::Pose::Identity();
 };
 

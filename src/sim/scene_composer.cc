@@ -265,6 +265,13 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   table->SetAttribute("solimp", "0.95 0.99 0.001");
   table->SetAttribute("condim", "4");
   AddObject(doc, object, scene, true, ObjectContacts::kOnSupport);
+  // a fixture that holds the object where it rests (HandSimulation::HoldObject switches it on):
+  // the physics benchmark closes the fingers on the object held still, as the generator does
+  XMLElement* fixture = Add(Section(doc, "equality"), "weld");
+  fixture->SetAttribute("name", "object_fixture");
+  fixture->SetAttribute("body1", object.name.c_str());
+  fixture->SetAttribute("active", "false");
+  fixture->SetAttribute("solref", "0.002 1");
   scene.xml = Print(doc);
   return scene;
 }

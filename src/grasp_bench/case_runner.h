@@ -1,0 +1,17 @@
+// One case of the physics benchmark: the feasible grasps of the case's object at its pose on the
+// table, every predictor for each, the strategies' choices, the benchmark trials of the chosen
+// grasps and of a seeded sample, and the shake test of the chosen ones. Its lines go to the
+// results file (results_log.h); the case depends only on the suite, the case and the grasp set.
+#pragma once
+
+#include <vector>
+
+#include "grasp/grasp.h"
+#include "grasp_bench/results_log.h"
+#include "grasp_bench/suite.h"
+
+namespace wg::grasp_bench {
+
+CaseLines RunCase(const Suite& suite, const Case& c, const std::vector<grasp::GraspRecord>& grasps);
+
+}  // namespace wg::grasp_bench

@@ -1,0 +1,40 @@
+// The constants and the task of a hand-only trial (sim/task_trial.h, sim/bench_trial.h), apart
+// from the simulation so that modules without MuJoCo can fill them in.
+#pragma once
+
+#include <vector>
+
+#include "core/pose.h"
+#include "core/scenario.h"
+#include "core/wrench.h"
+
+namespace wg::sim {
+
+struct TaskTrialParams {
+  // closing, as the agent's Grasp action (the caller passes the planner's values)
+  double close_velocity = 0.5;   // [rad/s]
+  double close_current = 0.8;    // [A]
+  double spread_velocity = 1.0;  // [rad/s] the spread holds q_gr's angle
+  double spread_current = 1.5;   // [A]
+  double squeeze = 0.35;         // [rad] beyond q_gr
+  double stall_speed = 0.05;     // [rad/s]
+  double stall_time = 0.05;      // [s]
+  double close_timeout = 3.0;    // [s]
+  double settle_time = 0.3;      // [s] after the stall, still on the table
+  // carrying, at the planner's speed limits
+  double max_linear_speed = 0.05;  // [m/s]
+  double max_angular_speed = 0.5;  // [rad/s]
+  // the margin
+  double margin_rate = 1.0;  // [1/s] of k
+  double max_margin = 4.0;   // k* is capped here
+  double safety_factor = 1.5;
+};
+
+struct TaskTrialSpec {
+  core::ObjectSpec object;                          // size, mass, friction; X_WO: where it rests
+  std::vector<core::Pose> X_WO_task;                // the task's object poses T
+  std::vector<core::TaskWrenchSpec> user_wrenches;  // W's wrenches other than gravity
+  core::Wrench weakest_O = core::Wrench::Zero();    // the margin's wrench, object frame
+};
+
+}  // namespace wg::sim
