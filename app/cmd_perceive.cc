@@ -6,16 +6,15 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 
 #include "app/commands.h"
 #include "app/flags.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/scenario.h"
+#include "image_io/png.h"
 #include "perception/environment_model.h"
 #include "render/camera_receptor.h"
 #include "sim/simulation.h"
@@ -49,43 +48,39 @@ const core::ObjectSpec* OwnerOf(const core::Scenario& s, int id, const core::Mar
   return nullptr;
 }
 
-// Detections (quad outline, id) and the estimated object frames (x red, y green, z blue, 5 cm).
+// Detections (quad outline, id) and the estimated object frames (x red, y green, z blue, 5 cm),
+// drawn by OpenCV onto a copy of the RGB frame (so colours are cv::Scalar(r, g, b)).
 void DrawImage(const render::CameraFrame& frame, const perception::EnvironmentModel& env,
                const std::string& path) {
-  cv::Mat rgb(frame.image.height, frame.image.width, CV_8UC3,
-              const_cast<std::uint8_t*>(frame.image.data.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  core::Image picture = frame.image;
+  cv::Mat rgb(picture.height, picture.width, CV_8UC3, picture.data.data());
   auto pt = [](const Eigen::Vector2d& p) { return cv::Point2d(p.x(), p.y()); };
   auto draw_quad = [&](const perception::TagDetection& d, const cv::Scalar& colour) {
     for (int i = 0; i < 4; ++i)
-      cv::line(bgr, pt(d.corners[i]), pt(d.corners[(i + 1) % 4]), colour, 1, cv::LINE_AA);
-    cv::putText(bgr, std::to_string(d.id), pt(d.center) + cv::Point2d(-6, 4),
+      cv::line(rgb, pt(d.corners[i]), pt(d.corners[(i + 1) % 4]), colour, 1, cv::LINE_AA);
+    cv::putText(rgb, std::to_string(d.id), pt(d.center) + cv::Point2d(-6, 4),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
   };
-  for (const auto& m : frame.scan.markers) draw_quad(m.detection, cv::Scalar(0, 220, 255));
+  for (const auto& m : frame.scan.markers) draw_quad(m.detection, cv::Scalar(255, 220, 0));
   for (const auto& d : frame.scan.unknown) draw_quad(d, cv::Scalar(128, 128, 128));
   for (const auto& o : env.objects) {
     if (!o.localised()) continue;
     Eigen::Vector2d origin;
     if (!perception::ProjectWorldPoint(frame.intrinsics, frame.X_WC, o.X_WO.translation(), &origin))
       continue;
-    const cv::Scalar colours[3] = {cv::Scalar(0, 0, 255), cv::Scalar(0, 200, 0),
-                                   cv::Scalar(255, 0, 0)};
+    const cv::Scalar colours[3] = {cv::Scalar(255, 0, 0), cv::Scalar(0, 200, 0),
+                                   cv::Scalar(0, 0, 255)};
     for (int a = 0; a < 3; ++a) {
       Eigen::Vector2d tip;
       if (perception::ProjectWorldPoint(frame.intrinsics, frame.X_WC,
                                         o.X_WO * Eigen::Vector3d(0.05 * Eigen::Vector3d::Unit(a)),
                                         &tip))
-        cv::arrowedLine(bgr, pt(origin), pt(tip), colours[a], 2, cv::LINE_AA, 0, 0.15);
+        cv::arrowedLine(rgb, pt(origin), pt(tip), colours[a], 2, cv::LINE_AA, 0, 0.15);
     }
-    cv::putText(bgr, o.name, pt(origin) + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+    cv::putText(rgb, o.name, pt(origin) + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
-  core::AtomicFile file(path, "--image");
-  if (!cv::imwrite(file.temp_path(), bgr))
-    throw core::InputError("--image", "", "cannot write " + path);
-  file.Commit();
+  image_io::WritePng(picture, path, "--image");
 }
 
 int RunPerceive(const PerceiveOptions& o) {

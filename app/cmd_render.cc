@@ -8,8 +8,8 @@
 #include "app/flags.h"
 #include "core/error.h"
 #include "core/scenario.h"
+#include "image_io/png.h"
 #include "render/scene_renderer.h"
-#include "render/video_writer.h"
 #include "sim/simulation.h"
 
 namespace wg::app {
@@ -31,7 +31,7 @@ int RunRender(const RenderCmdOptions& o) {
   render::SceneRenderer renderer(sim.model(), w, h);
   render::RenderOptions ro;
   ro.shadows = o.shadows;
-  render::WritePng(renderer.Render(sim.data(), camera, ro), o.out);
+  image_io::WritePng(renderer.Render(sim.data(), camera, ro), o.out, "--out");
   std::cout << "wrote " << o.out << " (" << w << "x" << h << ", camera " << camera << ")\n";
   return 0;
 }

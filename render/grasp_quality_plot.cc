@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "image_io/png.h"
 #include "render/scene_renderer.h"
-#include "render/video_writer.h"
 #include "sim/grasp_generator.h"
 
 namespace wg::render {
@@ -29,7 +29,7 @@ void WriteGraspQualityPlot(const core::ObjectSpec& object, const std::vector<Eig
   SceneRenderer renderer(model.get(), width, height);
   RenderOptions ro;
   ro.overlay = "M / M_best: sphere size and colour (blue 0 .. red 1)";
-  WritePng(renderer.Render(data.get(), "plot_cam", ro), path);
+  image_io::WritePng(renderer.Render(data.get(), "plot_cam", ro), path, "--plot");
 }
 
 }  // namespace wg::render

@@ -12,7 +12,7 @@ function(wg_test name)
                        PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir core robot grasp planning perception sim agent episode app scenarios variants agent_variants plot
+foreach(dir core image_io robot grasp planning perception sim agent episode app scenarios variants agent_variants plot
         benchmark install slurm)
   add_subdirectory(${dir})
 endforeach()

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "image_io/png.h"
 #include "sim/tag_image.h"
 
 namespace wg::sim {
@@ -148,7 +149,7 @@ void AddObject(XMLDocument& doc, const core::ObjectSpec& o, ComposedScene& scene
   for (const auto& m : o.markers) {
     const std::string tex = "tag36h11_" + std::to_string(m.id);
     if (!scene.files.count(tex + ".png")) {
-      scene.files[tex + ".png"] = EncodePng(Tag36h11Image(m.id));
+      scene.files[tex + ".png"] = image_io::EncodePng(Tag36h11Image(m.id));
       XMLElement* t = Add(asset, "texture");
       t->SetAttribute("name", tex.c_str());
       t->SetAttribute("type", "2d");

@@ -4,8 +4,6 @@
 #include <apriltag/tag36h11.h>
 
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -24,16 +22,6 @@ core::Image Tag36h11Image(int id, int pixels_per_cell) {
       out.Row(y)[x] = cells->buf[(y / pixels_per_cell) * cells->stride + x / pixels_per_cell];
   image_u8_destroy(cells);
   return out;
-}
-
-std::vector<unsigned char> EncodePng(const core::Image& image) {
-  const int type = image.channels == 1 ? CV_8UC1 : CV_8UC3;
-  cv::Mat mat(image.height, image.width, type, const_cast<std::uint8_t*>(image.data.data()));
-  cv::Mat bgr = mat;
-  if (image.channels == 3) cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", bgr, png)) throw std::runtime_error("PNG encoding failed");
-  return png;
 }
 
 }  // namespace wg::sim

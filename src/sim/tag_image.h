@@ -1,8 +1,6 @@
 // tag36h11 marker images made from libapriltag's own codes (no stored binary images).
 #pragma once
 
-#include <vector>
-
 #include "core/image.h"
 
 namespace wg::sim {
@@ -11,9 +9,6 @@ namespace wg::sim {
 // each cell `pixels_per_cell` pixels wide (nearest-neighbour: no blurred cell edges).
 // Throws std::invalid_argument for an id outside 0..586.
 core::Image Tag36h11Image(int id, int pixels_per_cell = 12);
-
-// PNG bytes of an image (for MuJoCo textures in the virtual file system and for --save-model).
-std::vector<unsigned char> EncodePng(const core::Image& image);
 
 // Printed width of a tag whose black square has edge `tag_size` (AprilTag's tagsize = 8 of 10
 // cells).

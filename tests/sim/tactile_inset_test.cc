@@ -1,6 +1,6 @@
 // The run video's overlays: the tactile inset draws a known pattern inside its corner and nothing
 // outside it, MuJoCo's arrow for an applied force appears when asked for, and a video recorded
-// with both still opens and reads back at its size.
+// with both still opens and reads back at its size (ffprobe).
 #include "render/tactile_inset.h"
 
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 
 #include <cstring>
 #include <filesystem>
-#include <opencv2/videoio.hpp>
 #include <string>
 
+#include "common/probe_video.h"
 #include "core/scenario.h"
 #include "render/scene_renderer.h"
 #include "render/video_recorder.h"
@@ -94,12 +94,11 @@ TEST(VideoOverlays, AppliedForceArrowAndTactileInsetReachAVideoThatOpens) {
   video.Close();
   EXPECT_EQ(video.frames(), 2);
 
-  cv::VideoCapture capture(path);
-  ASSERT_TRUE(capture.isOpened());
-  cv::Mat frame;
-  ASSERT_TRUE(capture.read(frame));
-  EXPECT_EQ(frame.cols, 320);
-  EXPECT_EQ(frame.rows, 240);
+  const testing::VideoProbe probe = testing::ProbeVideo(path);
+  ASSERT_TRUE(probe.ok) << probe.output;
+  EXPECT_EQ(probe.width, 320);
+  EXPECT_EQ(probe.height, 240);
+  EXPECT_EQ(probe.frames, 2);
   fs::remove_all(dir);
 }
 
