@@ -25,6 +25,7 @@ commands=(
   "perceive --help" "grasps --help" "scenarios --help" "bench --help"
   "sim scenes/lift_up.yaml --duration 0.1"
   "render scenes/lift_up.yaml --out $out/render.png"
+  "sim scenes/lift_up.yaml --duration 1 --video $out/video.mp4"
 )
 
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
