@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 build="${WG_ASAN_BUILD:-build/asan}"
 # The pure modules' unit tests (no MuJoCo: the instrumented build of sim and render would double
 # the suite's time in CI; `WG_SANITIZE_SIM=1` adds the sim tests).
-unit_tests=(core_test robot_test grasp_test grasp_database_test perception_test ik_test
+unit_tests=(core_test image_io_test robot_test grasp_test grasp_database_test perception_test ik_test
   collision_world_test joint_planner_test manipulation_planner_test agent_test)
 if [ "${WG_SANITIZE_SIM:-0}" = 1 ]; then unit_tests+=(sim_hand_test sim_xml_test sim_task_trial_test); fi
 if [ ! -f "$build/Makefile" ]; then
