@@ -28,7 +28,10 @@ find_package(mujoco 2.2 REQUIRED CONFIG)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+# OpenCV for drawing (imgproc) and pose (calib3d) only: images go through libpng (src/image_io),
+# videos through the ffmpeg program (render/video_writer.h), so start-up loads no codec library.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(PNG REQUIRED)
 find_package(apriltag REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -72,8 +75,8 @@ function(wg_module name)
   target_link_libraries(wg_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-foreach(module core robot grasp planning perception sim agent episode variants plot benchmark
-       grasp_bench)
+foreach(module core image_io robot grasp planning perception sim agent episode variants plot
+       benchmark grasp_bench)
   add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(render)
