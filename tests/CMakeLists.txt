@@ -13,7 +13,7 @@ function(wg_test name)
 endfunction()
 
 foreach(dir core image_io robot grasp planning perception sim agent episode app scenarios variants agent_variants plot
-        benchmark install slurm)
+        benchmark grasp_bench install slurm)
   add_subdirectory(${dir})
 endforeach()
 

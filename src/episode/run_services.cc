@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "agent/gripper_effector.h"
 #include "core/error.h"
 #include "planning/manipulation_planner.h"
 
@@ -99,6 +100,7 @@ SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scena
   params_.spread_current = planner.preshape_current;
   params_.max_linear_speed = planner.task.max_linear_speed;
   params_.max_angular_speed = planner.task.max_angular_speed;
+  params_.close_timeout = agent::GripperConfig{}.timeout;
 }
 
 agent::TrialVerdict SimGraspTrialRunner::Trial(const core::ObjectSpec& object,

@@ -55,6 +55,10 @@ Suite LoadSuite(const std::string& path) {
   const std::string base = Get<std::string>(root, "base", "", path);
   if (base.empty()) throw core::InputError(path, "base", "missing: the base scenario's path");
   s.base = core::ResolvePath(base, std::filesystem::path(path).parent_path().string());
+  if (!std::filesystem::exists(s.base))
+    throw core::InputError(
+        path, "base",
+        "'" + base + "' not found (a relative path is taken from the suite's folder)");
   const std::string mode = Get<std::string>(root, "object_mode", "new", path);
   if (mode != "new" && mode != "perturb")
     throw core::InputError(path, "object_mode", "'" + mode + "': use new or perturb");

@@ -132,7 +132,10 @@ ShakeResult RunShakeTest(const core::ObjectSpec& object, const grasp::GraspRecor
     r.wall_seconds = SecondsSince(wall0);
     return r;
   };
-  if (!CloseHeldAndRelease(hs, g, object.X_WO, p, true, r.closed)) return finish();
+  if (!CloseHeldAndRelease(hs, g, object.X_WO, p, true, r.closed)) {
+    r.lost_along = r.closed.unstable ? "release" : "closing";
+    return finish();
+  }
   HoldTracker tracker(hs);
   tracker.Reference();
   const Eigen::Vector3d weight = hs.ObjectWeight();

@@ -77,7 +77,9 @@ struct ShakeResult {
   ClosedGrasp closed;
   bool held_dex = false, held_run = false;
   double drift_m = 0, drift_deg = 0;
-  std::string lost_along;  // "+x" ... "-z" where the criterion broke first, or ""
+  // "+x" ... "-z" where the criterion broke first, "closing" or "release" when the grasp was not
+  // made (bench trial's steps 1-2), "" when held
+  std::string lost_along;
   double simulated_seconds = 0, wall_seconds = 0;
 };
 

@@ -19,7 +19,7 @@ struct TaskTrialParams {
   double squeeze = 0.35;         // [rad] beyond q_gr
   double stall_speed = 0.05;     // [rad/s]
   double stall_time = 0.05;      // [s]
-  double close_timeout = 3.0;    // [s]
+  double close_timeout = 2.0;    // [s] after the travel at the closing speeds, as the gripper's
   double settle_time = 0.3;      // [s] after the stall, still on the table
   // carrying, at the planner's speed limits
   double max_linear_speed = 0.05;  // [m/s]

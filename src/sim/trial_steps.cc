@@ -51,7 +51,10 @@ bool CloseHand(HandSimulation& hs, const grasp::GraspRecord& g, const TaskTrialP
   const double dt = hs.model()->opt.timestep;
   double still = 0;
   Eigen::Vector4d q_prev = hs.hand_state().q;
-  for (double t = 0; t < p.close_timeout; t += dt) {
+  // as the gripper effector: the time the travel takes at the commanded speeds, then the timeout
+  const double travel =
+      ((close.target - q_prev).cwiseAbs().array() / close.max_velocity.array()).maxCoeff();
+  for (double t = 0; t < travel + p.close_timeout; t += dt) {
     hs.Step();
     const Eigen::Vector4d q = hs.hand_state().q;
     still = (q - q_prev).cwiseAbs().maxCoeff() / dt < p.stall_speed ? still + dt : 0;

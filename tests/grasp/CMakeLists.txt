@@ -8,3 +8,4 @@ target_compile_definitions(gws_cli_test PRIVATE WG_BINARY="$<TARGET_FILE:wrenchg
 add_dependencies(gws_cli_test wrenchgrasp)
 
 wg_test(grasp_database_test SOURCES grasp_database_test.cc LIBS wg_grasp SQLite::SQLite3 LABELS grasp)
+wg_test(grasp_preload_quality_test SOURCES preload_quality_test.cc LIBS wg_grasp LABELS grasp grasp_bench)

@@ -1,0 +1,152 @@
+// `bench grasps` and `bench merge` end to end on the ctest suite (bench/suites/small.yaml, 2
+// cuboids x 2 task families): outputs, determinism across --jobs, shards merged equal one process,
+// a kill then resume equals an uninterrupted run, a finished folder is not run again, and folders
+// of another suite or missing shards are refused. The grasp sets are kept in
+// build/bench_grasps_sets, so only the first run generates them (about a minute).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kSuite = std::string(WG_SOURCE_DIR) + "/bench/suites/small.yaml";
+
+wg::testing::CommandResult Wg(const std::string& args) {
+  return wg::testing::RunCommand(std::string(WG_BINARY) + " " + args + " 2>&1");
+}
+
+std::string Grasps(const fs::path& out, const std::string& extra = "") {
+  return "bench grasps " + kSuite + " --out " + out.string() + " --grasp-db-dir " +
+         WG_BENCH_GRASP_SETS + " " + extra;
+}
+
+json WithoutTimings(json j) {
+  if (j.is_object()) {
+    json out = json::object();
+    for (auto& [k, v] : j.items())
+      if (k.rfind("wall_seconds", 0) != 0) out[k] = WithoutTimings(v);
+    return out;
+  }
+  if (j.is_array())
+    for (auto& v : j) v = WithoutTimings(v);
+  return j;
+}
+
+// The results file's lines with their timings removed, in file order.
+std::vector<json> Results(const fs::path& dir) {
+  std::ifstream in(dir / "results.jsonl");
+  std::vector<json> lines;
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(WithoutTimings(json::parse(line)));
+  return lines;
+}
+
+json Summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return WithoutTimings(json::parse(in));
+}
+
+class BenchGrasps : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("wg_bench_grasps_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    const auto r = Wg(Grasps(dir_ / "a", "--jobs 2"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    reference_ = Results(dir_ / "a");
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static fs::path dir_;
+  static std::vector<json> reference_;
+};
+fs::path BenchGrasps::dir_;
+std::vector<json> BenchGrasps::reference_;
+
+TEST_F(BenchGrasps, WritesResultsSummaryAndPlots) {
+  for (const char* f : {"results.jsonl", "summary.json", "strategies.png", "predictors.png"})
+    EXPECT_TRUE(fs::exists(dir_ / "a" / f)) << f;
+  int cases = 0, trials = 0;
+  for (const json& j : reference_) {
+    cases += j["kind"] == "case";
+    trials += j["kind"] == "trial";
+  }
+  EXPECT_EQ(cases, 4);
+  EXPECT_GE(trials, 4 * 5);  // the sample of 4 plus at least one strategy's choice per case
+  const json s = Summary(dir_ / "a");
+  EXPECT_EQ(s["cases"], 4);
+  for (const char* strategy :
+       {"task", "task-verified", "epsilon", "volume", "random", "first", "oracle"})
+    EXPECT_EQ(s["strategies"][strategy]["all"]["cases"], 4) << strategy;
+  // the oracle takes the best measured k* of the trialed grasps, which include every choice
+  EXPECT_GE(s["strategies"]["oracle"]["all"]["held_run"],
+            s["strategies"]["task"]["all"]["held_run"]);
+  EXPECT_EQ(s["protocol"]["lost_while_closing"], 0);
+}
+
+TEST_F(BenchGrasps, OneJobGivesTheSameResults) {
+  ASSERT_EQ(Wg(Grasps(dir_ / "one", "--jobs 1")).code, 0);
+  EXPECT_EQ(Results(dir_ / "one"), reference_);
+  EXPECT_EQ(Summary(dir_ / "one"), Summary(dir_ / "a"));
+}
+
+TEST_F(BenchGrasps, ShardsMergedEqualOneProcess) {
+  ASSERT_EQ(Wg(Grasps(dir_ / "s1", "--shard 1/2 --jobs 2")).code, 0);
+  ASSERT_EQ(Wg(Grasps(dir_ / "s2", "--shard 2/2 --jobs 2")).code, 0);
+  const auto partial =
+      Wg("bench merge " + (dir_ / "s1").string() + " --out " + (dir_ / "m1").string());
+  EXPECT_EQ(partial.code, 2) << partial.output;
+  EXPECT_NE(partial.output.find("in none of the folders"), std::string::npos) << partial.output;
+  const auto r = Wg("bench merge " + (dir_ / "s2").string() + " " + (dir_ / "s1").string() +
+                    " --out " + (dir_ / "m").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Results(dir_ / "m"), reference_);
+  EXPECT_EQ(Summary(dir_ / "m"), Summary(dir_ / "a"));
+}
+
+TEST_F(BenchGrasps, AKillThenResumeEqualsAnUninterruptedRun) {
+  const fs::path k = dir_ / "k";
+  // kill -9 once the first case is in the partial file
+  const std::string cmd = "(" + std::string(WG_BINARY) + " " + Grasps(k, "--jobs 1") +
+                          " >/dev/null 2>&1 & pid=$!; while ! grep -q '\"kind\":\"case\"' " +
+                          (k / "results.partial.jsonl").string() +
+                          " 2>/dev/null; do sleep 0.05; done; kill -9 $pid; wait $pid; echo $?)";
+  const auto killed = wg::testing::RunCommand(cmd);
+  EXPECT_NE(killed.output.find("137"), std::string::npos) << killed.output;
+  EXPECT_FALSE(fs::exists(k / "results.jsonl"));
+  const auto r = Wg(Grasps(k, "--jobs 2"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("already done"), std::string::npos);
+  EXPECT_EQ(Results(k), reference_);
+}
+
+TEST_F(BenchGrasps, AFinishedFolderRunsNothingAndAnotherSuiteIsRefused) {
+  const auto again = Wg(Grasps(dir_ / "a", "--jobs 2"));
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("4 already done, 0 run"), std::string::npos) << again.output;
+  EXPECT_EQ(Results(dir_ / "a"), reference_);
+  const fs::path other = dir_ / "other.yaml";
+  {
+    std::ifstream in(kSuite);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    s.replace(s.find("seed: 7"), 7, "seed: 8");
+    s.replace(s.find("../../scenes"), 12, std::string(WG_SOURCE_DIR) + "/scenes");
+    std::ofstream(other) << "# a copy with another seed\n" << s;
+  }
+  const auto r = Wg("bench grasps " + other.string() + " --out " + (dir_ / "a").string() +
+                    " --grasp-db-dir " + WG_BENCH_GRASP_SETS);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("another suite"), std::string::npos) << r.output;
+}
+
+}  // namespace
