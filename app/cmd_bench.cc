@@ -20,13 +20,6 @@ struct BenchAgentCli {
   std::string shard = "1/1";
 };
 
-// The running binary, so that children are the same program whatever the working directory.
-std::string SelfPath() {
-  std::vector<char> buf(4096);
-  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
-  return n > 0 ? std::string(buf.data(), size_t(n)) : std::string("/proc/self/exe");
-}
-
 void PrintResult(const benchmark::BenchAgentOptions& o, const benchmark::BenchAgentResult& r) {
   std::cout << "bench agent: " << r.scenarios << " scenarios, " << r.selected << " in this shard, "
             << r.already_done << " already had a report, " << r.ran << " run (" << r.errors
@@ -105,6 +98,12 @@ void RegisterBenchAgent(CLI::App& group, Registry& registry) {
 }
 
 }  // namespace
+
+std::string SelfPath() {
+  std::vector<char> buf(4096);
+  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  return n > 0 ? std::string(buf.data(), size_t(n)) : std::string("/proc/self/exe");
+}
 
 void RegisterBench(CLI::App& root, Registry& registry) {
   CLI::App* group = root.add_subcommand(

@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/flags.h"
 #include "app/progress.h"
+#include "grasp_bench/agreement.h"
 #include "grasp_bench/bench_grasps.h"
 #include "grasp_bench/strategies.h"
 #include "grasp_bench/summary.h"
@@ -106,11 +107,50 @@ void RegisterBenchMerge(CLI::App& group, Registry& registry) {
   });
 }
 
+void RegisterBenchAgree(CLI::App& group, Registry& registry) {
+  auto o = std::make_shared<grasp_bench::AgreementOptions>();
+  CLI::App* sub = group.add_subcommand(
+      "agree",
+      "Does the hand-only trial predict the whole agent? For --pairs trials of a finished `bench "
+      "grasps` folder (half that held the task, half not), the case is written as a scenario "
+      "(OUT/scenarios) and `wrenchgrasp run` executes it with only that grasp (--grasp-id), "
+      "--jobs children at a time. Pairs where the agent carried the object through the task are "
+      "compared: the run's physics verdict `held` against the trial's. OUT/agreement.json.");
+  sub->add_option("suite", o->suite, "The suite the results are of")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--results", o->results, "The `bench grasps` output folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--out", o->out, "Output folder")->required()->check(OutputFolder());
+  sub->add_option("--pairs", o->pairs, "Trials to replay")
+      ->capture_default_str()
+      ->check(IntegerIn(1, 100000));
+  sub->add_option("--jobs", o->jobs, "Runs at a time")
+      ->capture_default_str()
+      ->check(IntegerIn(1, kMaxJobs));
+  sub->add_option("--grasp-db-dir", o->grasp_db_dir,
+                  "The folder of grasp databases the results used")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  registry.emplace_back(sub, [o] {
+    o->binary = SelfPath();
+    const nlohmann::json a = grasp_bench::MeasureAgreement(*o);
+    std::cout << "bench agree: " << a["pairs"] << " pairs, " << a["comparable"]
+              << " where the agent carried the object through the task, " << a["agree"]
+              << " agree (" << a["agreement"].get<double>() << ", 95 % Wilson ["
+              << a["wilson95"][0].get<double>() << ", " << a["wilson95"][1].get<double>() << "]); "
+              << o->out << "/agreement.json\n";
+    return 0;
+  });
+}
+
 }  // namespace
 
 void RegisterBenchGraspsCommands(CLI::App& group, Registry& registry) {
   RegisterBenchGrasps(group, registry);
   RegisterBenchMerge(group, registry);
+  RegisterBenchAgree(group, registry);
 }
 
 }  // namespace wg::app

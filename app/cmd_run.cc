@@ -20,6 +20,7 @@ namespace {
 struct RunOptions {
   std::string scenario, report;
   int seed = -1;
+  int64_t grasp_id = 0;
   episode::EpisodeOptions episode;
 };
 
@@ -51,6 +52,10 @@ void PrintSummary(const episode::EpisodeResult& e, const nlohmann::json& r,
 int RunAgent(RunOptions o) {
   core::Scenario scenario = core::LoadScenario(o.scenario);
   if (o.seed >= 0) scenario.seed = o.seed;
+  if (o.grasp_id > 0) {
+    o.episode.only_grasp = o.grasp_id;
+    o.episode.grasp_trials = false;
+  }
   o.episode.progress = ProgressPrinter("B_gengr: generating grasps");
   // a sim::SimulationError escapes to main (exit 3): no verdict, so no report, and the video is
   // removed unfinished
@@ -111,6 +116,14 @@ void RegisterRun(CLI::App& root, Registry& registry) {
   sub->add_option("--noise", o->episode.noise, "Gaussian pixel noise of the camera [grey levels]")
       ->capture_default_str()
       ->check(FiniteIn(0, 255));
+  sub->add_flag(
+      "--no-grasp-trials", [o](std::int64_t) { o->episode.grasp_trials = false; },
+      "B_plan commits to the planner's choice without the hand-only task trial (the "
+      "paper's agent)");
+  sub->add_option("--grasp-id", o->grasp_id,
+                  "Use only this grasp of the object's database (e.g. one a `bench grasps` trial "
+                  "tested, to compare the whole agent with it); implies --no-grasp-trials")
+      ->check(CLI::PositiveNumber);
   registry.emplace_back(sub, [o] { return RunAgent(*o); });
 }
 

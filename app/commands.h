@@ -23,7 +23,11 @@ void RegisterPlan(CLI::App& root, Registry& registry);
 void RegisterPerceive(CLI::App& root, Registry& registry);
 void RegisterGrasps(CLI::App& root, Registry& registry);
 void RegisterScenarios(CLI::App& root, Registry& registry);
-// bench grasps and bench merge (cmd_bench_grasps.cc), under the bench group.
+// The running binary (/proc/self/exe), so that child processes are the same program whatever
+// the working directory (cmd_bench.cc).
+std::string SelfPath();
+
+// bench grasps, bench merge and bench agree (cmd_bench_grasps.cc), under the bench group.
 void RegisterBenchGraspsCommands(CLI::App& group, Registry& registry);
 void RegisterBench(CLI::App& root, Registry& registry);
 

@@ -89,6 +89,7 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   cam_config.seed = std::uint64_t(scenario.seed);
   SimMarkerReceptor r_cam(sim, cam_config);
   DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, o.progress);
+  if (o.only_grasp) grasps.KeepOnly(*o.only_grasp);
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
   SimGraspTrialRunner trials(scenario);
   agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr, {},

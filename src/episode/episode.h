@@ -28,6 +28,8 @@ struct EpisodeOptions {
   // B_plan re-simulates the planner's choice in the hand-only task trial before committing
   // (false: the paper's choice, unchecked).
   bool grasp_trials = true;
+  // G is only this grasp of the object's database (see DatabaseGraspSource::KeepOnly).
+  std::optional<int64_t> only_grasp;
   // The video: none when `video` is empty; the scenario's camera when `video_camera` is empty.
   std::string video, video_camera;
   double fps = 30;

@@ -44,6 +44,15 @@ agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
     set.status = core::Status::Fail(path + ": " + e.what());  // B_gengr ends with an error status
   }
   set.generated = simulated;
+  if (only_ && set.status.ok) {
+    std::vector<grasp::GraspRecord> kept;
+    for (grasp::GraspRecord& g : set.grasps)
+      if (g.id == *only_) kept.push_back(std::move(g));
+    if (kept.empty())
+      throw core::InputError("--grasp-id", "",
+                             std::to_string(*only_) + " is not a grasp of " + path);
+    set.grasps = std::move(kept);
+  }
   return set;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "agent/services.h"
@@ -46,8 +47,12 @@ class DatabaseGraspSource : public agent::GraspSource {
                        const std::function<void(int, int)>& progress) override;
   // The database file used for an object.
   std::string DatabasePath(const core::ObjectSpec& object) const;
+  // G is this one grasp of the database (a grasp a `bench grasps` trial tested, say); a set
+  // without it fails to load, naming the id.
+  void KeepOnly(int64_t grasp_id) { only_ = grasp_id; }
 
  private:
+  std::optional<int64_t> only_;
   std::string directory_;
   sim::GeneratorParams params_;
   int jobs_;

@@ -27,8 +27,17 @@ inline constexpr double kPreloadQualityCap = 1e3;
 double PreloadWrenchQuality(const ContactSet& contacts, const std::vector<double>& preload,
                             const core::Wrench& w_ext);
 
+// The same LP with the normal forces bounded per group of contacts instead: contact i belongs to
+// group[i], and the normal forces of a group sum to at most bound[group]. A group per finger
+// models fingers that each stall at their own motor's limit (preload_quality's per-contact
+// bound is the special case of one contact per group).
+double GroupBoundedWrenchQuality(const ContactSet& contacts, const std::vector<int>& group,
+                                 const std::vector<double>& bound, const core::Wrench& w_ext);
+
 // The minimum over the columns of W (+ the cap for an empty W).
 double PreloadMinQuality(const ContactSet& contacts, const std::vector<double>& preload,
                          const WrenchMatrix& W);
+double GroupBoundedMinQuality(const ContactSet& contacts, const std::vector<int>& group,
+                              const std::vector<double>& bound, const WrenchMatrix& W);
 
 }  // namespace wg::grasp

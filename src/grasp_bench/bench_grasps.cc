@@ -23,6 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// Bumped whenever a line's fields change, so that old folders are refused rather than misread.
+constexpr int kResultsVersion = 1;
+
 std::string PathIn(const std::string& dir, const char* name) {
   return (fs::path(dir) / name).string();
 }
@@ -117,7 +120,13 @@ void RunCases(const Suite& suite, const std::vector<const Case*>& todo,
 void WriteOutputs(const std::map<int, CaseLines>& cases, const json& suite, const std::string& out,
                   json& summary) {
   WriteResults(cases, PathIn(out, "results.jsonl"));
-  summary = SummariseResults(cases, suite);
+  try {
+    summary = SummariseResults(cases, suite);
+  } catch (const json::exception& e) {
+    throw core::InputError(PathIn(out, "results.jsonl"), "",
+                           std::string("a line is not a result of this version (") + e.what() +
+                               "); run the suite again into a new folder");
+  }
   core::WriteFileAtomically(PathIn(out, "summary.json"), summary.dump(2) + "\n", "--out");
   DrawResults(cases, summary, out);
 }
@@ -129,7 +138,8 @@ BenchGraspsResult BenchGrasps(const BenchGraspsOptions& o) {
   const std::vector<Case> all = SuiteCases(suite);
   BenchGraspsResult result;
   result.cases = int(all.size());
-  json identity = {{"suite", SuiteJson(suite)},
+  json identity = {{"results_version", kResultsVersion},
+                   {"suite", SuiteJson(suite)},
                    {"shard", {o.shard.index, o.shard.count}},
                    {"cases", all.size()}};
   ClaimFolder(o.out, identity);
@@ -158,6 +168,9 @@ json MergeResults(const std::vector<std::string>& dirs, const std::string& out) 
   std::map<int, CaseLines> merged;
   for (const std::string& dir : dirs) {
     const json identity = ReadJson(PathIn(dir, "suite.json"));
+    if (identity.value("results_version", 0) != kResultsVersion)
+      throw core::InputError(PathIn(dir, "suite.json"), "results_version",
+                             "results of another version of wrenchgrasp: run the suite again");
     if (suite.is_null()) {
       suite = identity["suite"];
       total = identity["cases"].get<int>();
@@ -184,9 +197,14 @@ json MergeResults(const std::vector<std::string>& dirs, const std::string& out) 
                                "e.g. case" +
                                missing);
   fs::create_directories(out);
-  core::WriteFileAtomically(
-      PathIn(out, "suite.json"),
-      json{{"suite", suite}, {"shard", {1, 1}}, {"cases", total}}.dump(2) + "\n", "--out");
+  core::WriteFileAtomically(PathIn(out, "suite.json"),
+                            json{{"results_version", kResultsVersion},
+                                 {"suite", suite},
+                                 {"shard", {1, 1}},
+                                 {"cases", total}}
+                                    .dump(2) +
+                                "\n",
+                            "--out");
   json summary;
   WriteOutputs(merged, suite, out, summary);
   return summary;

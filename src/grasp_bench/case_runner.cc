@@ -20,6 +20,18 @@ using Clock = std::chrono::steady_clock;
 
 double Finite(double v) { return std::isfinite(v) ? v : 1e300; }
 
+// Each finger stalls at its own motor's limit: its contacts share one budget of normal force, the
+// same for every finger (kFingerForce); the palm pushes back with at most the three fingers' sum.
+constexpr double kFingerForce = 10.0;  // [N] a finger's squeeze closing at the agent's current
+
+double FingerBudgetQuality(const grasp::GraspRecord& g, const grasp::WrenchMatrix& W) {
+  std::vector<int> group;
+  for (const std::string& part : g.parts)
+    group.push_back(part == "f1" ? 0 : part == "f2" ? 1 : part == "f3" ? 2 : 3);
+  return grasp::GroupBoundedMinQuality(
+      g.contacts, group, {kFingerForce, kFingerForce, kFingerForce, 3 * kFingerForce}, W);
+}
+
 Candidate Predict(const grasp::GraspRecord& g, const grasp::WrenchMatrix& W) {
   Candidate c;
   c.grasp_id = g.id;
@@ -30,6 +42,7 @@ Candidate Predict(const grasp::GraspRecord& g, const grasp::WrenchMatrix& W) {
   for (const double f : g.normal_forces) c.squeeze += f;
   c.k_l1 = c.M * c.squeeze;
   c.k_preload = grasp::PreloadMinQuality(g.contacts, g.normal_forces, W);
+  c.k_fingers = FingerBudgetQuality(g, W);
   return c;
 }
 
@@ -97,8 +110,13 @@ json ShakeJson(const sim::ShakeResult& r) {
 }
 
 json PredictorsJson(const Candidate& c) {
-  return {{"M", c.M},       {"epsilon", c.epsilon},    {"volume", c.volume}, {"squeeze", c.squeeze},
-          {"k_l1", c.k_l1}, {"k_preload", c.k_preload}};
+  return {{"M", c.M},
+          {"epsilon", c.epsilon},
+          {"volume", c.volume},
+          {"squeeze", c.squeeze},
+          {"k_l1", c.k_l1},
+          {"k_preload", c.k_preload},
+          {"k_fingers", c.k_fingers}};
 }
 
 json ObjectJson(const core::ObjectSpec& o) {

@@ -26,7 +26,8 @@ struct Candidate {
   double M = 0, epsilon = 0, volume = 0;
   double squeeze = 0;    // [N] total stored normal force
   double k_l1 = 0;       // M x squeeze: the L1 GWS's predicted multiplier
-  double k_preload = 0;  // grasp/preload_quality.h
+  double k_preload = 0;  // grasp/preload_quality.h, each contact bounded by its stored force
+  double k_fingers = 0;  // the same LP, one budget per finger (case_runner.cc)
 };
 
 // The indices (into `c`) chosen by task, epsilon, volume, random and first; -1 for an empty set.

@@ -99,7 +99,7 @@ Samples Collect(const std::map<int, CaseLines>& cases) {
     for (const json& j : lines) {
       if (j["kind"] != "trial") continue;
       for (const std::string& p : PredictorNames())
-        s.predictor[p].push_back(j["predictors"][p].get<double>());
+        s.predictor[p].push_back(j.at("predictors").at(p).get<double>());
       s.k_star.push_back(j["measured"]["k_star"].get<double>());
       s.held.push_back(j["measured"]["held_run"].get<bool>());
     }
@@ -183,7 +183,8 @@ void Strip(json& j) {
 }  // namespace
 
 const std::vector<std::string>& PredictorNames() {
-  static const std::vector<std::string> names = {"M", "epsilon", "volume", "k_l1", "k_preload"};
+  static const std::vector<std::string> names = {"M",    "epsilon",   "volume",
+                                                 "k_l1", "k_preload", "k_fingers"};
   return names;
 }
 

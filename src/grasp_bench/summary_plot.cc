@@ -63,7 +63,7 @@ void DrawPredictors(const std::map<int, CaseLines>& cases, const json& summary,
       preload.x.push_back(j["predictors"]["k_preload"].get<double>());
       preload.y.push_back(k);
       for (const std::string& p : PredictorNames())
-        score[p].push_back(j["predictors"][p].get<double>());
+        score[p].push_back(j.at("predictors").at(p).get<double>());
       held.push_back(j["measured"]["held_run"].get<bool>());
     }
   plot::Figure figure(path, 1400, 620, "bench grasps");
