@@ -55,6 +55,7 @@ int BenchGrasps(BenchGraspsCli c) {
             << r.already_done << " already done, " << r.ran << " run; " << r.grasp_sets
             << " grasp sets (" << r.grasp_sets_generated << " generated)\n";
   PrintSummary(r.summary, c.o.out);
+  for (const std::string& v : r.videos) std::cout << "  video: " << v << "\n";
   return 0;
 }
 
@@ -83,6 +84,12 @@ void RegisterBenchGrasps(CLI::App& group, Registry& registry) {
   sub->add_option("--grasp-db-dir", c->o.grasp_db_dir,
                   "Folder of the grasp databases (default OUT/grasps)")
       ->check(OutputFolder());
+  sub->add_option("--videos", c->o.videos,
+                  "Then record videos of the K most surprising trials (lost with the highest M, "
+                  "held with the lowest, alternately) in OUT/videos: contact forces and the "
+                  "applied wrench as arrows, the tactile pads as an inset")
+      ->capture_default_str()
+      ->check(IntegerIn(0, 1000));
   sub->add_option("--shard", c->shard,
                   "i/n (1-based): only the cases whose index is i-1 mod n; merge the shards' "
                   "folders with `bench merge`")

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "grasp_bench/case_runner.h"
 #include "grasp_bench/results_log.h"
 #include "grasp_bench/summary.h"
+#include "grasp_bench/videos.h"
 
 namespace wg::grasp_bench {
 namespace {
@@ -158,6 +160,22 @@ BenchGraspsResult BenchGrasps(const BenchGraspsOptions& o) {
   RunCases(suite, todo, sets, db_dir, o, partial);
   result.ran = int(todo.size());
   WriteOutputs(partial.done(), identity["suite"], o.out, result.summary);
+  if (o.videos > 0) {
+    const std::vector<json> trials = SurprisingTrials(partial.done(), o.videos);
+    std::vector<const Case*> shown;
+    for (const json& t : trials) shown.push_back(&all.at(t["case_index"].get<size_t>()));
+    BenchGraspsResult ignored;
+    const auto shown_sets = LoadGraspSets(shown, o, db_dir, ignored);
+    const episode::DatabaseGraspSource naming(db_dir, sim::GeneratorParams{}, 1, {});
+    result.videos = RecordTrialVideos(
+        trials, all,
+        [&](const Case& c, int64_t id) -> const grasp::GraspRecord& {
+          const auto& set =
+              shown_sets.at(naming.DatabasePath(*c.scenario.FindObject(c.scenario.task->object)));
+          return *std::find_if(set.begin(), set.end(), [&](const auto& g) { return g.id == id; });
+        },
+        o.out);
+  }
   return result;
 }
 

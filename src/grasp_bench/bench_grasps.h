@@ -26,6 +26,7 @@ struct BenchGraspsOptions {
   std::string out;
   std::string grasp_db_dir;  // empty: OUT/grasps
   int jobs = 1;
+  int videos = 0;  // videos of the most surprising trials (videos.h)
   benchmark::Shard shard;
   std::function<sim::ProgressFn(const std::string& label)> generation_progress;
   std::function<void(int done, int total, double elapsed, const std::string& name)> progress;
@@ -35,6 +36,7 @@ struct BenchGraspsResult {
   int cases = 0, selected = 0, already_done = 0, ran = 0;
   int grasp_sets = 0, grasp_sets_generated = 0;
   nlohmann::json summary;
+  std::vector<std::string> videos;
 };
 
 // Throws core::InputError for a bad suite or a folder of another suite/shard; std::runtime_error

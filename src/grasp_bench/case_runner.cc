@@ -153,6 +153,21 @@ int VerifyTask(const Case& c, const sim::TaskTrialSpec& task, const std::vector<
 
 }  // namespace
 
+sim::BenchTrialSpec BenchSpecOf(const Case& c, const grasp::GraspRecord& g) {
+  sim::BenchTrialSpec spec;
+  spec.task = TaskOf(c);
+  const grasp::WrenchMatrix W =
+      grasp::ScenarioTaskWrenches(*c.scenario.task, spec.task.object.mass, spec.task.object.X_WO);
+  spec.margin_wrenches_O = MarginWrenches(g, W);
+  return spec;
+}
+
+sim::BenchTrialParams BenchParamsOf(const Case& c) {
+  sim::BenchTrialParams params;
+  params.task = episode::SimGraspTrialRunner(c.scenario).params();
+  return params;
+}
+
 CaseLines RunCase(const Suite& suite, const Case& c,
                   const std::vector<grasp::GraspRecord>& grasps) {
   const Clock::time_point t0 = Clock::now();
@@ -187,16 +202,12 @@ CaseLines RunCase(const Suite& suite, const Case& c,
       SampleIndices(int(candidates.size()), suite.sample_grasps, seed ^ 0x5a4d504c45ULL);
   trialed.insert(sample.begin(), sample.end());
 
-  sim::BenchTrialParams params;
-  params.task = episode::SimGraspTrialRunner(c.scenario).params();
+  const sim::BenchTrialParams params = BenchParamsOf(c);
   CaseLines lines;
   std::map<int, sim::BenchTrialResult> measured;
   for (const int i : trialed) {
     const grasp::GraspRecord& g = *feasible[i];
-    sim::BenchTrialSpec spec;
-    spec.task = task;
-    spec.margin_wrenches_O = MarginWrenches(g, W);
-    measured[i] = sim::RunBenchTrial(spec, g, params);
+    measured[i] = sim::RunBenchTrial(BenchSpecOf(c, g), g, params);
     std::vector<std::string> chosen_by;
     for (const auto& [name, j] : choice)
       if (j == i) chosen_by.push_back(name);

@@ -9,9 +9,14 @@
 #include "grasp/grasp.h"
 #include "grasp_bench/results_log.h"
 #include "grasp_bench/suite.h"
+#include "sim/bench_trial.h"
 
 namespace wg::grasp_bench {
 
 CaseLines RunCase(const Suite& suite, const Case& c, const std::vector<grasp::GraspRecord>& grasps);
+
+// The benchmark trial of one grasp of a case as RunCase runs it (for videos of chosen trials).
+sim::BenchTrialSpec BenchSpecOf(const Case& c, const grasp::GraspRecord& g);
+sim::BenchTrialParams BenchParamsOf(const Case& c);
 
 }  // namespace wg::grasp_bench

@@ -1,5 +1,6 @@
 // The plots of the physics benchmark (summary.h): one page of success per strategy and family,
 // one page of predicted against measured k* and of ROC curves.
+#include <cmath>
 #include <filesystem>
 
 #include "core/statistics.h"
@@ -13,19 +14,21 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+// One panel per family (and "all"), one above the other, a bar per strategy.
 void DrawStrategies(const json& summary, const std::string& path) {
   const json& strategies = summary["strategies"];
   std::vector<std::string> families;
   if (strategies.contains("task"))
     for (const auto& [family, r] : strategies["task"].items()) families.push_back(family);
   const int n = int(families.size());
-  plot::Figure figure(path, 1400, 420 * ((n + 1) / 2) + 60, "bench grasps");
-  figure.Title("Task success of each strategy's grasp (run criterion: 1 cm, 10 deg), 95 % Wilson");
+  plot::Figure figure(path, 1300, 330 * n + 70, "bench grasps");
+  figure.Title("Task success per strategy (held within 1 cm and 10 deg), 95 % Wilson intervals");
+  const double top = 1 - 70.0 / (330 * n + 70), h = top / std::max(n, 1);
   for (int f = 0; f < n; ++f) {
     plot::BarChart chart;
     chart.title = families[f];
     chart.y_label = "success rate";
-    chart.y_max = 1.05;
+    chart.y_max = 1.15;
     for (const std::string& s : StrategyNames()) {
       if (!strategies.contains(s) || !strategies[s].contains(families[f])) continue;
       const json& r = strategies[s][families[f]];
@@ -38,12 +41,7 @@ void DrawStrategies(const json& summary, const std::string& path) {
           std::to_string(r["held_run"].get<int>()) + "/" + std::to_string(r["cases"].get<int>());
       chart.bars.push_back(bar);
     }
-    const int rows = (n + 1) / 2;
-    const double h = 0.92 / rows;
-    const int row = f / 2, col = f % 2;
-    figure.Draw(
-        {0.06 + 0.5 * col, 0.46 + 0.5 * col, 0.92 - h * (row + 1) + 0.08, 0.92 - h * row - 0.04},
-        chart);
+    figure.Draw({0.08, 0.98, top - h * (f + 1) + 0.22 * h, top - h * f - 0.12 * h}, chart);
   }
   figure.Commit();
 }
@@ -52,6 +50,7 @@ void DrawPredictors(const std::map<int, CaseLines>& cases, const json& summary,
                     const std::string& path) {
   plot::Series l1{"M x squeeze (L1 GWS)", {}, {}, plot::Series::kPoints, 0};
   plot::Series preload{"preload-bounded, soft fingers", {}, {}, plot::Series::kPoints, 1};
+  plot::Series fingers{"finger budgets, soft fingers", {}, {}, plot::Series::kPoints, 2};
   std::map<std::string, std::vector<double>> score;
   std::vector<bool> held;
   for (const auto& [index, lines] : cases)
@@ -62,20 +61,29 @@ void DrawPredictors(const std::map<int, CaseLines>& cases, const json& summary,
       l1.y.push_back(k);
       preload.x.push_back(j["predictors"]["k_preload"].get<double>());
       preload.y.push_back(k);
+      fingers.x.push_back(j.at("predictors").at("k_fingers").get<double>());
+      fingers.y.push_back(k);
       for (const std::string& p : PredictorNames())
         score[p].push_back(j.at("predictors").at(p).get<double>());
       held.push_back(j["measured"]["held_run"].get<bool>());
     }
-  plot::Figure figure(path, 1400, 620, "bench grasps");
+  plot::Figure figure(path, 1500, 700, "bench grasps");
   figure.Title("What the measures predict");
   plot::LineChart scatter;
-  scatter.title = "predicted against measured k* (capped at the margin's maximum)";
+  scatter.title = "predicted vs measured k* (0: not held)";
   scatter.x_label = "predicted multiplier of the task wrench";
-  scatter.y_label = "measured k*";
-  scatter.log_x = scatter.log_y = true;
-  scatter.diagonal = true;
-  scatter.series = {l1, preload};
-  figure.Draw({0.06, 0.40, 0.1, 0.86}, scatter);
+  scatter.y_label = "measured k* (capped)";
+  scatter.log_x = true;
+  scatter.y_range = plot::Range{-0.1, 4.2};
+  scatter.legend = plot::LineChart::kInsideTopLeft;
+  // y = x, sampled (the axes differ: x logarithmic, y linear)
+  plot::Series diagonal{"measured = predicted", {}, {}, plot::Series::kDashed, 6};
+  for (int i = 0; i <= 40; ++i) {
+    diagonal.x.push_back(0.1 * std::pow(42.0, i / 40.0));
+    diagonal.y.push_back(diagonal.x.back());
+  }
+  scatter.series = {l1, preload, fingers, diagonal};
+  figure.Draw({0.06, 0.47, 0.1, 0.86}, scatter);
   plot::LineChart roc;
   roc.title = "ROC for task success";
   roc.x_label = "false positive rate";
@@ -91,7 +99,8 @@ void DrawPredictors(const std::map<int, CaseLines>& cases, const json& summary,
                   summary["predictors"][p]["auc_held"].get<double>());
     roc.series.push_back({label, c.fpr, c.tpr, plot::Series::kLine, color++});
   }
-  figure.Draw({0.58, 0.80, 0.1, 0.86}, roc);
+  roc.legend = plot::LineChart::kInsideBottomRight;
+  figure.Draw({0.56, 0.97, 0.1, 0.86}, roc);
   figure.Commit();
 }
 

@@ -92,12 +92,14 @@ void MeasureMargin(HandSimulation& hs, HoldTracker& tracker, const BenchTrialSpe
 }  // namespace
 
 BenchTrialResult RunBenchTrial(const BenchTrialSpec& spec, const grasp::GraspRecord& g,
-                               const BenchTrialParams& p) {
+                               const BenchTrialParams& p,
+                               const std::function<void(HandSimulation&)>& observe) {
   const Clock::time_point wall0 = Clock::now();
   BenchTrialResult r;
   const core::ObjectSpec& object = spec.task.object;
   HandSimulation hs(ComposeHandTaskScene(object, LowestCornerZ(object)),
                     "benchmark trial of " + object.name, {});
+  hs.SetObserver(observe);
   auto finish = [&](std::string reason) {
     r.reason = std::move(reason);
     r.simulated_seconds = hs.time();

@@ -24,6 +24,7 @@
 // Deterministic: a trial depends only on its inputs.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -83,9 +84,13 @@ struct ShakeResult {
   double simulated_seconds = 0, wall_seconds = 0;
 };
 
-// Throws SimulationError when the physics diverges.
+class HandSimulation;
+
+// Throws SimulationError when the physics diverges. `observe` (may be empty) is called after every
+// step (render/hand_trial_video.h records a video with it).
 BenchTrialResult RunBenchTrial(const BenchTrialSpec& spec, const grasp::GraspRecord& grasp,
-                               const BenchTrialParams& params);
+                               const BenchTrialParams& params,
+                               const std::function<void(HandSimulation&)>& observe = {});
 ShakeResult RunShakeTest(const core::ObjectSpec& object, const grasp::GraspRecord& grasp,
                          const BenchTrialParams& params);
 

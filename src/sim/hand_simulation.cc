@@ -100,6 +100,10 @@ void HandSimulation::ApplyObjectWrench(const Eigen::Vector3d& f_W, const Eigen::
   }
 }
 
+Eigen::Vector3d HandSimulation::AppliedObjectForce() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->xfrc_applied + 6 * object_body_);
+}
+
 bool HandSimulation::HandTouchesTable() const {
   if (table_geom_ < 0) return false;
   for (int i = 0; i < data_->ncon; ++i) {
@@ -131,6 +135,7 @@ void HandSimulation::Step() {
     msg << "hand simulation stopped at t = " << t << " s: " << w;
     throw SimulationError(msg.str());
   }
+  if (observer_) observer_(*this);
 }
 
 std::vector<HandObjectContact> HandSimulation::Contacts() const {

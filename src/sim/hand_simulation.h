@@ -3,6 +3,7 @@
 // (paper IV-B) and the hand's test bench.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,8 @@ class HandSimulation {
   void PushObject(const Eigen::Vector3d& f_W);
   // Applies a force [N] and a torque [Nm] at the object's centre of mass, world axes.
   void ApplyObjectWrench(const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W);
+  // The force applied by the last of those [N], world axes.
+  Eigen::Vector3d AppliedObjectForce() const;
   // A task trial's model only: switches on (off) the weld that holds the object at the pose it
   // was composed at (the model's reference pose), a fixture. Throws SimulationError without one.
   void HoldObject(bool hold);
@@ -58,6 +61,12 @@ class HandSimulation {
 
   // One physics step. Throws SimulationError on divergence (MuJoCo's warning), naming the time.
   void Step();
+  // Called after every step (a video of the trial, say); empty: none.
+  void SetObserver(std::function<void(HandSimulation&)> observer) {
+    observer_ = std::move(observer);
+  }
+  // The model for drawing settings (render's force arrows); never for the physics.
+  mjModel* model_for_drawing() { return model_.get(); }
   double time() const { return data_->time; }
   BarrettHandController& hand() { return *hand_; }
   HandState hand_state() const { return hand_->State(data_.get()); }
@@ -82,6 +91,7 @@ class HandSimulation {
   std::unique_ptr<BarrettHandController> hand_;
   std::unique_ptr<TactileSensor> tactile_;
   int mocap_ = -1, free_qpos_ = -1, free_dof_ = -1, object_body_ = -1, palm_site_ = -1;
+  std::function<void(HandSimulation&)> observer_;
   int fixture_ = -1;     // "object_fixture", -1 when the model has none
   int table_geom_ = -1;  // "trial_table", -1 when the model has none  // the object's free joint,
                          // -1 when it is fixed

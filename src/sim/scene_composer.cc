@@ -266,6 +266,12 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   table->SetAttribute("solimp", "0.95 0.99 0.001");
   table->SetAttribute("condim", "4");
   AddObject(doc, object, scene, true, ObjectContacts::kOnSupport);
+  // a camera for videos of trials, turned towards the object wherever it goes
+  XMLElement* cam = Add(Section(doc, "worldbody"), "camera");
+  cam->SetAttribute("name", kTrialCamera);
+  cam->SetAttribute("mode", "targetbody");
+  cam->SetAttribute("target", object.name.c_str());
+  cam->SetAttribute("pos", FmtVec(p + Eigen::Vector3d(0.55, -0.55, 0.35)).c_str());
   // a fixture that holds the object where it rests (HandSimulation::HoldObject switches it on):
   // the physics benchmark closes the fingers on the object held still, as the generator does
   XMLElement* fixture = Add(Section(doc, "equality"), "weld");

@@ -27,6 +27,8 @@ ComposedScene ComposeHandOnlyScene(const core::ObjectSpec& object, bool free_obj
 // The hand-only model for a task trial: gravity on, the object free at object.X_WO, resting on a
 // table whose top is at height table_top_z (world z up).
 ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_top_z);
+// The task scene's camera (videos of trials): 0.78 m from where the object rests, turned to it.
+inline constexpr const char* kTrialCamera = "trial_cam";
 
 // Writes xml to `path` and the generated files next to it, so that the saved model loads on its
 // own.

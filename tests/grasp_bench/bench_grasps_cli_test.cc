@@ -92,6 +92,24 @@ TEST_F(BenchGrasps, WritesResultsSummaryAndPlots) {
   EXPECT_EQ(s["protocol"]["lost_while_closing"], 0);
 }
 
+TEST_F(BenchGrasps, VideosOfTheMostSurprisingTrials) {
+  const auto r = Wg(Grasps(dir_ / "a", "--videos 2"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  int videos = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "a" / "videos")) {
+    ++videos;
+    // an independent reader finds an H.264 stream of at least a second at 30 frames/s
+    const auto probe = wg::testing::RunCommand(
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+        "stream=codec_name,nb_read_frames -of csv=p=0 " +
+        e.path().string());
+    EXPECT_NE(probe.output.find("h264"), std::string::npos) << probe.output;
+    EXPECT_GT(std::atoi(probe.output.substr(probe.output.find(',') + 1).c_str()), 30);
+  }
+  EXPECT_EQ(videos, 2);
+  EXPECT_EQ(Results(dir_ / "a"), reference_);  // recording changes no result
+}
+
 TEST_F(BenchGrasps, OneJobGivesTheSameResults) {
   ASSERT_EQ(Wg(Grasps(dir_ / "one", "--jobs 1")).code, 0);
   EXPECT_EQ(Results(dir_ / "one"), reference_);
