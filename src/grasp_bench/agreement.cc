@@ -88,7 +88,9 @@ json MeasureAgreement(const AgreementOptions& o) {
     bool carried = false;
     if (!r.is_null()) {
       const std::string behaviour = r.value("failed_behaviour", "");
-      carried = r["outcome"] == "success" || behaviour == "B_tkex";
+      // a grasp that missed also ends in B_tkex: carried only when the physics saw it grasped
+      carried = r["outcome"] == "success" ||
+                (behaviour == "B_tkex" && r["physics"].value("grasped", false));
       row["agent_outcome"] = r["outcome"];
       row["failed_behaviour"] = behaviour;
       row["run_held"] = r["physics"]["held"];

@@ -3,7 +3,8 @@
 // (half that held the task, half that did not, evenly spread over the results in case order), the
 // case is written as a scenario (OUT/scenarios/CASE.yaml) and the whole agent runs it with only
 // that grasp (`run --grasp-id`, no hand-only trial), as child processes. A pair is comparable when
-// the agent carried the object through the task (outcome success, or a failure in B_tkex); the
+// the agent carried the object through the task (outcome success, or a failure in B_tkex with the
+// object grasped: not out of reach, not a missed grasp, not stopped by the verification); the
 // agreement is the share of comparable pairs where the run's physics verdict `held` equals the
 // trial's `held_run`. OUT/agreement.json lists every pair. Deterministic for a results folder.
 #pragma once

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/run_command.h"
+#include "common/without_timings.h"
 
 namespace {
 
@@ -27,18 +28,7 @@ std::string Read(const fs::path& p) {
   return ss.str();
 }
 
-// The summary with every timing (keys wall_seconds*) removed.
-json WithoutTimings(json j) {
-  if (j.is_object()) {
-    json out = json::object();
-    for (auto& [k, v] : j.items())
-      if (k.rfind("wall_seconds", 0) != 0) out[k] = WithoutTimings(v);
-    return out;
-  }
-  if (j.is_array())
-    for (auto& v : j) v = WithoutTimings(v);
-  return j;
-}
+using wg::testing::WithoutTimings;
 
 bool IsPngOfSize(const fs::path& p, uint32_t w, uint32_t h) {
   const std::string s = Read(p);

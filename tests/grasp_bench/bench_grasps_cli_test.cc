@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/probe_video.h"
 #include "common/run_command.h"
+#include "common/without_timings.h"
 
 namespace {
 
@@ -29,17 +31,7 @@ std::string Grasps(const fs::path& out, const std::string& extra = "") {
          WG_BENCH_GRASP_SETS + " " + extra;
 }
 
-json WithoutTimings(json j) {
-  if (j.is_object()) {
-    json out = json::object();
-    for (auto& [k, v] : j.items())
-      if (k.rfind("wall_seconds", 0) != 0) out[k] = WithoutTimings(v);
-    return out;
-  }
-  if (j.is_array())
-    for (auto& v : j) v = WithoutTimings(v);
-  return j;
-}
+using wg::testing::WithoutTimings;
 
 // The results file's lines with their timings removed, in file order.
 std::vector<json> Results(const fs::path& dir) {
@@ -99,12 +91,10 @@ TEST_F(BenchGrasps, VideosOfTheMostSurprisingTrials) {
   for (const auto& e : fs::directory_iterator(dir_ / "a" / "videos")) {
     ++videos;
     // an independent reader finds an H.264 stream of at least a second at 30 frames/s
-    const auto probe = wg::testing::RunCommand(
-        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-        "stream=codec_name,nb_read_frames -of csv=p=0 " +
-        e.path().string());
-    EXPECT_NE(probe.output.find("h264"), std::string::npos) << probe.output;
-    EXPECT_GT(std::atoi(probe.output.substr(probe.output.find(',') + 1).c_str()), 30);
+    const wg::testing::VideoProbe probe = wg::testing::ProbeVideo(e.path().string());
+    EXPECT_EQ(probe.codec, "h264") << probe.output;
+    EXPECT_EQ(probe.width, 640);
+    EXPECT_GT(probe.frames, 30);
   }
   EXPECT_EQ(videos, 2);
   EXPECT_EQ(Results(dir_ / "a"), reference_);  // recording changes no result
