@@ -8,6 +8,7 @@
 #include "episode/run_services.h"
 #include "grasp/preload_quality.h"
 #include "grasp/quality.h"
+#include "grasp/task_selection.h"
 #include "grasp/task_wrenches.h"
 #include "grasp_bench/strategies.h"
 #include "sim/bench_trial.h"
@@ -32,11 +33,11 @@ double FingerBudgetQuality(const grasp::GraspRecord& g, const grasp::WrenchMatri
       g.contacts, group, {kFingerForce, kFingerForce, kFingerForce, 3 * kFingerForce}, W);
 }
 
-Candidate Predict(const grasp::GraspRecord& g, const grasp::WrenchMatrix& W) {
+Candidate Predict(const grasp::GraspRecord& g, double M, const grasp::WrenchMatrix& W) {
   Candidate c;
   c.grasp_id = g.id;
   c.face = g.candidate.face;
-  c.M = Finite(grasp::MinQuality(g.gws, W));
+  c.M = Finite(M);
   c.epsilon = g.gws.epsilon;
   c.volume = g.gws.volume;
   for (const double f : g.normal_forces) c.squeeze += f;
@@ -174,27 +175,37 @@ CaseLines RunCase(const Suite& suite, const Case& c,
   const sim::TaskTrialSpec task = TaskOf(c);
   const grasp::WrenchMatrix W =
       grasp::ScenarioTaskWrenches(*c.scenario.task, task.object.mass, task.object.X_WO);
-  const std::vector<bool> clear = sim::GraspsClearOfTable(task.object, grasps);
+  // feasible: the hand clear of the table; the one path from G to G_best (SelectForTask)
+  const grasp::TaskSelection selection = grasp::SelectForTask(
+      grasps, W, c.scenario.planner.gamma, [&](const std::vector<grasp::GraspRecord>& G) {
+        std::vector<core::Status> status;
+        for (const bool ok : sim::GraspsClearOfTable(task.object, G))
+          status.push_back(ok ? core::Status::Ok() : core::Status::Fail("hand in the table"));
+        return status;
+      });
   std::vector<const grasp::GraspRecord*> feasible;
   std::vector<Candidate> candidates;
+  std::vector<int> candidate_of(grasps.size(), -1);
   for (size_t i = 0; i < grasps.size(); ++i) {
-    if (!clear[i]) continue;
+    if (!selection.feasible[i].ok) continue;
+    candidate_of[i] = int(feasible.size());
     feasible.push_back(&grasps[i]);
-    candidates.push_back(Predict(grasps[i], W));
+    candidates.push_back(Predict(grasps[i], selection.M[i], W));
   }
+  std::vector<int> g_best;
+  for (const int i : selection.G_best) g_best.push_back(candidate_of[i]);
   const uint64_t seed = CaseSeed(suite.seed, c.name);
-  const double gamma = c.scenario.planner.gamma;
   std::map<std::string, int> choice;
   json verify_cost = json::object();
   if (!candidates.empty()) {
-    const StaticChoices s = ChooseStatic(candidates, gamma, seed);
+    const StaticChoices s = ChooseStatic(candidates, g_best, seed);
     choice = {{"task", s.task},
               {"epsilon", s.epsilon},
               {"volume", s.volume},
               {"random", s.random},
               {"first", s.first}};
-    choice["task-verified"] = VerifyTask(c, task, TaskOrder(candidates, gamma), feasible, W,
-                                         suite.verify_trials, verify_cost);
+    choice["task-verified"] =
+        VerifyTask(c, task, g_best, feasible, W, suite.verify_trials, verify_cost);
   }
   std::set<int> trialed;
   for (const auto& [name, i] : choice) trialed.insert(i);

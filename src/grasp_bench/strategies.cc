@@ -4,8 +4,6 @@
 #include <numeric>
 #include <random>
 
-#include "grasp/selection.h"
-
 namespace wg::grasp_bench {
 namespace {
 
@@ -32,19 +30,12 @@ const std::vector<std::string>& StrategyNames() {
   return names;
 }
 
-std::vector<int> TaskOrder(const std::vector<Candidate>& c, double gamma) {
-  std::vector<double> M;
-  for (const Candidate& x : c) M.push_back(x.M);
-  const grasp::Selection s = grasp::SelectGrasps(M, gamma);
-  return s.status.ok ? s.indices : std::vector<int>{};
-}
-
-StaticChoices ChooseStatic(const std::vector<Candidate>& c, double gamma, uint64_t case_seed) {
+StaticChoices ChooseStatic(const std::vector<Candidate>& c, const std::vector<int>& g_best,
+                           uint64_t case_seed) {
   StaticChoices s;
   if (c.empty()) return s;
-  const std::vector<int> order = TaskOrder(c, gamma);
   // no grasp resists the task (M_best = 0): the paper's rule has nothing to rank, take the first
-  s.task = order.empty() ? 0 : order.front();
+  s.task = g_best.empty() ? 0 : g_best.front();
   s.epsilon = ArgMax(c, [](const Candidate& x) { return x.epsilon; });
   s.volume = ArgMax(c, [](const Candidate& x) { return x.volume; });
   std::mt19937_64 g(case_seed);

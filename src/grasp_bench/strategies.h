@@ -34,10 +34,10 @@ struct Candidate {
 struct StaticChoices {
   int task = -1, epsilon = -1, volume = -1, random = -1, first = -1;
 };
-StaticChoices ChooseStatic(const std::vector<Candidate>& c, double gamma, uint64_t case_seed);
-
-// G_best in order of M (task-verified's order).
-std::vector<int> TaskOrder(const std::vector<Candidate>& c, double gamma);
+// `g_best`: indices into `c` of G_best, best M first, from grasp::SelectForTask (the one path
+// from G to G_best); task takes its first, or the first candidate when G_best is empty.
+StaticChoices ChooseStatic(const std::vector<Candidate>& c, const std::vector<int>& g_best,
+                           uint64_t case_seed);
 
 // `k` distinct indices of 0..n-1 (all of them when k >= n), sorted; deterministic per seed.
 std::vector<int> SampleIndices(int n, int k, uint64_t seed);

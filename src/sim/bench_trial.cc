@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <memory>
 
 #include "core/hold_criterion.h"
 #include "sim/hand_simulation.h"
@@ -89,6 +91,25 @@ void MeasureMargin(HandSimulation& hs, HoldTracker& tracker, const BenchTrialSpe
   }
 }
 
+// The task scene of an object, compiled once per thread and copied for each trial: the trials of
+// one case share their scene, and compiling it costs more than a short trial. A copy is a model
+// identical to a fresh compile (mj_copyModel), so results do not change.
+HandSimulation TaskScene(const core::ObjectSpec& object, double table_top_z,
+                         const std::string& what) {
+  thread_local std::map<std::string, std::unique_ptr<HandSimulation>> compiled;
+  ComposedScene scene = ComposeHandTaskScene(object, table_top_z);
+  auto it = compiled.find(scene.xml);
+  if (it == compiled.end()) {
+    if (compiled.size() >= 8) compiled.clear();  // a handful of cases per thread at a time
+    const std::string key = scene.xml;
+    it = compiled
+             .emplace(key, std::make_unique<HandSimulation>(std::move(scene), what,
+                                                            HandControllerParams{}))
+             .first;
+  }
+  return HandSimulation(*it->second);
+}
+
 }  // namespace
 
 BenchTrialResult RunBenchTrial(const BenchTrialSpec& spec, const grasp::GraspRecord& g,
@@ -97,8 +118,7 @@ BenchTrialResult RunBenchTrial(const BenchTrialSpec& spec, const grasp::GraspRec
   const Clock::time_point wall0 = Clock::now();
   BenchTrialResult r;
   const core::ObjectSpec& object = spec.task.object;
-  HandSimulation hs(ComposeHandTaskScene(object, LowestCornerZ(object)),
-                    "benchmark trial of " + object.name, {});
+  HandSimulation hs = TaskScene(object, LowestCornerZ(object), "benchmark trial of " + object.name);
   hs.SetObserver(observe);
   auto finish = [&](std::string reason) {
     r.reason = std::move(reason);
@@ -127,8 +147,8 @@ ShakeResult RunShakeTest(const core::ObjectSpec& object, const grasp::GraspRecor
   const Clock::time_point wall0 = Clock::now();
   ShakeResult r;
   // the table far below: the object hangs in the hand
-  HandSimulation hs(ComposeHandTaskScene(object, LowestCornerZ(object) - 1.0),
-                    "shake test of " + object.name, {});
+  HandSimulation hs =
+      TaskScene(object, LowestCornerZ(object) - 1.0, "shake test of " + object.name);
   auto finish = [&] {
     r.simulated_seconds = hs.time();
     r.wall_seconds = SecondsSince(wall0);
@@ -165,8 +185,7 @@ ShakeResult RunShakeTest(const core::ObjectSpec& object, const grasp::GraspRecor
 
 std::vector<bool> GraspsClearOfTable(const core::ObjectSpec& object,
                                      const std::vector<grasp::GraspRecord>& grasps) {
-  HandSimulation hs(ComposeHandTaskScene(object, LowestCornerZ(object)),
-                    "table check of " + object.name, {});
+  HandSimulation hs = TaskScene(object, LowestCornerZ(object), "table check of " + object.name);
   std::vector<bool> clear;
   clear.reserve(grasps.size());
   for (const grasp::GraspRecord& g : grasps) {

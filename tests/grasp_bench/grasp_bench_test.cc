@@ -86,14 +86,14 @@ Candidate C(int64_t id, double M, double eps, double vol) {
 
 TEST(Strategies, EachRuleChoosesItsBestWithTiesToTheLowerId) {
   const std::vector<Candidate> c = {C(3, 0.1, 0.02, 5), C(7, 0.4, 0.01, 9), C(9, 0.4, 0.05, 1)};
-  const StaticChoices s = ChooseStatic(c, 0.9, 11);
-  EXPECT_EQ(s.task, 1);  // M 0.4 twice: the lower id
+  const StaticChoices s = ChooseStatic(c, {1, 2}, 11);  // G_best as SelectForTask orders it
+  EXPECT_EQ(s.task, 1);
   EXPECT_EQ(s.epsilon, 2);
   EXPECT_EQ(s.volume, 1);
   EXPECT_EQ(s.first, 0);
-  EXPECT_EQ(s.random, ChooseStatic(c, 0.9, 11).random);
-  EXPECT_EQ(TaskOrder(c, 0.9), (std::vector<int>{1, 2}));
-  EXPECT_EQ(ChooseStatic({}, 0.9, 1).task, -1);
+  EXPECT_EQ(s.random, ChooseStatic(c, {1, 2}, 11).random);
+  EXPECT_EQ(ChooseStatic(c, {}, 11).task, 0);  // nothing resists: the first
+  EXPECT_EQ(ChooseStatic({}, {}, 1).task, -1);
 }
 
 TEST(Strategies, RandomAndSampleAreUniformAndSeeded) {
@@ -111,18 +111,20 @@ TEST(Strategies, RandomAndSampleAreUniformAndSeeded) {
 }
 
 json Trial(int index, int64_t id, bool held, double k, double M, double wall) {
-  return {{"kind", "trial"},
-          {"case_index", index},
-          {"grasp_id", id},
-          {"predictors", {{"M", M}, {"epsilon", M}, {"volume", 1}, {"k_l1", M}, {"k_preload", k}}},
-          {"measured",
-           {{"held_run", held},
-            {"held_dex", held},
-            {"k_star", k},
-            {"simulated_seconds", 5.0},
-            {"wall_seconds", wall},
-            {"closed", {{"unstable", false}, {"stalled", true}, {"finger_missing", ""}}}}},
-          {"shake", nullptr}};
+  return {
+      {"kind", "trial"},
+      {"case_index", index},
+      {"grasp_id", id},
+      {"predictors",
+       {{"M", M}, {"epsilon", M}, {"volume", 1}, {"k_l1", M}, {"k_preload", k}, {"k_fingers", k}}},
+      {"measured",
+       {{"held_run", held},
+        {"held_dex", held},
+        {"k_star", k},
+        {"simulated_seconds", 5.0},
+        {"wall_seconds", wall},
+        {"closed", {{"unstable", false}, {"stalled", true}, {"finger_missing", ""}}}}},
+      {"shake", nullptr}};
 }
 
 json CaseLine(int index, const std::string& family, int64_t task, int64_t random) {
