@@ -100,6 +100,17 @@ planning::ManipulationResult EnvironmentTaskPlanner::Plan(
   return planner.Plan(problem);
 }
 
+sim::TaskTrialSpec TaskTrialSpecOf(const core::Scenario& scenario, const core::ObjectSpec& object,
+                                   const core::Pose& X_WO) {
+  sim::TaskTrialSpec spec;
+  spec.object = object;
+  spec.object.X_WO = X_WO;
+  spec.X_WO_task = core::TaskObjectPoses(X_WO, *scenario.task);
+  for (const core::TaskWrenchSpec& w : scenario.task->wrenches)
+    if (!w.gravity) spec.user_wrenches.push_back(w);
+  return spec;
+}
+
 SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scenario_(scenario) {
   const planning::ManipulationOptions planner;  // the values EnvironmentTaskPlanner plans with
   params_.close_velocity = planner.grasp_finger_velocity;
@@ -115,12 +126,7 @@ SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scena
 agent::TrialVerdict SimGraspTrialRunner::Trial(const core::ObjectSpec& object,
                                                const core::Pose& X_WO, const grasp::GraspRecord& g,
                                                const core::Wrench& weakest_O) {
-  sim::TaskTrialSpec spec;
-  spec.object = object;
-  spec.object.X_WO = X_WO;
-  spec.X_WO_task = core::TaskObjectPoses(X_WO, *scenario_.task);
-  for (const core::TaskWrenchSpec& w : scenario_.task->wrenches)
-    if (!w.gravity) spec.user_wrenches.push_back(w);
+  sim::TaskTrialSpec spec = TaskTrialSpecOf(scenario_, object, X_WO);
   spec.weakest_O = weakest_O;
   const sim::TaskTrialResult r = sim::RunTaskTrial(spec, g, params_);
   agent::TrialVerdict v;

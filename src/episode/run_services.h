@@ -82,6 +82,12 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
   unsigned seed_;
 };
 
+// The task of a hand-only trial: `object` resting at X_WO, the scenario's task poses from there,
+// and its user wrenches (gravity acts in the trial's physics). One construction for the agent's
+// trial and the physics benchmark's.
+sim::TaskTrialSpec TaskTrialSpecOf(const core::Scenario& scenario, const core::ObjectSpec& object,
+                                   const core::Pose& X_WO);
+
 // The hand-only task trial (sim/task_trial.h) with the scenario's task and the planner's closing
 // and carrying constants, so that the trial grasps and moves as the executed plan will.
 class SimGraspTrialRunner : public agent::GraspTrialRunner {

@@ -59,7 +59,8 @@ json MeasureAgreement(const AgreementOptions& o) {
       throw core::InputError(results, "case " + std::to_string(index),
                              "not a case of " + o.suite + " (another suite's results?)");
   const std::vector<json> pairs = ChoosePairs(cases, o.pairs);
-  fs::create_directories(fs::path(o.out) / "scenarios");
+  for (const char* sub : {"scenarios", "reports", "logs"})
+    fs::create_directories(fs::path(o.out) / sub);
   std::vector<benchmark::ChildJob> jobs;
   std::vector<std::string> reports;
   for (const json& p : pairs) {
@@ -69,13 +70,11 @@ json MeasureAgreement(const AgreementOptions& o) {
     const std::string id = std::to_string(p["grasp_id"].get<int64_t>());
     const std::string stem = c.name + "_grasp_" + id;
     reports.push_back((fs::path(o.out) / "reports" / (stem + ".json")).string());
-    fs::create_directories(fs::path(o.out) / "reports");
     fs::remove(reports.back());
     jobs.push_back({{o.binary, "run", scenario, "--grasp-id", id, "--report", reports.back(),
                      "--grasp-db-dir", o.grasp_db_dir},
                     (fs::path(o.out) / "logs" / (stem + ".log")).string()});
   }
-  fs::create_directories(fs::path(o.out) / "logs");
   benchmark::RunChildren(jobs, o.jobs, [](int, const benchmark::ChildResult&) {});
   json rows = json::array();
   int comparable = 0, agree = 0;

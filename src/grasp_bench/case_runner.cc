@@ -66,14 +66,8 @@ std::vector<core::Wrench> MarginWrenches(const grasp::GraspRecord& g,
 }
 
 sim::TaskTrialSpec TaskOf(const Case& c) {
-  const core::TaskSpec& task = *c.scenario.task;
-  sim::TaskTrialSpec t;
-  for (const core::ObjectSpec& o : c.scenario.objects)
-    if (o.name == task.object) t.object = o;
-  t.X_WO_task = core::TaskObjectPoses(t.object.X_WO, task);
-  for (const core::TaskWrenchSpec& w : task.wrenches)
-    if (!w.gravity) t.user_wrenches.push_back(w);
-  return t;
+  const core::ObjectSpec& object = *c.scenario.FindObject(c.scenario.task->object);
+  return episode::TaskTrialSpecOf(c.scenario, object, object.X_WO);
 }
 
 json ClosedJson(const sim::ClosedGrasp& c) {
@@ -138,7 +132,8 @@ int VerifyTask(const Case& c, const sim::TaskTrialSpec& task, const std::vector<
     if (tried == max_trials) break;
     const grasp::GraspRecord& g = *feasible[i];
     const std::vector<core::Wrench> margin = MarginWrenches(g, W);
-    const agent::TrialVerdict v = runner.Trial(task.object, task.object.X_WO, g, margin.front());
+    const agent::TrialVerdict v = runner.Trial(
+        task.object, task.object.X_WO, g, margin.empty() ? core::Wrench::Zero() : margin.front());
     ++tried;
     wall += v.wall_seconds;
     simulated += v.simulated_seconds;

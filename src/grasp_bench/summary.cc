@@ -142,7 +142,7 @@ json Predictors(const Samples& s) {
 }
 
 json Protocol(const std::map<int, CaseLines>& cases) {
-  int trials = 0, unstable = 0, missing = 0, not_stalled = 0, held = 0;
+  int trials = 0, unstable = 0, missing = 0, not_stalled = 0, not_made = 0, held = 0;
   double wall = 0;
   std::vector<double> simulated;
   for (const auto& [index, lines] : cases)
@@ -152,6 +152,9 @@ json Protocol(const std::map<int, CaseLines>& cases) {
       ++trials;
       unstable += m["closed"]["unstable"].get<bool>();
       not_stalled += !m["closed"]["stalled"].get<bool>();
+      // the grasp was never made: the fingers did not stall or closed on nothing
+      not_made +=
+          !m["closed"]["stalled"].get<bool>() || !(m["closed"]["normal_force"].get<double>() > 0);
       missing += !m["closed"]["finger_missing"].get<std::string>().empty();
       held += m["held_run"].get<bool>();
       wall += m["wall_seconds"].get<double>();
@@ -162,7 +165,7 @@ json Protocol(const std::map<int, CaseLines>& cases) {
           {"unstable_after_release", unstable},
           {"fingers_not_stalled", not_stalled},
           {"finger_without_contact", missing},
-          {"lost_while_closing", 0},  // the object is held while the fingers close
+          {"grasp_not_made", not_made},
           {"median_simulated_seconds", core::Median(simulated)},
           {"wall_seconds_per_trial", trials ? wall / trials : 0.0},
           {"wall_seconds_trials_per_core_second", wall > 0 ? trials / wall : 0.0}};

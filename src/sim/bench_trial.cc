@@ -25,6 +25,11 @@ void Hold(HandSimulation& hs, double seconds) {
   for (double t = 0; t < seconds; t += dt) hs.Step();
 }
 
+// A force at the object's centre of mass, world axes, as a wrench.
+core::Wrench WorldForce(const Eigen::Vector3d& f) {
+  return (core::Wrench() << f, 0, 0, 0).finished();
+}
+
 // Steps 1-2 of the protocol: closing with the object held, then the release. `weight_cancel`
 // adds -m g (shake test) from the start. Returns whether the grasp is made and stable.
 bool CloseHeldAndRelease(HandSimulation& hs, const grasp::GraspRecord& g, const core::Pose& X_WO,
@@ -44,7 +49,7 @@ bool CloseHeldAndRelease(HandSimulation& hs, const grasp::GraspRecord& g, const 
   tracker.Reference();
   const double dt = hs.model()->opt.timestep;
   for (double t = 0; t < p.release_time; t += dt)
-    tracker.Step(core::Wrench::Zero(), core::Wrench((core::Wrench() << lift, 0, 0, 0).finished()));
+    tracker.Step(core::Wrench::Zero(), WorldForce(lift));
   c.release_drift_m = tracker.drift_m;
   c.release_drift_deg = tracker.drift_deg;
   c.unstable = c.release_drift_m > p.unstable_m || c.release_drift_deg > p.unstable_deg;
@@ -58,10 +63,6 @@ std::string WhyNotMade(const ClosedGrasp& c) {
 }
 
 bool WithinDex(const HoldTracker& t, bool) { return core::WithinDexHold(t.now_m, t.now_deg); }
-
-core::Wrench WorldForce(const Eigen::Vector3d& f) {
-  return (core::Wrench() << f, 0, 0, 0).finished();
-}
 
 // Step 4: k* over the margin wrenches, gravity cancelled.
 void MeasureMargin(HandSimulation& hs, HoldTracker& tracker, const BenchTrialSpec& spec,

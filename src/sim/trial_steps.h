@@ -25,7 +25,6 @@ class HoldTracker {
   bool Step(const core::Wrench& w_O, const core::Wrench& w_W);
   double drift_m = 0, drift_deg = 0;  // worst since Reference()
   double now_m = 0, now_deg = 0;      // after the last step
-  void ResetWorst() { drift_m = drift_deg = 0; }
 
  private:
   HandSimulation& hs_;

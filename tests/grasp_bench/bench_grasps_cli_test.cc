@@ -81,7 +81,17 @@ TEST_F(BenchGrasps, WritesResultsSummaryAndPlots) {
   // the oracle takes the best measured k* of the trialed grasps, which include every choice
   EXPECT_GE(s["strategies"]["oracle"]["all"]["held_run"],
             s["strategies"]["task"]["all"]["held_run"]);
-  EXPECT_EQ(s["protocol"]["lost_while_closing"], 0);
+  // the summary's protocol counts agree with the trial lines, counted here
+  int not_made = 0, unstable = 0;
+  for (const json& j : reference_) {
+    if (j["kind"] != "trial") continue;
+    const json& c = j["measured"]["closed"];
+    not_made += !c["stalled"].get<bool>() || c["normal_force"].get<double>() <= 0;
+    unstable += c["unstable"].get<bool>();
+  }
+  EXPECT_EQ(s["protocol"]["grasp_not_made"], not_made);
+  EXPECT_EQ(s["protocol"]["unstable_after_release"], unstable);
+  EXPECT_EQ(s["protocol"]["trials"], trials);
 }
 
 TEST_F(BenchGrasps, VideosOfTheMostSurprisingTrials) {

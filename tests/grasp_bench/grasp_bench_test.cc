@@ -110,7 +110,7 @@ TEST(Strategies, RandomAndSampleAreUniformAndSeeded) {
   EXPECT_NE(CaseSeed(1, "lift_0000"), CaseSeed(1, "lift_0001"));
 }
 
-json Trial(int index, int64_t id, bool held, double k, double M, double wall) {
+json Trial(int index, int64_t id, bool held, double k, double M, double wall, bool made = true) {
   return {
       {"kind", "trial"},
       {"case_index", index},
@@ -123,7 +123,11 @@ json Trial(int index, int64_t id, bool held, double k, double M, double wall) {
         {"k_star", k},
         {"simulated_seconds", 5.0},
         {"wall_seconds", wall},
-        {"closed", {{"unstable", false}, {"stalled", true}, {"finger_missing", ""}}}}},
+        {"closed",
+         {{"unstable", false},
+          {"stalled", made},
+          {"normal_force", made ? 20.0 : 0.0},
+          {"finger_missing", ""}}}}},
       {"shake", nullptr}};
 }
 
@@ -168,14 +172,16 @@ TEST(Summary, RatesPerStrategyAndFamilyAndTimingsStripped) {
   cases[0] = {Trial(0, 1, true, 3, 0.9, 0.2), Trial(0, 2, false, 0, 0.1, 0.2),
               CaseLine(0, "lift", 1, 2)};
   cases[1] = {Trial(1, 1, true, 2, 0.8, 0.3), Trial(1, 3, true, 1, 0.2, 0.3),
-              CaseLine(1, "push", 1, 3)};
+              Trial(1, 4, false, 0, 0.1, 0.3, false), CaseLine(1, "push", 1, 3)};
   const json s = SummariseResults(cases, json::object());
   EXPECT_EQ(s["strategies"]["task"]["all"]["held_run"], 2);
   EXPECT_EQ(s["strategies"]["random"]["all"]["held_run"], 1);
   EXPECT_EQ(s["strategies"]["random"]["lift"]["cases"], 1);
   EXPECT_EQ(s["strategies"]["random"]["lift"]["held_run"], 0);
-  EXPECT_EQ(s["protocol"]["trials"], 4);
-  EXPECT_NEAR(s["protocol"]["wall_seconds_trials_per_core_second"].get<double>(), 4 / 1.0, 1e-12);
+  EXPECT_EQ(s["protocol"]["trials"], 5);
+  EXPECT_EQ(s["protocol"]["grasp_not_made"], 1);
+  EXPECT_EQ(s["protocol"]["fingers_not_stalled"], 1);
+  EXPECT_NEAR(s["protocol"]["wall_seconds_trials_per_core_second"].get<double>(), 5 / 1.3, 1e-12);
   // M orders k* perfectly here: Spearman 1, AUC 1
   EXPECT_NEAR(s["predictors"]["M"]["spearman_k_star"].get<double>(), 1, 1e-12);
   EXPECT_NEAR(s["predictors"]["M"]["auc_held"].get<double>(), 1, 1e-12);
