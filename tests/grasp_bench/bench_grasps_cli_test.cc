@@ -47,25 +47,38 @@ json Summary(const fs::path& dir) {
   return WithoutTimings(json::parse(in));
 }
 
+// The reference run (`--jobs 2`) is made once, by the ctest fixture bench_grasps_reference, in
+// WG_BENCH_REFERENCE; every test compares against it and works on copies, so the tests can run in
+// parallel. Run alone (outside ctest), the suite makes the reference itself when it is missing.
 class BenchGrasps : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    reference_dir_ = WG_BENCH_REFERENCE;
+    if (!fs::exists(reference_dir_ / "results.jsonl")) {
+      const auto r = Wg(Grasps(reference_dir_, "--jobs 2"));
+      ASSERT_EQ(r.code, 0) << r.output;
+    }
+    reference_ = Results(reference_dir_);
     dir_ = fs::temp_directory_path() / ("wg_bench_grasps_" + std::to_string(getpid()));
     fs::remove_all(dir_);
-    const auto r = Wg(Grasps(dir_ / "a", "--jobs 2"));
-    ASSERT_EQ(r.code, 0) << r.output;
-    reference_ = Results(dir_ / "a");
+    fs::create_directories(dir_);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static fs::path dir_;
+  // A copy of the reference folder that a test may run commands on.
+  static fs::path CopyOfReference(const std::string& name) {
+    const fs::path copy = dir_ / name;
+    fs::copy(reference_dir_, copy, fs::copy_options::recursive);
+    return copy;
+  }
+  static fs::path dir_, reference_dir_;
   static std::vector<json> reference_;
 };
-fs::path BenchGrasps::dir_;
+fs::path BenchGrasps::dir_, BenchGrasps::reference_dir_;
 std::vector<json> BenchGrasps::reference_;
 
 TEST_F(BenchGrasps, WritesResultsSummaryAndPlots) {
   for (const char* f : {"results.jsonl", "summary.json", "strategies.png", "predictors.png"})
-    EXPECT_TRUE(fs::exists(dir_ / "a" / f)) << f;
+    EXPECT_TRUE(fs::exists(reference_dir_ / f)) << f;
   int cases = 0, trials = 0;
   for (const json& j : reference_) {
     cases += j["kind"] == "case";
@@ -73,7 +86,7 @@ TEST_F(BenchGrasps, WritesResultsSummaryAndPlots) {
   }
   EXPECT_EQ(cases, 4);
   EXPECT_GE(trials, 4 * 5);  // the sample of 4 plus at least one strategy's choice per case
-  const json s = Summary(dir_ / "a");
+  const json s = Summary(reference_dir_);
   EXPECT_EQ(s["cases"], 4);
   for (const char* strategy :
        {"task", "task-verified", "epsilon", "volume", "random", "first", "oracle"})
@@ -95,10 +108,11 @@ TEST_F(BenchGrasps, WritesResultsSummaryAndPlots) {
 }
 
 TEST_F(BenchGrasps, VideosOfTheMostSurprisingTrials) {
-  const auto r = Wg(Grasps(dir_ / "a", "--videos 2"));
+  const fs::path a = CopyOfReference("videos");
+  const auto r = Wg(Grasps(a, "--videos 2"));
   ASSERT_EQ(r.code, 0) << r.output;
   int videos = 0;
-  for (const auto& e : fs::directory_iterator(dir_ / "a" / "videos")) {
+  for (const auto& e : fs::directory_iterator(a / "videos")) {
     ++videos;
     // an independent reader finds an H.264 stream of at least a second at 30 frames/s
     const wg::testing::VideoProbe probe = wg::testing::ProbeVideo(e.path().string());
@@ -107,13 +121,13 @@ TEST_F(BenchGrasps, VideosOfTheMostSurprisingTrials) {
     EXPECT_GT(probe.frames, 30);
   }
   EXPECT_EQ(videos, 2);
-  EXPECT_EQ(Results(dir_ / "a"), reference_);  // recording changes no result
+  EXPECT_EQ(Results(a), reference_);  // recording changes no result
 }
 
 TEST_F(BenchGrasps, OneJobGivesTheSameResults) {
   ASSERT_EQ(Wg(Grasps(dir_ / "one", "--jobs 1")).code, 0);
   EXPECT_EQ(Results(dir_ / "one"), reference_);
-  EXPECT_EQ(Summary(dir_ / "one"), Summary(dir_ / "a"));
+  EXPECT_EQ(Summary(dir_ / "one"), Summary(reference_dir_));
 }
 
 TEST_F(BenchGrasps, ShardsMergedEqualOneProcess) {
@@ -127,7 +141,7 @@ TEST_F(BenchGrasps, ShardsMergedEqualOneProcess) {
                     " --out " + (dir_ / "m").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(Results(dir_ / "m"), reference_);
-  EXPECT_EQ(Summary(dir_ / "m"), Summary(dir_ / "a"));
+  EXPECT_EQ(Summary(dir_ / "m"), Summary(reference_dir_));
 }
 
 TEST_F(BenchGrasps, AKillThenResumeEqualsAnUninterruptedRun) {
@@ -147,10 +161,11 @@ TEST_F(BenchGrasps, AKillThenResumeEqualsAnUninterruptedRun) {
 }
 
 TEST_F(BenchGrasps, AFinishedFolderRunsNothingAndAnotherSuiteIsRefused) {
-  const auto again = Wg(Grasps(dir_ / "a", "--jobs 2"));
+  const fs::path a = CopyOfReference("finished");
+  const auto again = Wg(Grasps(a, "--jobs 2"));
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("4 already done, 0 run"), std::string::npos) << again.output;
-  EXPECT_EQ(Results(dir_ / "a"), reference_);
+  EXPECT_EQ(Results(a), reference_);
   const fs::path other = dir_ / "other.yaml";
   {
     std::ifstream in(kSuite);
@@ -161,7 +176,7 @@ TEST_F(BenchGrasps, AFinishedFolderRunsNothingAndAnotherSuiteIsRefused) {
     s.replace(s.find("../../scenes"), 12, std::string(WG_SOURCE_DIR) + "/scenes");
     std::ofstream(other) << "# a copy with another seed\n" << s;
   }
-  const auto r = Wg("bench grasps " + other.string() + " --out " + (dir_ / "a").string() +
+  const auto r = Wg("bench grasps " + other.string() + " --out " + (a).string() +
                     " --grasp-db-dir " + WG_BENCH_GRASP_SETS);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("another suite"), std::string::npos) << r.output;
