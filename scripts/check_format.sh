@@ -9,12 +9,15 @@ if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   exit 0
 fi
-bad=0
-for f in "${files[@]}"; do
-  if ! clang-format --dry-run -Werror "$f" >/dev/null 2>&1; then
-    echo "not formatted: $f (run scripts/check_format.sh --fix)"
-    bad=$((bad + 1))
-  fi
-done
-echo "check_format: ${#files[@]} files, $bad not formatted"
-[ "$bad" -eq 0 ]
+# one clang-format process for all files (one per file costs ~0.1 s each in start-up); its
+# diagnostics name each file that differs
+report="$(clang-format --dry-run -Werror "${files[@]}" 2>&1)" && status=0 || status=$?
+mapfile -t bad < <(grep -oE '^[^:[:space:]]+\.(cc|h):[0-9]+:[0-9]+: error' <<<"$report" | cut -d: -f1 | sort -u)
+for f in "${bad[@]}"; do echo "not formatted: $f (run scripts/check_format.sh --fix)"; done
+if [ "$status" -ne 0 ] && [ "${#bad[@]}" -eq 0 ]; then
+  echo "check_format: clang-format failed:" >&2
+  echo "$report" | head -n 20 >&2
+  exit 1
+fi
+echo "check_format: ${#files[@]} files, ${#bad[@]} not formatted"
+[ "${#bad[@]}" -eq 0 ]
