@@ -280,10 +280,15 @@ core::Status ControlSubsystem::PlanBestGrasps() {
                               " planned grasps held the task in the hand-only trial (first: " +
                               memory_.trials.front().second.reason + ")" +
                               (first_failure.empty() ? "" : "; no plan for the others"));
-  return core::Status::Fail("no plan for any of the " + std::to_string(memory_.G_best.size()) +
-                            " grasps of G_best (" + first_failure + ") nor for the " +
-                            std::to_string(memory_.fallback_tried.size()) +
-                            " next grasps of G in order of M");
+  const bool all_tried = memory_.fallback_tried.size() == order.size();
+  return core::Status::Fail(
+      "no plan for any of the " + std::to_string(memory_.G_best.size()) + " grasps of G_best (" +
+      first_failure + ") nor for " +
+      (all_tried ? "any of the " + std::to_string(order.size()) +
+                       " other grasps of G with M > 0: no grasp of the set can carry out the task "
+                       "from where the object stands"
+                 : "the " + std::to_string(memory_.fallback_tried.size()) +
+                       " next grasps of G in order of M (the fallback budget)"));
 }
 
 ControlSubsystem::Outcome ControlSubsystem::PlanningBehaviour() {

@@ -79,8 +79,13 @@ struct ControlConfig {
   // The method and D_max come from the scenario's verify: block; the pad thresholds from here.
   VerificationParams verification;
   // When no grasp of G_best yields a plan, up to fallback_budget further grasps of G are planned,
-  // fallback_batch at a time, best M first (the paper stops at G_best).
-  int fallback_budget = 40;
+  // fallback_batch at a time, best M first (the paper stops at G_best). On 100 rotate-y variants a
+  // budget of 40 left 4 plannable tasks unplanned; every grasp of G with M > 0 (500-790) found no
+  // more than 200 did (the plannable grasp came at 52-80) and cost 30-65 s a failing run, as a
+  // grasp whose hand puts the wrist in the table costs ~85 ms of collision checks over its
+  // ~1150 IK solutions. When the whole of G was tried, the report says no grasp of the set can
+  // carry out the task.
+  int fallback_budget = 200;
   int fallback_batch = 10;
   // At most this many hand-only task trials (each ~0.2 s of wall time) before the agent commits.
   int max_trials = 6;

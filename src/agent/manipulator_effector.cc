@@ -58,6 +58,7 @@ void ManipulatorEffector::StartTask(const core::MoveTaskAction& action, double t
     times_.push_back(times_.back() + w.t);
     X_way_.push_back(w.X_WE);
   }
+  pivot_E_ = action.pivot_E;
   setpoint_.mode = ArmControlMode::kCartesianImpedance;
   setpoint_.cartesian_stiffness =
       action.stiffness.value_or(grasping_ ? config_.grasping_stiffness : config_.free_stiffness);
@@ -136,16 +137,11 @@ EffectorStatus ManipulatorEffector::Step(double t_now) {
       return status_;
     }
   } else {
-    const core::Pose X = core::InterpolatePose(X_way_[k - 1], X_way_[k], u / T);
+    const core::Pose X = core::InterpolatePose(X_way_[k - 1], X_way_[k], u / T, pivot_E_);
     // feed-forward twist of the interpolation
-    const core::Pose& A = X_way_[k - 1];
-    const core::Pose& B = X_way_[k];
-    Vector6 twist = Vector6::Zero();
-    if (s < times_.back()) {
-      twist.head<3>() = (B.translation() - A.translation()) / T;
-      const Eigen::AngleAxisd aa(B.linear() * A.linear().transpose());
-      twist.tail<3>() = aa.axis() * aa.angle() / T;
-    }
+    const Vector6 twist =
+        s < times_.back() ? core::InterpolationTwist(X_way_[k - 1], X_way_[k], u / T, T, pivot_E_)
+                          : Vector6::Zero().eval();
     setpoint_.X_WE_d = X;
     setpoint_.twist_d = twist;
     const Eigen::Vector3d dp = X.translation() - reading_.X_WE.translation();

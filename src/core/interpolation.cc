@@ -5,13 +5,28 @@
 
 namespace wg::core {
 
-Pose InterpolatePose(const Pose& X0, const Pose& X1, double u) {
+Pose InterpolatePose(const Pose& X0, const Pose& X1, double u, const Eigen::Vector3d& p_F) {
   u = std::clamp(u, 0.0, 1.0);
   const Eigen::Quaterniond q0(X0.linear()), q1(X1.linear());
   Pose X = Pose::Identity();
   X.linear() = q0.slerp(u, q1).toRotationMatrix();  // Eigen's slerp takes the short way
-  X.translation() = (1 - u) * X0.translation() + u * X1.translation();
+  const Eigen::Vector3d p = (1 - u) * (X0 * p_F) + u * (X1 * p_F);
+  X.translation() = p - X.linear() * p_F;
   return X;
+}
+
+Vector6 InterpolationTwist(const Pose& X0, const Pose& X1, double u, double T,
+                           const Eigen::Vector3d& p_F) {
+  // the point p_F moves straight at constant speed and the frame turns at a constant rate about
+  // the slerp's axis, so the origin moves at v_p + w x (origin - p)
+  const Eigen::AngleAxisd turn(X1.linear() * X0.linear().transpose());
+  const Eigen::Vector3d w = turn.axis() * turn.angle() / T;
+  const Eigen::Vector3d v_p = (X1 * p_F - X0 * p_F) / T;
+  const Pose X = InterpolatePose(X0, X1, u, p_F);
+  Vector6 twist;
+  twist.head<3>() = v_p + w.cross(X.translation() - X * p_F);
+  twist.tail<3>() = w;
+  return twist;
 }
 
 Trapezoid Trapezoid::Make(double distance, double vmax, double amax) {

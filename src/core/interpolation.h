@@ -21,8 +21,18 @@ void HermiteAt(const V& q0, const V& v0, const V& q1, const V& v1, double T, dou
   *v = d00 * q0 + d10 * v0 + d01 * q1 + d11 * v1;
 }
 
-// Pose between X0 (u = 0) and X1 (u = 1): linear in position, slerp in orientation.
-Pose InterpolatePose(const Pose& X0, const Pose& X1, double u);
+// Pose between X0 (u = 0) and X1 (u = 1): slerp in orientation, and linear in the position of the
+// point p_F fixed in the moving frame (its origin by default). A hand carrying an object turns it
+// about the object's centre, as the task states its poses, when p_F is that centre in the hand's
+// frame; about the hand's origin, the centre would swing off the straight line by up to
+// r (1 - cos(angle / 2)) (3.7 cm for r = 0.15 m and 82 degrees).
+Pose InterpolatePose(const Pose& X0, const Pose& X1, double u,
+                     const Eigen::Vector3d& p_F = Eigen::Vector3d::Zero());
+
+// The twist (linear velocity of the frame's origin, angular velocity; world frame) of
+// InterpolatePose(X0, X1, u, p_F) when u goes from 0 to 1 in T seconds.
+Vector6 InterpolationTwist(const Pose& X0, const Pose& X1, double u, double T,
+                           const Eigen::Vector3d& p_F = Eigen::Vector3d::Zero());
 
 // Trapezoidal velocity profile from 0 to distance d >= 0 with maximum velocity vmax > 0 and
 // acceleration amax > 0 (a triangle when d is too short to reach vmax).

@@ -149,7 +149,7 @@ class PlanReader {
       return a;
     }
     if (name == "MoveTask") {
-      Map(body, p, {"s_r", "stiffness", "damping"});
+      Map(body, p, {"s_r", "stiffness", "damping", "pivot"});
       MoveTaskAction a;
       const YAML::Node s = Segments(body, "s_r", p);
       for (size_t i = 0; i < s.size(); ++i) {
@@ -162,6 +162,7 @@ class PlanReader {
         w.t = Duration(s[i], sp);
         a.s_r.push_back(w);
       }
+      if (body["pivot"].IsDefined()) a.pivot_E = Vec(body, "pivot", 3, p);
       if (body["stiffness"].IsDefined()) {
         a.stiffness = Vec(body, "stiffness", 6, p);
         if ((a.stiffness->array() <= 0).any()) Fail(p + ".stiffness", "must be positive");
@@ -194,6 +195,7 @@ nlohmann::json ToJson(const Plan& plan) {
     } else if (const auto* a = std::get_if<MoveTaskAction>(&action)) {
       for (const auto& w : a->s_r)
         body["s_r"].push_back({{"pose", Vec(Vector7FromPose(w.X_WE))}, {"t", w.t}});
+      if (!a->pivot_E.isZero(0)) body["pivot"] = Vec(a->pivot_E);
       if (a->stiffness) body["stiffness"] = Vec(*a->stiffness);
       if (a->damping) body["damping"] = *a->damping;
     } else if (const auto* a = std::get_if<MoveGripperAction>(&action)) {

@@ -48,6 +48,10 @@ struct MoveJointAction {
 };
 struct MoveTaskAction {
   std::vector<TaskWaypoint> s_r;
+  // The point of E's frame that moves straight between waypoints while E turns (InterpolatePose):
+  // the carried object's centre for the carry, so the object turns about it as the task states;
+  // E's origin (zero) otherwise. Plan key "pivot" [x y z], in E, omitted when zero.
+  Eigen::Vector3d pivot_E = Eigen::Vector3d::Zero();
   std::optional<Vector6> stiffness;  // [N/m x3, Nm/rad x3]
   std::optional<double> damping;
 };

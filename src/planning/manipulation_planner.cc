@@ -186,6 +186,7 @@ class GraspSteps {
     core::MoveTaskAction carry;
     // the hand holds still at each task pose while the task's wrenches act (none for gravity only)
     carry.s_r = core::WithTaskPoseDwells(m.task.s_r, problem_.task_pose_dwell);
+    carry.pivot_E = ObjectCentreInE();
     out_.plan.actions = {preshape, move, approach, close, core::GraspAction{}, carry};
     out_.status = core::Status::Ok();
     out_.failed_step = PlanStep::kNone;
@@ -224,17 +225,22 @@ class GraspSteps {
     return std::nullopt;
   }
 
+  // The carried object's centre (its frame's origin) in the hand frame E.
+  Eigen::Vector3d ObjectCentreInE() const { return grasp_.X_OE.inverse().translation(); }
+
   // step 4: closing at the grasp configuration, then step 5 along T with the object attached
   std::optional<StepFailure> CarryAlongTask(const core::Vector7& q_grasp, CandidateMotions* m) {
     std::vector<core::Pose> X_WE_task;
     for (const core::Pose& X : problem_.X_WO_task) X_WE_task.push_back(X * grasp_.X_OE);
+    TaskPathOptions carry = options_.task;
+    carry.pivot_E = ObjectCentreInE();  // the object turns about its centre, as the task says
     m->task = CheckTaskPath(
         ik_, X_WB_, v_max_, q_grasp, X_WE_grasp_, X_WE_task, problem_.task_durations,
         [&](const core::Vector7& q) {
           const CollisionVerdict c = world_.Check(q, grasp_.q_gr, holding_);
           return c.collision ? c.Describe() : std::string();
         },
-        options_.task);
+        carry);
     out_.time.ik += m->task.ik_seconds;
     out_.time.checks += m->task.check_seconds;
     if (m->task.status.ok) return std::nullopt;

@@ -32,8 +32,8 @@ std::optional<IkSolution> SolveAcrossFreeJoint(const LwrIk& ik, const core::Pose
   core::Vector7 q = q_from;
   for (int i = 1; i <= options.split_steps; ++i) {
     const double u = static_cast<double>(i) / options.split_steps;
-    s = SolveNear(ik, X_WB, core::InterpolatePose(X_from, X_to, u), q, options.max_joint_jump,
-                  wide);
+    s = SolveNear(ik, X_WB, core::InterpolatePose(X_from, X_to, u, options.pivot_E), q,
+                  options.max_joint_jump, wide);
     if (!s) return std::nullopt;
     q = s->q;
     if (i < options.split_steps) path.push_back(q);
@@ -98,7 +98,8 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
     t = std::max(t, core::kMinSegmentDuration);
     const double dt = t / n;
     for (int i = 1; i <= n; ++i) {
-      const core::Pose X = core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n);
+      const core::Pose X =
+          core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n, options.pivot_E);
       const auto t0 = std::chrono::steady_clock::now();
       std::optional<IkSolution> s =
           SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump, options.free_neighbours);

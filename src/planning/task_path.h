@@ -1,11 +1,11 @@
 // Task-space trajectory check (the paper's step 5, also used for the straight approach): the hand
-// frame E moves through a list of poses X_WE_k, linearly in position and by slerp in orientation
-// (as the Cartesian effector interpolates MoveTask). The motion is sampled at a stated step; at
-// each sample the IK is solved with the free joint at its previous value and its neighbours, the
-// solution closest to the previous configuration is kept (bounded joint jump: the closed form can
-// jump branches near singularities, which the arm could not follow), and the configuration is
-// collision-checked. The result is a MoveTask segment list with durations that respect a maximum
-// Cartesian speed, and the joint configuration at the end.
+// frame E moves through a list of poses X_WE_k, by slerp in orientation and linearly in the
+// position of a point fixed in E (as the Cartesian effector interpolates MoveTask). The motion is
+// sampled at a stated step; at each sample the IK is solved with the free joint at its previous
+// value and its neighbours, the solution closest to the previous configuration is kept (bounded
+// joint jump: the closed form can jump branches near singularities, which the arm could not
+// follow), and the configuration is collision-checked. The result is a MoveTask segment list with
+// durations that respect a maximum Cartesian speed, and the joint configuration at the end.
 #pragma once
 
 #include <functional>
@@ -31,6 +31,9 @@ struct TaskPathOptions {
   double max_angular_speed = 0.5;  // [rad/s] of E
   // The joint speeds implied by the samples must stay below this fraction of the limits.
   double joint_velocity_fraction = 1.0;
+  // The point of E that moves straight while E turns (core::InterpolatePose): the carried object's
+  // centre for the carry, as the Cartesian effector interpolates it (MoveTaskAction::pivot_E).
+  Eigen::Vector3d pivot_E = Eigen::Vector3d::Zero();
 };
 
 struct TaskPathResult {

@@ -81,13 +81,15 @@ std::string CarryThroughTask(HandSimulation& hs, HoldTracker& tracker, const Tas
                              core::Pose& X_WE, bool (*keep_going)(const HoldTracker&, bool held)) {
   const double dt = hs.model()->opt.timestep;
   const core::Wrench none = core::Wrench::Zero();
+  // the object turns about its centre, as the agent's carry moves it (MoveTaskAction::pivot_E)
+  const Eigen::Vector3d pivot_E = g.X_OE.inverse().translation();
   for (std::size_t k = 0; k < spec.X_WO_task.size(); ++k) {
     const core::Pose X_next = spec.X_WO_task[k] * g.X_OE;
     const core::PoseError d = core::ComparePoses(X_WE, X_next);
     const double T = std::max({d.position / p.max_linear_speed, d.rotation / p.max_angular_speed,
                                core::kMinSegmentDuration});
     for (double t = dt; t <= T + 1e-12; t += dt) {
-      hs.SetHandTarget(core::InterpolatePose(X_WE, X_next, t / T));
+      hs.SetHandTarget(core::InterpolatePose(X_WE, X_next, t / T, pivot_E));
       if (!keep_going(tracker, tracker.Step(none, none)))
         return "slipped while moving to task pose " + std::to_string(k);
     }

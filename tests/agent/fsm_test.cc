@@ -156,9 +156,10 @@ struct Rig {
   double t = 0;
   Rig() { hand.obstacle_ << 1.0, 1.0, 1.0; }
   GraspTrialRunner* trials = nullptr;
+  ControlConfig config;
   void Run(double max_time = 10) {
-    c = std::make_unique<ControlSubsystem>(scenario, r_cam, grasps, planner, e_man, e_gr,
-                                           ControlConfig{}, trials);
+    c = std::make_unique<ControlSubsystem>(scenario, r_cam, grasps, planner, e_man, e_gr, config,
+                                           trials);
     while (!c->finished() && t < max_time) {
       c->Step(t);
       arm.Advance(kDt);
@@ -223,14 +224,29 @@ TEST(Fsm, WhenNoGraspOfGbestYieldsAPlanTheNextGraspsOfGInOrderOfMAreTried) {
 
 TEST(Fsm, NoPlanWithinTheFallbackBudgetFailsNamingIt) {
   Rig rig;
-  rig.grasps.weaker = 2;
+  rig.grasps.weaker = 3;
   rig.planner.plannable = {99};
+  rig.config.fallback_budget = 2;
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
-  EXPECT_NE(rig.c->failure()->reason().find("nor for the 2 next grasps of G in order of M"),
+  EXPECT_NE(rig.c->failure()->reason().find("nor for the 2 next grasps of G in order of M (the "
+                                            "fallback budget)"),
             std::string::npos)
       << rig.c->failure()->reason();
+}
+
+TEST(Fsm, NoPlanForAnyGraspOfGSaysTheTaskIsBeyondTheSet) {
+  Rig rig;
+  rig.grasps.weaker = 3;
+  rig.planner.plannable = {99};
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_NE(rig.c->failure()->reason().find("nor for any of the 3 other grasps of G with M > 0: "
+                                            "no grasp of the set can carry out the task"),
+            std::string::npos)
+      << rig.c->failure()->reason();
+  EXPECT_EQ(rig.c->memory().fallback_tried.size(), 3u);
 }
 
 // A trial runner that fails the grasps it is told to, with a margin below the safety factor.

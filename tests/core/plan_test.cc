@@ -15,7 +15,7 @@ const char* kPlan = R"(actions:
         - {q: [0.1, 0.6, 0, -1.3, 0, 1.1, 0], t: 1.5}
       stiffness: [800, 800, 600, 600, 300, 200, 100]
   - Grasp: {}
-  - MoveTask: {s_r: [{pose: [0.6, 0, 1.0, 0, 1, 0, 0], t: 2}], damping: 0.7}
+  - MoveTask: {s_r: [{pose: [0.6, 0, 1.0, 0, 1, 0, 0], t: 2}], damping: 0.7, pivot: [0, 0, 0.12]}
 )";
 
 TEST(Plan, ParsesEveryActionAndRoundTripsThroughYamlAndJson) {
@@ -39,7 +39,14 @@ TEST(Plan, ParsesEveryActionAndRoundTripsThroughYamlAndJson) {
         1e-12);
     EXPECT_EQ(std::get<MoveGripperAction>(q.actions[0]).q,
               std::get<MoveGripperAction>(p.actions[0]).q);
+    EXPECT_EQ(std::get<MoveTaskAction>(q.actions[3]).pivot_E, Eigen::Vector3d(0, 0, 0.12));
   }
+  EXPECT_EQ(mt.pivot_E, Eigen::Vector3d(0, 0, 0.12));
+  // a MoveTask without a pivot turns about E's origin and is written without one
+  const Plan plain =
+      ParsePlan("actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 1, 0, 0, 0], t: 1}]}\n", "p");
+  EXPECT_TRUE(std::get<MoveTaskAction>(plain.actions[0]).pivot_E.isZero(0));
+  EXPECT_EQ(PlanToJson(plain).find("pivot"), std::string::npos);
 }
 
 std::string ErrorOf(const std::string& text) {
