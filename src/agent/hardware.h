@@ -21,7 +21,8 @@ struct ArmReading {
   double time = 0;
   Vector7 q = Vector7::Zero(), qdot = Vector7::Zero();
   Vector7 tau_measured = Vector7::Zero();  // joint torque sensors
-  Vector7 tau_model = Vector7::Zero();  // the controller's model torque (gravity, Coriolis, tool)
+  // the controller's model torque (gravity, Coriolis, the hand, the load data of the setpoint)
+  Vector7 tau_model = Vector7::Zero();
   core::Pose X_WE = core::Pose::Identity();
   Eigen::Matrix<double, 6, 7> J_WE = Eigen::Matrix<double, 6, 7>::Zero();  // [v; omega] of E, world
 };
@@ -38,6 +39,10 @@ struct ArmSetpoint {
   Vector6 cartesian_stiffness = Vector6::Constant(1000);
   double cartesian_damping = 0.7;
   Vector7 q_null = Vector7::Zero();
+  // The controller's load data (KUKA's tool load): a mass held by the hand with its centre of
+  // mass in E, whose gravity torques the controller's model adds to its own, in every mode.
+  double load_mass = 0;  // [kg]
+  Eigen::Vector3d load_com_E = Eigen::Vector3d::Zero();
 };
 
 class ArmInterface {

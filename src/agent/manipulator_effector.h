@@ -42,6 +42,11 @@ class ManipulatorEffector {
   void HoldHere();
   // Selects the default Cartesian stiffness: grasping (softer) or free.
   void SetGrasping(bool grasping) { grasping_ = grasping; }
+  // The controller's load data from now on (mass 0: none); see ArmSetpoint.
+  void SetLoad(double mass, const Eigen::Vector3d& com_E) {
+    setpoint_.load_mass = mass;
+    setpoint_.load_com_E = com_E;
+  }
 
   // One control step: reads the arm, writes its setpoint, checks tolerances. Call once per 1 ms.
   EffectorStatus Step(double t_now);

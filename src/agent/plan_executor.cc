@@ -1,9 +1,15 @@
 #include "agent/plan_executor.h"
 
+#include <cstdio>
+
+#include "core/interpolation.h"
+#include "core/task_wrench_schedule.h"
+
 namespace wg::agent {
 
-PlanExecutor::PlanExecutor(ManipulatorEffector& manipulator, GripperEffector& gripper)
-    : manipulator_(manipulator), gripper_(gripper) {}
+PlanExecutor::PlanExecutor(ManipulatorEffector& manipulator, GripperEffector& gripper,
+                           LoadIdentificationConfig load)
+    : manipulator_(manipulator), gripper_(gripper), load_config_(load) {}
 
 void PlanExecutor::Start(const core::Plan& plan, double t_now) {
   plan_ = plan;
@@ -11,6 +17,9 @@ void PlanExecutor::Start(const core::Plan& plan, double t_now) {
   grasp_time_ = -1;
   action_start_time_ = -1;
   manipulator_.SetGrasping(false);
+  manipulator_.SetLoad(0, Eigen::Vector3d::Zero());
+  load_.reset();
+  grasp_phase_ = GraspPhase::kCheck;
   status_ = {ExecutionState::kRunning, 0, ""};
   action_started_ = false;
   if (plan_.actions.empty())
@@ -53,15 +62,8 @@ ExecutionStatus PlanExecutor::Step(double t_now) {
   } else if (std::holds_alternative<core::MoveGripperAction>(a)) {
     done = gr.state == EffectorState::kDone;
   } else {
-    // Grasp: read psi, store it (alpha), verify every finger has contact
-    grasp_ = gripper_.Grasp();
-    grasp_time_ = t_now;
-    if (!grasp_->ok) {
-      Fail(grasp_->reason);
-      return status_;
-    }
-    manipulator_.SetGrasping(true);
-    done = true;
+    done = GraspStep(t_now);
+    if (status_.state == ExecutionState::kFailed) return status_;
   }
   if (done) {
     if (++status_.action >= int(plan_.actions.size())) {
@@ -72,6 +74,83 @@ ExecutionStatus PlanExecutor::Step(double t_now) {
     }
   }
   return status_;
+}
+
+bool PlanExecutor::GraspStep(double t_now) {
+  switch (grasp_phase_) {
+    case GraspPhase::kCheck:
+      // read psi, store it (alpha), verify every finger has contact
+      grasp_ = gripper_.Grasp();
+      grasp_time_ = t_now;
+      if (!grasp_->ok) {
+        Fail(grasp_->reason);
+        return false;
+      }
+      manipulator_.SetGrasping(true);
+      return !StartLoadIdentification(t_now);
+    case GraspPhase::kLift:
+      if (t_now < t_sample_start_) return false;
+      grasp_phase_ = GraspPhase::kStill;
+      [[fallthrough]];
+    case GraspPhase::kStill:
+      load_samples_.push_back(
+          {manipulator_.reading().X_WE.linear(), manipulator_.EstimatedToolWrench()});
+      if (t_now < t_sample_end_) return false;
+      FinishLoadIdentification();
+      return true;
+  }
+  return true;
+}
+
+bool PlanExecutor::StartLoadIdentification(double t_now) {
+  const auto skip = [this](const std::string& why) {
+    load_ = LoadIdentification{};
+    load_->reason = why;
+    return false;
+  };
+  const int carry = core::CarryActionIndex(plan_);
+  if (!load_config_.enabled) return skip("load identification is off");
+  if (carry <= status_.action) return skip("no carry after the grasp");
+  const auto& move = std::get<core::MoveTaskAction>(plan_.actions[carry]);
+  const ArmSetpoint& sp = manipulator_.setpoint();
+  const core::Pose X0 =
+      sp.mode == ArmControlMode::kCartesianImpedance ? sp.X_WE_d : manipulator_.reading().X_WE;
+  const core::TaskWaypoint& first = move.s_r.front();
+  const double rise = first.X_WE.translation().z() - X0.translation().z();
+  if (!(rise >= load_config_.lift)) {
+    char msg[120];
+    std::snprintf(msg, sizeof(msg), "the carry's first segment rises %.4f m, less than %.4f m",
+                  rise, load_config_.lift);
+    return skip(msg);
+  }
+  // rise along the carry's own first segment, then hold still there
+  const double u = load_config_.lift / rise;
+  core::MoveTaskAction lift;
+  const core::Pose X_lift = core::InterpolatePose(X0, first.X_WE, u);
+  lift.s_r = {{X_lift, u * first.t}, {X_lift, load_config_.settle + load_config_.sample}};
+  manipulator_.SetLoad(0, Eigen::Vector3d::Zero());
+  manipulator_.StartTask(lift, t_now);
+  pending_load_ = LoadIdentification{};
+  pending_load_.attempted = true;
+  t_sample_start_ = t_now + u * first.t + load_config_.settle;
+  t_sample_end_ = t_sample_start_ + load_config_.sample;
+  load_samples_.clear();
+  grasp_phase_ = GraspPhase::kLift;
+  return true;
+}
+
+void PlanExecutor::FinishLoadIdentification() {
+  LoadIdentification& l = pending_load_;
+  l.estimate = EstimateLoad(load_samples_);
+  l.t_start = t_sample_start_;
+  l.t_end = t_sample_end_;
+  l.X_WE = manipulator_.reading().X_WE;
+  if (l.estimate.ok)
+    manipulator_.SetLoad(l.estimate.mass, l.estimate.com_E);
+  else
+    l.reason = l.estimate.reason;
+  load_ = l;
+  grasp_phase_ = GraspPhase::kCheck;
 }
 
 }  // namespace wg::agent

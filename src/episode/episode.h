@@ -75,6 +75,15 @@ struct GraspExecution {
   std::vector<std::string> stored_parts;               // the parts of the stored contacts
 };
 
+// The agent's load-data determination against the truth: the object's mass from the scenario and
+// its centre of mass in E from the simulator at the end of the still phase (for the report only;
+// the agent never sees them).
+struct LoadCheck {
+  agent::LoadIdentification identification;
+  double true_mass = 0;                                  // [kg]
+  Eigen::Vector3d true_com_E = Eigen::Vector3d::Zero();  // [m]
+};
+
 struct EpisodeResult {
   core::Scenario scenario;  // as run
   EpisodeOutcome outcome;
@@ -84,6 +93,7 @@ struct EpisodeResult {
   std::map<std::string, core::Pose> X_WO_initial;  // every object's true pose at t = 0
   PhysicsVerdict physics;
   std::optional<GraspExecution> grasp_execution;  // when the Grasp action ran
+  std::optional<LoadCheck> load;                  // when the load-data determination ended
   EpisodeTimings timings;
   std::optional<VideoSummary> video;
 };

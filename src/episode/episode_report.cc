@@ -204,6 +204,34 @@ json AppliedWrenchesJson(const std::vector<AppliedWrench>& wrenches) {
   return out;
 }
 
+json Vec3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// the load-data determination: estimated against true mass and centre of mass (in E)
+json LoadJson(const LoadCheck& l) {
+  const agent::LoadIdentification& id = l.identification;
+  json j = {{"attempted", id.attempted}, {"estimated", id.estimate.ok}};
+  if (!id.reason.empty()) j["reason"] = id.reason;
+  j["true"] = {{"mass_kg", l.true_mass}, {"com_E_m", Vec3Json(l.true_com_E)}};
+  if (!id.attempted) return j;
+  const agent::LoadEstimate& e = id.estimate;
+  j["t_start"] = id.t_start;
+  j["t_end"] = id.t_end;
+  j["samples"] = e.samples;
+  j["mass_kg"] = e.mass;
+  if (!e.ok) return j;
+  j["com_E_m"] = Vec3Json(e.com_E);
+  j["observed_axes"] = e.observed_axes;
+  j["force_residual_N"] = e.force_residual;
+  j["moment_residual_Nm"] = e.moment_residual;
+  j["mass_error_kg"] = e.mass - l.true_mass;
+  // the centre of mass error across gravity, the part one still orientation can see
+  const Eigen::Vector3d g_E = id.X_WE.linear().transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d d = e.com_E - l.true_com_E;
+  j["com_error_m"] = d.norm();
+  j["com_error_across_gravity_m"] = (d - d.dot(g_E) * g_E).norm();
+  return j;
+}
+
 json PhysicsJson(const PhysicsVerdict& p) {
   return {{"held", p.held},
           {"grasped", p.grasped},
@@ -241,6 +269,7 @@ json EpisodeReportJson(const EpisodeResult& e) {
         {"stored_parts", x->stored_parts},
         {"parts_agree", x->parts_touching == x->stored_parts}};
   }
+  if (e.load) r["load"] = LoadJson(*e.load);
   r["planning"] = PlanningJson(m);
   r["plan"] = PlanJson(m.P);
   if (m.alpha) r["verification"] = VerificationJson(m, e.scenario);

@@ -28,6 +28,8 @@ void SimArm::Command(const agent::ArmSetpoint& sp) {
   c.cartesian_stiffness = sp.cartesian_stiffness;
   c.cartesian_damping_ratio = sp.cartesian_damping;
   c.q_null = sp.q_null;
+  c.load_mass = sp.load_mass;
+  c.load_com_E = sp.load_com_E;
   sim_.arm().SetCommand(c);
 }
 

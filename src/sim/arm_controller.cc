@@ -50,6 +50,16 @@ Eigen::Matrix<double, 6, 7> ArmController::JacobianE(const mjModel* m, const mjD
   return J;
 }
 
+Vector7 ArmController::LoadGravityTorque(const mjModel* m, const mjData* d) const {
+  if (command_.load_mass <= 0) return Vector7::Zero();
+  const core::Pose X_WE = SitePose(d, site_E_);
+  // the load's weight at its centre of mass, as a wrench on E about E's origin in the world
+  const Eigen::Vector3d f_W(0, 0, command_.load_mass * m->opt.gravity[2]);
+  Vector6 w_W;
+  w_W << f_W, (X_WE.linear() * command_.load_com_E).cross(f_W);
+  return -JacobianE(m, d).transpose() * w_W;
+}
+
 void ArmController::Update(const mjModel* m, mjData* d) {
   Vector7 q, qd, bias, m_diag;
   for (int i = 0; i < 7; ++i) {
@@ -58,6 +68,7 @@ void ArmController::Update(const mjModel* m, mjData* d) {
     bias(i) = d->qfrc_bias[dof_[i]];
     m_diag(i) = d->qM[m->dof_Madr[dof_[i]]];
   }
+  bias += LoadGravityTorque(m, d);
   const ArmCommand& c = command_;
   Vector7 tau = c.tau + bias;
   if (c.mode == ArmMode::kJointImpedance) {
@@ -116,10 +127,10 @@ ArmState ArmController::State(const mjModel* m, const mjData* d) const {
     s.tau_model(i) = d->qfrc_bias[dof_[i]];
     s.tau_measured(i) = d->actuator_force[act_[i]];
   }
+  s.tau_model += LoadGravityTorque(m, d);
   s.tau_commanded = last_tau_;
   s.X_WF = SitePose(d, site_F_);
   s.X_WE = SitePose(d, site_E_);
-  (void)m;
   return s;
 }
 

@@ -8,6 +8,9 @@
 //   tau = J^T (K_c e - D_c v) + N (K_n (q_n - q) - D_n qdot) + b, e = [p_d - p; axis-angle of R_d
 //   R^T];
 // - torque pass-through: tau = tau_cmd + b.
+// In every mode b also holds the gravity torques of the commanded load data (a mass with its
+// centre of mass in E, as the KUKA controller's configured load), -J_c^T m g; the wrench estimate
+// from tau_measured - tau_model then excludes the load, as the KUKA's does.
 // Damping follows KUKA's normalised damping ratio: D_i = 2 zeta sqrt(K_i M_ii) (joint) and
 // D_c = 2 zeta sqrt(K_c Lambda_ii) with the operational-space inertia Lambda (Cartesian).
 // Limits: torques are clamped to the KUKA maxima by the actuators' ctrlrange; a joint faster than
@@ -45,6 +48,8 @@ struct ArmCommand {
   Vector7 q_null = Vector7::Zero();  // Cartesian mode: null-space rest configuration
   double null_stiffness = 20;        // [Nm/rad]
   Vector7 tau = Vector7::Zero();     // torque mode (and feed-forward in the others)
+  double load_mass = 0;              // [kg] load data: the load's mass ...
+  Eigen::Vector3d load_com_E = Eigen::Vector3d::Zero();  // ... and its centre of mass in E [m]
 };
 
 struct ArmState {
@@ -69,6 +74,8 @@ class ArmController {
   ArmState State(const mjModel* m, const mjData* d) const;
   // Jacobian (6 x 7, linear rows first) of the hand frame E in the world.
   Eigen::Matrix<double, 6, 7> JacobianE(const mjModel* m, const mjData* d) const;
+  // The joint torques that hold the commanded load data against gravity (zero without a load).
+  Vector7 LoadGravityTorque(const mjModel* m, const mjData* d) const;
 
   const std::array<int, 7>& dofs() const { return dof_; }
   const std::array<int, 7>& qpos() const { return qpos_; }

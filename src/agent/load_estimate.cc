@@ -1,0 +1,66 @@
+#include "agent/load_estimate.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+
+namespace wg::agent {
+namespace {
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+}  // namespace
+
+core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE) {
+  const Eigen::Vector3d f_E = R_WE.transpose() * Eigen::Vector3d(0, 0, -mass * kGravity);
+  core::Wrench w;
+  w << f_E, com_E.cross(f_E);
+  return w;
+}
+
+LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass) {
+  LoadEstimate e;
+  e.samples = int(samples.size());
+  if (samples.empty()) {
+    e.reason = "no wrench samples";
+    return e;
+  }
+  // the mass: the mean force along gravity, in the world
+  double down = 0;
+  for (const LoadSample& s : samples) down -= (s.R_WE * s.wrench_E.head<3>()).z();
+  e.mass = down / (kGravity * samples.size());
+  if (!(e.mass >= min_mass)) {
+    char msg[120];
+    std::snprintf(msg, sizeof(msg), "the hand carries %.4f kg, below %.4f kg: no load", e.mass,
+                  min_mass);
+    e.reason = msg;
+    return e;
+  }
+  // the centre of mass: tau_E = c x f_E = -[f_E]x c for the modelled f_E of each sample
+  const int n = int(samples.size());
+  Eigen::MatrixXd A(3 * n, 3);
+  Eigen::VectorXd b(3 * n);
+  double force_sq = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d f_model =
+        LoadWrench(e.mass, Eigen::Vector3d::Zero(), samples[i].R_WE).head<3>();
+    A.block<3, 3>(3 * i, 0) = -Skew(f_model);
+    b.segment<3>(3 * i) = samples[i].wrench_E.tail<3>();
+    force_sq += (samples[i].wrench_E.head<3>() - f_model).squaredNorm();
+  }
+  // minimum-norm least squares: the unseen component along gravity is left at zero
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+  cod.setThreshold(1e-3);
+  e.com_E = cod.solve(b);
+  e.observed_axes = int(cod.rank());
+  e.force_residual = std::sqrt(force_sq / n);
+  e.moment_residual = std::sqrt((A * e.com_E - b).squaredNorm() / n);
+  e.ok = true;
+  return e;
+}
+
+}  // namespace wg::agent

@@ -1,0 +1,47 @@
+// Load-data determination (what KUKA's controller does before it carries an unknown load): the
+// mass and centre of mass of what the hand holds, from the wrist wrench the arm estimates from its
+// joint torques while it holds still. Pure: no MuJoCo, no knowledge of the object.
+//
+// Model: the load of mass m with its centre of mass at c_E (in E) pulls on the hand with its weight
+// only, so the wrench on E about E's origin is f_E = R_EW m g_W and tau_E = c_E x f_E, with
+// g_W = (0, 0, -9.81). The mass follows from the force along gravity, c_E from the moments by
+// least squares. From one orientation the component of c_E along gravity cannot be seen (it makes
+// no moment); the estimate then takes the point of the line of action nearest to E's origin, which
+// gives the right gravity torque in that orientation and in every orientation turned about the
+// vertical. Samples in several orientations determine c_E fully.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/wrench.h"
+
+namespace wg::agent {
+
+constexpr double kGravity = 9.81;  // [m/s^2], along -z of the world
+
+struct LoadSample {
+  Eigen::Matrix3d R_WE = Eigen::Matrix3d::Identity();  // hand orientation
+  core::Wrench wrench_E = core::Wrench::Zero();        // on the hand, in E about E's origin
+};
+
+struct LoadEstimate {
+  bool ok = false;
+  double mass = 0;                                  // [kg]
+  Eigen::Vector3d com_E = Eigen::Vector3d::Zero();  // [m] centre of mass in E
+  // what the model does not explain: RMS of the force across gravity [N] and of the moment [Nm]
+  double force_residual = 0, moment_residual = 0;
+  int samples = 0;
+  int observed_axes = 0;  // 2 from one orientation, 3 from orientations turned apart
+  std::string reason;     // why not ok
+};
+
+// Estimates the load from samples taken while the hand holds still. Not ok (with a reason) when
+// there are no samples or the mass is below min_mass [kg] (nothing carried).
+LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass = 0.02);
+
+// The wrench the load's weight exerts on the hand, in E about E's origin, at orientation R_WE.
+core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE);
+
+}  // namespace wg::agent
