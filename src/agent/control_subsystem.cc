@@ -297,7 +297,19 @@ ControlSubsystem::Outcome ControlSubsystem::PlanningBehaviour() {
 ControlSubsystem::Outcome ControlSubsystem::TaskExecutionBehaviour(double t_now) {
   // B_tkex: dispatch the plan's actions to e_man and e_gr, wait for each to end
   if (!plan_started_) {
-    executor_.Start(memory_.P, t_now);
+    // the carry follows the object as the camera sees it in the hand, not the planned grasp
+    const std::string& object = scenario_.task->object;
+    const ObjectLocator locate = [this, object]() -> std::optional<core::Pose> {
+      const perception::EnvironmentModel seen =
+          perception::EstimateEnvironment(scenario_.objects, r_cam_.Sense(), config_.fusion);
+      const perception::ObjectEstimate* o = seen.Find(object);
+      if (!o || !o->localised()) return std::nullopt;
+      return o->X_WO;
+    };
+    if (memory_.chosen >= 0)
+      executor_.Start(memory_.P, t_now, memory_.G[memory_.chosen].X_OE, locate);
+    else
+      executor_.Start(memory_.P, t_now);
     plan_started_ = true;
   }
   const ExecutionStatus s = executor_.Step(t_now);

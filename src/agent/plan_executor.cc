@@ -11,7 +11,17 @@ PlanExecutor::PlanExecutor(ManipulatorEffector& manipulator, GripperEffector& gr
                            LoadIdentificationConfig load)
     : manipulator_(manipulator), gripper_(gripper), load_config_(load) {}
 
+void PlanExecutor::Start(const core::Plan& plan, double t_now, const core::Pose& X_OE_planned,
+                         ObjectLocator locate) {
+  Start(plan, t_now);
+  X_OE_planned_ = X_OE_planned;
+  locate_ = std::move(locate);
+}
+
 void PlanExecutor::Start(const core::Plan& plan, double t_now) {
+  X_OE_planned_.reset();
+  locate_ = nullptr;
+  in_hand_.reset();
   plan_ = plan;
   grasp_.reset();
   grasp_time_ = -1;
@@ -151,6 +161,38 @@ void PlanExecutor::FinishLoadIdentification() {
     l.reason = l.estimate.reason;
   load_ = l;
   grasp_phase_ = GraspPhase::kCheck;
+  CorrectCarry();
+}
+
+void PlanExecutor::CorrectCarry() {
+  if (!X_OE_planned_ || !locate_) return;
+  InHandLocalisation h;
+  const std::optional<core::Pose> X_WO = locate_();
+  if (!X_WO) {
+    h.reason = "the camera did not locate the object in the hand";
+    in_hand_ = h;
+    return;
+  }
+  h.located = true;
+  h.X_OE_seen = X_WO->inverse() * manipulator_.reading().X_WE;
+  h.correction = core::ComparePoses(h.X_OE_seen, *X_OE_planned_);
+  if (h.correction.position > load_config_.max_correction_m ||
+      h.correction.rotation * 180 / M_PI > load_config_.max_correction_deg) {
+    char msg[160];
+    std::snprintf(msg, sizeof(msg),
+                  "the object seen %.4f m / %.2f deg from the planned grasp: taken for a "
+                  "perception error",
+                  h.correction.position, h.correction.rotation * 180 / M_PI);
+    h.reason = msg;
+    in_hand_ = h;
+    return;
+  }
+  // X_WE_k' X_EO_seen = X_WO_k = X_WE_k X_EO_planned
+  const core::Pose C = X_OE_planned_->inverse() * h.X_OE_seen;
+  auto& carry = std::get<core::MoveTaskAction>(plan_.actions[core::CarryActionIndex(plan_)]);
+  for (core::TaskWaypoint& w : carry.s_r) w.X_WE = w.X_WE * C;
+  h.corrected = true;
+  in_hand_ = h;
 }
 
 }  // namespace wg::agent

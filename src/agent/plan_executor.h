@@ -7,11 +7,17 @@
 // (a part of the planned and checked path), holds still, averages the wrist wrench estimated from
 // the joint torques, estimates the load's mass and centre of mass (agent/load_estimate.h) and
 // gives them to the controller as its load data, so the Cartesian impedance carries the object
-// without sagging under it. The carry then starts from there with its planned timing.
+// without sagging under it. In the same still phase the camera locates the object in the hand:
+// closing on a free object moves it, so it sits in the hand other than the planned X_OE, and the
+// carry's waypoints are moved by that difference (X_WE_k' = X_WE_k X_OE_planned^-1 X_OE_seen) so
+// that the object, not the hand, reaches the task's poses. The carry then starts from there with
+// its planned timing.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "agent/gripper_effector.h"
 #include "agent/load_estimate.h"
@@ -30,7 +36,10 @@ struct ExecutionStatus {
 
 struct LoadIdentificationConfig {
   bool enabled = true;
-  double lift = 0.02;   // [m] rise off the table along the carry's first segment
+  double lift = 0.02;  // [m] rise off the table along the carry's first segment
+  // in-hand correction: a located object farther than this from the planned X_OE is taken for a
+  // perception error and the carry stays as planned
+  double max_correction_m = 0.04, max_correction_deg = 15;
   double settle = 0.5;  // [s] held still before sampling (the impedance's oscillation decays)
   double sample = 0.3;  // [s] of wrench samples averaged, one per control step
 };
@@ -44,16 +53,33 @@ struct LoadIdentification {
   core::Pose X_WE = core::Pose::Identity();  // where the hand held still (measured at the end)
 };
 
+// Where the camera saw the object in the hand, and what the carry made of it.
+struct InHandLocalisation {
+  bool located = false;                           // the camera located the object
+  bool corrected = false;                         // the carry was moved by the correction
+  std::string reason;                             // why not corrected
+  core::Pose X_OE_seen = core::Pose::Identity();  // from the camera and the measured X_WE
+  core::PoseError correction;                     // X_OE_seen against the planned X_OE
+};
+
+// The object's pose in the world as the camera sees it now; nothing when it cannot be located.
+using ObjectLocator = std::function<std::optional<core::Pose>()>;
+
 class PlanExecutor {
  public:
   PlanExecutor(ManipulatorEffector& manipulator, GripperEffector& gripper,
                LoadIdentificationConfig load = {});
 
   void Start(const core::Plan& plan, double t_now);
+  // Start with the in-hand correction: the carry was planned with the hand at X_OE_planned in the
+  // object, and `locate` sees the carried object during the still phase.
+  void Start(const core::Plan& plan, double t_now, const core::Pose& X_OE_planned,
+             ObjectLocator locate);
   // One control step: advances the plan, steps both effectors (they command the hardware).
   ExecutionStatus Step(double t_now);
   const ExecutionStatus& status() const { return status_; }
-  // The plan being executed and when its current action (status().action) started, simulated [s].
+  // The plan as executed (its carry moved by the in-hand correction) and when its current action
+  // (status().action) started, simulated [s].
   const core::Plan& plan() const { return plan_; }
   double action_start_time() const { return action_start_time_; }
 
@@ -62,6 +88,8 @@ class PlanExecutor {
   double grasp_time() const { return grasp_time_; }
   // The load-data determination after the Grasp, once it has ended (estimated or skipped).
   const std::optional<LoadIdentification>& load() const { return load_; }
+  // The in-hand localisation of the still phase, once it ran.
+  const std::optional<InHandLocalisation>& in_hand() const { return in_hand_; }
 
  private:
   enum class GraspPhase { kCheck, kLift, kStill };
@@ -70,6 +98,7 @@ class PlanExecutor {
   bool GraspStep(double t_now);  // true when the Grasp action is done
   bool StartLoadIdentification(double t_now);
   void FinishLoadIdentification();
+  void CorrectCarry();
 
   ManipulatorEffector& manipulator_;
   GripperEffector& gripper_;
@@ -85,6 +114,9 @@ class PlanExecutor {
   GraspPhase grasp_phase_ = GraspPhase::kCheck;
   double t_sample_start_ = 0, t_sample_end_ = 0;
   std::vector<LoadSample> load_samples_;
+  std::optional<core::Pose> X_OE_planned_;
+  ObjectLocator locate_;
+  std::optional<InHandLocalisation> in_hand_;
 };
 
 }  // namespace wg::agent

@@ -73,12 +73,15 @@ GraspExecution CompareWithStoredGrasp(const sim::Simulation& sim, const agent::M
 }
 
 LoadCheck CheckLoad(const sim::Simulation& sim, const agent::LoadIdentification& id,
+                    const std::optional<agent::InHandLocalisation>& in_hand,
                     const std::string& object) {
   LoadCheck l;
   l.identification = id;
   l.true_mass = sim.scenario().FindObject(object)->mass;
   // O is at the object's centre of mass
   l.true_com_E = (sim.arm_state().X_WE.inverse() * sim.ObjectPose(object)).translation();
+  l.in_hand = in_hand;
+  l.true_X_OE = sim.ObjectPose(object).inverse() * sim.arm_state().X_WE;
   return l;
 }
 
@@ -122,7 +125,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     if (step_seconds.size() <= active) step_seconds.resize(active + 1, 0.0);
     if (c.memory().alpha && !r.grasp_execution)
       r.grasp_execution = CompareWithStoredGrasp(sim, c.memory(), object);
-    if (c.executor().load() && !r.load) r.load = CheckLoad(sim, *c.executor().load(), object);
+    if (c.executor().load() && !r.load)
+      r.load = CheckLoad(sim, *c.executor().load(), c.executor().in_hand(), object);
     drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
     wrenches.Step(c.executor());
     if (c.finished() && t_finished < 0) t_finished = sim.time();

@@ -82,6 +82,9 @@ struct LoadCheck {
   agent::LoadIdentification identification;
   double true_mass = 0;                                  // [kg]
   Eigen::Vector3d true_com_E = Eigen::Vector3d::Zero();  // [m]
+  // the camera's in-hand localisation of the same still phase against the true X_OE
+  std::optional<agent::InHandLocalisation> in_hand;
+  core::Pose true_X_OE = core::Pose::Identity();
 };
 
 struct EpisodeResult {

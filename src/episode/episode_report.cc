@@ -232,6 +232,17 @@ json LoadJson(const LoadCheck& l) {
   return j;
 }
 
+// the camera's in-hand localisation and the carry's correction, against the true X_OE
+json InHandJson(const LoadCheck& l) {
+  const agent::InHandLocalisation& h = *l.in_hand;
+  json j = {{"located", h.located}, {"corrected", h.corrected}};
+  if (!h.reason.empty()) j["reason"] = h.reason;
+  if (!h.located) return j;
+  j["correction"] = ErrorJson(h.correction);
+  j["seen_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_seen, l.true_X_OE));
+  return j;
+}
+
 json PhysicsJson(const PhysicsVerdict& p) {
   return {{"held", p.held},
           {"grasped", p.grasped},
@@ -270,6 +281,7 @@ json EpisodeReportJson(const EpisodeResult& e) {
         {"parts_agree", x->parts_touching == x->stored_parts}};
   }
   if (e.load) r["load"] = LoadJson(*e.load);
+  if (e.load && e.load->in_hand) r["in_hand"] = InHandJson(*e.load);
   r["planning"] = PlanningJson(m);
   r["plan"] = PlanJson(m.P);
   if (m.alpha) r["verification"] = VerificationJson(m, e.scenario);

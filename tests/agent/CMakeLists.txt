@@ -1,1 +1,2 @@
-wg_test(agent_test SOURCES effector_test.cc fsm_test.cc tactile_verification_test.cc LIBS wg_agent LABELS agent)
+wg_test(agent_test SOURCES effector_test.cc fsm_test.cc tactile_verification_test.cc load_test.cc
+        LIBS wg_agent LABELS agent)

@@ -1,0 +1,211 @@
+// The load-data determination: the estimator on analytic wrenches, and the plan executor's still
+// phase after the Grasp against fake hardware (no MuJoCo).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agent/load_estimate.h"
+#include "agent/plan_executor.h"
+#include "fakes.h"
+
+namespace wg::agent {
+namespace {
+
+constexpr double kDt = 0.001;
+
+Eigen::Matrix3d Rot(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+// the wrench a load exerts on E, written out by hand: weight m g down at c, moments about E
+core::Wrench WeightOnE(double m, const Eigen::Vector3d& c_E, const Eigen::Matrix3d& R_WE) {
+  const Eigen::Vector3d f_W(0, 0, -m * 9.81);
+  const Eigen::Vector3d tau_W = (R_WE * c_E).cross(f_W);
+  core::Wrench w;
+  w << R_WE.transpose() * f_W, R_WE.transpose() * tau_W;
+  return w;
+}
+
+TEST(EstimateLoad, OneOrientationGivesTheMassAndTheCentreOfMassAcrossGravity) {
+  const Eigen::Matrix3d R_WE = Rot(2.5, Eigen::Vector3d(1, 0.3, 0));  // hand pointing down-ish
+  const Eigen::Vector3d c_E(0.01, -0.02, 0.15);
+  const LoadEstimate e = EstimateLoad({{R_WE, WeightOnE(0.7, c_E, R_WE)}});
+  ASSERT_TRUE(e.ok) << e.reason;
+  EXPECT_NEAR(e.mass, 0.7, 1e-9);
+  EXPECT_EQ(e.observed_axes, 2);
+  // along gravity nothing is seen: the estimate is c's projection across gravity
+  const Eigen::Vector3d g_E = R_WE.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d across = c_E - c_E.dot(g_E) * g_E;
+  EXPECT_LT((e.com_E - across).norm(), 1e-9);
+  // which makes the same gravity wrench in this orientation and turned about the vertical
+  const Eigen::Matrix3d R_turned = Rot(0.8, Eigen::Vector3d::UnitZ()) * R_WE;
+  EXPECT_LT((LoadWrench(e.mass, e.com_E, R_turned) - WeightOnE(0.7, c_E, R_turned)).norm(), 1e-9);
+}
+
+TEST(EstimateLoad, TwoOrientationsGiveTheWholeCentreOfMass) {
+  const Eigen::Vector3d c_E(0.02, 0.01, 0.12);
+  const Eigen::Matrix3d A = Rot(M_PI, Eigen::Vector3d::UnitX());
+  const Eigen::Matrix3d B = Rot(M_PI / 2, Eigen::Vector3d::UnitX()) * A;
+  const LoadEstimate e = EstimateLoad({{A, WeightOnE(1.3, c_E, A)}, {B, WeightOnE(1.3, c_E, B)}});
+  ASSERT_TRUE(e.ok) << e.reason;
+  EXPECT_NEAR(e.mass, 1.3, 1e-9);
+  EXPECT_EQ(e.observed_axes, 3);
+  EXPECT_LT((e.com_E - c_E).norm(), 1e-9);
+  EXPECT_LT(e.moment_residual, 1e-9);
+}
+
+TEST(EstimateLoad, AveragesNoiseAndRefusesAnEmptyHand) {
+  const Eigen::Matrix3d R = Rot(M_PI, Eigen::Vector3d::UnitY());
+  std::vector<LoadSample> samples;
+  for (int i = 0; i < 200; ++i) {
+    core::Wrench w = WeightOnE(0.4, Eigen::Vector3d(0, 0, 0.1), R);
+    w(2) += (i % 2 ? 0.3 : -0.3);  // a zero-mean oscillation of the force along gravity
+    samples.push_back({R, w});
+  }
+  const LoadEstimate e = EstimateLoad(samples);
+  ASSERT_TRUE(e.ok);
+  EXPECT_NEAR(e.mass, 0.4, 1e-9);
+  EXPECT_NEAR(e.force_residual, 0.3, 1e-9);
+
+  const LoadEstimate none = EstimateLoad({{R, core::Wrench::Zero()}});
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.reason.find("no load"), std::string::npos) << none.reason;
+  EXPECT_FALSE(EstimateLoad({}).ok);
+}
+
+// A fake arm whose joint torques carry a load's weight: tau_measured - tau_model = -J^T w_W of
+// the load at its current orientation, less what the commanded load data compensates.
+class LoadedArm : public testing::FakeArm {
+ public:
+  LoadedArm(double mass, const Eigen::Vector3d& c_E) : mass_(mass), c_E_(c_E) {
+    Eigen::Matrix<double, 6, 7> J;
+    J << 1, 0, 0, 0.2, 0, 0, 0.1, 0, 1, 0, 0, 0.3, 0, 0, 0, 0, 1, 0, 0, 0.5, 0, 0, 0, 0, 1, 0, 0,
+        0.2, 0.1, 0, 0, 0, 1, 0, 0, 0, 0.1, 0, 0, 0, 1, 0.3;
+    reading().J_WE = J;
+    reading().X_WE.linear() = Rot(M_PI, Eigen::Vector3d::UnitX());  // approach down
+  }
+  void Step(double dt) {
+    Advance(dt);
+    const Eigen::Matrix3d& R = reading().X_WE.linear();
+    const core::Wrench on_E =
+        WeightOnE(mass_, c_E_, R) - WeightOnE(setpoint().load_mass, setpoint().load_com_E, R);
+    core::Wrench w_W;
+    w_W << R * on_E.head<3>(), R * on_E.tail<3>();
+    reading().tau_measured = reading().tau_model - reading().J_WE.transpose() * w_W;
+  }
+
+ private:
+  double mass_;
+  Eigen::Vector3d c_E_;
+};
+
+core::MoveTaskAction MoveTo(const core::Pose& X, double t) {
+  core::MoveTaskAction a;
+  a.s_r = {{X, t}};
+  return a;
+}
+
+struct ExecutedRun {
+  ExecutionStatus status;
+  double t = 0;
+};
+
+ExecutedRun Execute(PlanExecutor& exec, LoadedArm& arm, testing::FakeHand& hand) {
+  ExecutedRun r;
+  for (int i = 0; i < 20000; ++i) {
+    r.status = exec.Step(r.t);
+    if (r.status.state != ExecutionState::kRunning) break;
+    arm.Step(kDt);
+    hand.Advance(kDt);
+    r.t += kDt;
+  }
+  return r;
+}
+
+TEST(PlanExecutor, EstimatesTheLoadAfterTheGraspAndCorrectsTheCarryToTheObjectSeen) {
+  const Eigen::Vector3d c_E(0.005, -0.01, 0.12);
+  LoadedArm arm(0.9, c_E);
+  testing::FakeHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;  // every finger closes on the object
+  ManipulatorEffector e_man(arm);
+  GripperEffector e_gr(hand);
+  PlanExecutor exec(e_man, e_gr);
+
+  core::Pose X_grasp = arm.reading().X_WE;
+  X_grasp.translation() << 0.6, 0, 1.0;
+  arm.reading().X_WE = X_grasp;
+  core::Pose X_carry = X_grasp;
+  X_carry.translation().z() += 0.1;
+  core::MoveGripperAction close;
+  close.q << 0, 1.5, 1.5, 1.5;
+  core::Plan plan;
+  plan.actions = {MoveTo(X_grasp, 0.2), close, core::GraspAction{}, MoveTo(X_carry, 2.0)};
+  // the hand sits 1 cm off and 3 degrees turned from the planned grasp in the object
+  core::Pose X_OE_planned = core::Pose::Identity();
+  X_OE_planned.translation() << 0, 0, 0.15;
+  core::Pose X_OE_seen = X_OE_planned;
+  X_OE_seen.translation().x() += 0.01;
+  X_OE_seen.linear() = Rot(3 * M_PI / 180, Eigen::Vector3d::UnitZ()) * X_OE_seen.linear();
+  int located = 0;
+  const ObjectLocator locate = [&]() -> std::optional<core::Pose> {
+    ++located;
+    return arm.reading().X_WE * X_OE_seen.inverse();
+  };
+  exec.Start(plan, 0.0, X_OE_planned, locate);
+  const ExecutedRun r = Execute(exec, arm, hand);
+  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+
+  ASSERT_TRUE(exec.load().has_value());
+  const LoadIdentification& l = *exec.load();
+  ASSERT_TRUE(l.attempted) << l.reason;
+  ASSERT_TRUE(l.estimate.ok) << l.estimate.reason;
+  EXPECT_NEAR(l.estimate.mass, 0.9, 1e-6);
+  EXPECT_NEAR(l.estimate.com_E.x(), c_E.x(), 1e-6);  // across gravity (E's z points down)
+  EXPECT_NEAR(l.estimate.com_E.y(), c_E.y(), 1e-6);
+  // the still phase came after the lift of 2 cm along the carry (0.4 s of its 2 s) and a settle
+  const LoadIdentificationConfig config;
+  EXPECT_NEAR(l.t_start - exec.grasp_time(), 0.2 * 2.0 + config.settle, 2e-3);
+  EXPECT_NEAR(l.X_WE.translation().z(), 1.0 + config.lift, 1e-3);
+  // the controller got the load data
+  EXPECT_NEAR(arm.setpoint().load_mass, 0.9, 1e-6);
+  EXPECT_LT((e_man.EstimatedToolWrench()).head<3>().norm(), 1e-6);  // compensated
+
+  // the carry now brings the object, not the hand, to the planned object pose
+  EXPECT_EQ(located, 1);
+  ASSERT_TRUE(exec.in_hand().has_value());
+  EXPECT_TRUE(exec.in_hand()->corrected) << exec.in_hand()->reason;
+  EXPECT_NEAR(exec.in_hand()->correction.position, 0.01, 1e-9);
+  const core::Pose X_WE_end =
+      std::get<core::MoveTaskAction>(exec.plan().actions[3]).s_r.back().X_WE;
+  const core::Pose X_WO_goal = X_carry * X_OE_planned.inverse();
+  const core::PoseError e = core::ComparePoses(X_WE_end * X_OE_seen.inverse(), X_WO_goal);
+  EXPECT_LT(e.position, 1e-9);
+  EXPECT_LT(e.rotation, 1e-9);
+}
+
+TEST(PlanExecutor, SkipsTheLoadAndTheLookWhenTheCarryDoesNotLift) {
+  LoadedArm arm(0.5, Eigen::Vector3d(0, 0, 0.1));
+  testing::FakeHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;
+  ManipulatorEffector e_man(arm);
+  GripperEffector e_gr(hand);
+  PlanExecutor exec(e_man, e_gr);
+  core::Pose X = arm.reading().X_WE;
+  core::Pose X_side = X;
+  X_side.translation().x() += 0.1;  // a carry along the table
+  core::MoveGripperAction close;
+  close.q << 0, 1.5, 1.5, 1.5;
+  core::Plan plan;
+  plan.actions = {MoveTo(X, 0.2), close, core::GraspAction{}, MoveTo(X_side, 1.0)};
+  exec.Start(plan, 0.0, core::Pose::Identity(), [] { return std::optional<core::Pose>(); });
+  const ExecutedRun r = Execute(exec, arm, hand);
+  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+  ASSERT_TRUE(exec.load().has_value());
+  EXPECT_FALSE(exec.load()->attempted);
+  EXPECT_NE(exec.load()->reason.find("rises"), std::string::npos) << exec.load()->reason;
+  EXPECT_EQ(arm.setpoint().load_mass, 0);
+  EXPECT_FALSE(exec.in_hand().has_value());  // no still phase, so no look at the object
+}
+
+}  // namespace
+}  // namespace wg::agent
