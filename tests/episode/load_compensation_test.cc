@@ -1,0 +1,77 @@
+// The load-data determination in physics: after the Grasp the agent estimates the carried
+// object's mass from its joint torques (the scenario's mass never reaches the estimate: the truth
+// below is read from the scenario only to compare), the controller carries it without sagging,
+// and the camera's in-hand correction brings the object itself to the task's pose.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/scenario.h"
+#include "episode/episode.h"
+#include "episode/episode_report.h"
+
+namespace wg::episode {
+namespace {
+
+constexpr double kMassTolerance = 0.05;  // relative
+
+core::Scenario Scene(const std::string& name) {
+  return core::LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/" + name + ".yaml");
+}
+
+EpisodeResult RunScene(const core::Scenario& s) {
+  EpisodeOptions options;
+  options.grasp_db_dir = WG_SCENARIO_GRASPS;
+  return RunEpisode(s, options);
+}
+
+void ExpectMassEstimated(const EpisodeResult& r, double mass) {
+  ASSERT_TRUE(r.load.has_value());
+  const agent::LoadIdentification& id = r.load->identification;
+  ASSERT_TRUE(id.attempted) << id.reason;
+  ASSERT_TRUE(id.estimate.ok) << id.estimate.reason;
+  EXPECT_NEAR(id.estimate.mass, mass, kMassTolerance * mass);
+  EXPECT_DOUBLE_EQ(r.load->true_mass, mass);
+  const nlohmann::json j = EpisodeReportJson(r).at("load");
+  EXPECT_DOUBLE_EQ(j.at("mass_kg").get<double>(), id.estimate.mass);
+  EXPECT_DOUBLE_EQ(j.at("true").at("mass_kg").get<double>(), mass);
+}
+
+// Without the load the 0.5 kg box sagged 9 mm under the grasping stiffness of 500 N/m; with it
+// the object ends at the goal's height. Its horizontal offset and tilt come from the grasp: the
+// box turned about 4 degrees in the hand while the fingers closed, and with a top grasp the
+// fingers cover the side markers, so the camera cannot see it in the hand.
+TEST(LoadCompensation, LiftUpEstimatesTheMassAndEndsAtTheGoalHeight) {
+  const core::Scenario s = Scene("lift_up");
+  const EpisodeResult r = RunScene(s);
+  ASSERT_TRUE(r.outcome.success) << r.outcome.failed_behaviour << ": " << r.outcome.reason;
+  ExpectMassEstimated(r, 0.5);
+  const core::Pose goal = core::TaskObjectPoses(r.X_WO_initial.at("box"), *s.task).back();
+  EXPECT_NEAR(r.physics.X_WO_final.translation().z(), goal.translation().z(), 0.002);
+}
+
+// A heavier box of the same size (0.9 kg; its grasp set is made on first use): the estimate
+// follows the physics, not a constant.
+TEST(LoadCompensation, LiftUpOfAHeavierBoxEstimatesItsMass) {
+  core::Scenario s = Scene("lift_up");
+  s.objects[0].mass = 0.9;
+  const EpisodeResult r = RunScene(s);
+  ASSERT_TRUE(r.physics.grasped) << r.outcome.failed_behaviour << ": " << r.outcome.reason;
+  ExpectMassEstimated(r, 0.9);
+}
+
+// The side grasp of lift_rotate leaves markers in view: the object is located in the hand and
+// the carry corrected, so the rotated box ends within 2 mm and 0.5 degrees of the task's pose
+// (12 mm and 5.8 degrees without the load and the correction).
+TEST(LoadCompensation, LiftRotateEndsWithinTwoMillimetresAndHalfADegree) {
+  const EpisodeResult r = RunScene(Scene("lift_rotate"));
+  ASSERT_TRUE(r.outcome.success) << r.outcome.failed_behaviour << ": " << r.outcome.reason;
+  ExpectMassEstimated(r, 0.5);
+  ASSERT_TRUE(r.load->in_hand.has_value());
+  EXPECT_TRUE(r.load->in_hand->corrected) << r.load->in_hand->reason;
+  EXPECT_LT(r.physics.final_pose_error.position, 0.002);
+  EXPECT_LT(r.physics.final_pose_error.rotation * 180 / M_PI, 0.5);
+}
+
+}  // namespace
+}  // namespace wg::episode
