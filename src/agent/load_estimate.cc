@@ -53,10 +53,12 @@ LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mas
     force_sq += (samples[i].wrench_E.head<3>() - f_model).squaredNorm();
   }
   // minimum-norm least squares: the unseen component along gravity is left at zero
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
-  cod.setThreshold(1e-3);
-  e.com_E = cod.solve(b);
-  e.observed_axes = int(cod.rank());
+  // (an SVD: its minimum-norm solution is exactly zero along the unseen direction, where a
+  // complete orthogonal decomposition left values of the order of 1e-317 that differ run to run)
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(1e-3);
+  e.com_E = svd.solve(b);
+  e.observed_axes = int(svd.rank());
   e.force_residual = std::sqrt(force_sq / n);
   e.moment_residual = std::sqrt((A * e.com_E - b).squaredNorm() / n);
   e.ok = true;
