@@ -191,6 +191,7 @@ void PlanExecutor::CorrectCarry() {
   const core::Pose C = X_OE_planned_->inverse() * h.X_OE_seen;
   auto& carry = std::get<core::MoveTaskAction>(plan_.actions[core::CarryActionIndex(plan_)]);
   for (core::TaskWaypoint& w : carry.s_r) w.X_WE = w.X_WE * C;
+  carry.pivot_E = h.X_OE_seen.inverse().translation();  // the object turns about its centre
   h.corrected = true;
   in_hand_ = h;
 }
