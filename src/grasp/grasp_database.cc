@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "grasp/contacts_json.h"
+#include "grasp/hull_blob.h"
 #include "robot/barrett_hand.h"
 
 namespace wg::grasp {
@@ -36,6 +37,9 @@ class Statement {
   void Bind(int i, double x) { sqlite3_bind_double(stmt_, i, x); }
   void Bind(int i, const std::string& s) {
     sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
+  }
+  void BindBlob(int i, const std::string& bytes) {
+    sqlite3_bind_blob(stmt_, i, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
   }
   void BindBlob(int i, const std::vector<double>& v) {
     sqlite3_bind_blob(stmt_, i, v.data(), static_cast<int>(v.size() * sizeof(double)),
@@ -83,16 +87,6 @@ std::vector<double> VectorBlob(const Eigen::Matrix<double, N, 1>& x) {
   return std::vector<double>(x.data(), x.data() + N);
 }
 
-std::vector<double> PlanesBlob(const WrenchSpace& gws) {
-  std::vector<double> v;
-  v.reserve(size_t(gws.n_planes()) * 7);
-  for (int i = 0; i < gws.n_planes(); ++i) {
-    for (int k = 0; k < 6; ++k) v.push_back(gws.normals(i, k));
-    v.push_back(gws.offsets(i));
-  }
-  return v;
-}
-
 nlohmann::json ContactsDocument(const GraspRecord& g) {
   nlohmann::json doc = ContactsToJson(g.contacts);
   for (size_t i = 0; i < g.contacts.contacts.size(); ++i) {
@@ -106,7 +100,7 @@ nlohmann::json ContactsDocument(const GraspRecord& g) {
 constexpr const char* kGraspColumns =
     "g.id, o.name, g.candidate, g.face, g.u, g.v, g.roll, g.preshape, g.standoff, g.x_oe, g.q_pre, "
     "g.q_gr, g.q_gr_distal, g.force_closure, g.epsilon, g.volume, g.torque_scale, g.rank, "
-    "g.n_primitives, g.reason, g.n_planes, g.planes, g.contacts";
+    "g.n_primitives, g.reason, g.n_planes, g.hull, g.contacts";
 
 GraspRow ReadRow(const Statement& s) {
   GraspRow r;
@@ -131,7 +125,7 @@ GraspRow ReadRow(const Statement& s) {
   r.n_primitives = s.Int(18);
   r.reason = s.Text(19);
   r.n_planes = s.Int(20);
-  r.planes = s.Bytes(21);
+  r.hull = s.Bytes(21);
   r.contacts = s.Text(22);
   return r;
 }
@@ -250,18 +244,6 @@ GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path) {
   w.rank = static_cast<int>(row.rank);
   w.n_primitives = static_cast<int>(row.n_primitives);
   w.reason = row.reason;
-  const std::vector<double> planes = check.Doubles(row.planes, -7, "planes");
-  const int P = static_cast<int>(planes.size() / 7);
-  if (row.n_planes != P)
-    check.Fail("n_planes",
-               std::to_string(row.n_planes) + ", but the planes blob holds " + std::to_string(P));
-  w.normals.resize(P, 6);
-  w.offsets.resize(P);
-  for (int i = 0; i < P; ++i) {
-    for (int k = 0; k < 6; ++k) w.normals(i, k) = planes[7 * i + k];
-    w.offsets(i) = planes[7 * i + 6];
-  }
-
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(row.contacts);
@@ -294,6 +276,10 @@ GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path) {
     g.parts.push_back(name);
     g.normal_forces.push_back(force);
   }
+  // the planes last: a facet list is rebuilt from the contacts
+  check.IntRange(row.n_planes, 0, kMaxStoredPlanes, "n_planes");
+  const std::string corrupt = DecodeHullBlob(row.hull, row.n_planes, g.contacts, w);
+  if (!corrupt.empty()) check.Fail("hull", corrupt);
   return g;
 }
 
@@ -337,7 +323,8 @@ std::string StableHash(const std::string& bytes) {
 std::string GraspSetFileName(const ObjectKey& key) {
   std::ostringstream id;
   id.precision(17);
-  id << key.name << "\n"
+  id << "schema " << kGraspDbSchemaVersion << "\n"  // a file of another schema is never reused
+     << key.name << "\n"
      << key.size(0) << " " << key.size(1) << " " << key.size(2) << "\n"
      << key.friction << "\n"
      << key.hand_hash << "\n"
@@ -432,7 +419,7 @@ void GraspDatabase::CreateSchema() {
       x_oe BLOB NOT NULL, q_pre BLOB NOT NULL, q_gr BLOB NOT NULL, q_gr_distal BLOB NOT NULL,
       force_closure INTEGER NOT NULL, epsilon REAL NOT NULL, volume REAL NOT NULL,
       torque_scale REAL NOT NULL, rank INTEGER NOT NULL, n_primitives INTEGER NOT NULL,
-      reason TEXT NOT NULL, n_planes INTEGER NOT NULL, planes BLOB NOT NULL,
+      reason TEXT NOT NULL, n_planes INTEGER NOT NULL, hull BLOB NOT NULL,
       contacts TEXT NOT NULL, UNIQUE(object_id, candidate));
   )sql");
   {
@@ -473,11 +460,17 @@ void GraspDatabase::VerifySchema() {
         path_, "",
         "not a wrenchgrasp grasp database (SQLite application_id " + std::to_string(app) + ")");
   const int64_t version = pragma("PRAGMA user_version");
+  // Refused, not migrated: a version-1 file has no facet lists, and making them means a qhull
+  // run per grasp (~5 ms) and a write, which a read-only shared set does not allow; cached sets
+  // are not hit anyway, as GraspSetFileName changes with the version.
   if (version != kGraspDbSchemaVersion)
-    throw core::InputError(path_, "",
-                           "grasp database schema version " + std::to_string(version) +
-                               ", this program reads version " +
-                               std::to_string(kGraspDbSchemaVersion) + ": regenerate it");
+    throw core::InputError(
+        path_, "",
+        "grasp database schema version " + std::to_string(version) +
+            ", this program reads version " + std::to_string(kGraspDbSchemaVersion) +
+            ": delete the file and regenerate it with `wrenchgrasp grasps generate --scenario "
+            "<scenario.yaml> --db " +
+            path_ + "` (or let `wrenchgrasp run` make its set again)");
   // a damaged page shows here rather than halfway through a command
   sqlite3_stmt* st = nullptr;
   int rc = sqlite3_prepare_v2(db_, "PRAGMA quick_check", -1, &st, nullptr);
@@ -499,7 +492,7 @@ void GraspDatabase::VerifySchema() {
                   "v",        "roll",         "preshape",    "standoff",      "x_oe",
                   "q_pre",    "q_gr",         "q_gr_distal", "force_closure", "epsilon",
                   "volume",   "torque_scale", "rank",        "n_primitives",  "reason",
-                  "n_planes", "planes",       "contacts"}}};
+                  "n_planes", "hull",         "contacts"}}};
   for (const auto& [table, columns] : tables) {
     std::vector<std::string> have;
     Statement info(db_, (std::string("PRAGMA table_info(") + table + ")").c_str());
@@ -681,7 +674,7 @@ void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateRe
         db_,
         "INSERT INTO grasps(object_id, candidate, face, u, v, roll, preshape, standoff, "
         "x_oe, q_pre, q_gr, q_gr_distal, force_closure, epsilon, volume, torque_scale, "
-        "rank, n_primitives, reason, n_planes, planes, contacts) "
+        "rank, n_primitives, reason, n_planes, hull, contacts) "
         "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     for (const CandidateResult& r : batch) {
       done.Reset();
@@ -713,7 +706,7 @@ void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateRe
       grasp.Bind(18, int64_t(g.gws.n_primitives));
       grasp.Bind(19, g.gws.reason);
       grasp.Bind(20, int64_t(g.gws.n_planes()));
-      grasp.BindBlob(21, PlanesBlob(g.gws));
+      grasp.BindBlob(21, EncodeHullBlob(g.gws));
       grasp.Bind(22, ContactsDocument(g).dump());
       grasp.Step();
     }

@@ -37,7 +37,7 @@ struct sqlite3;
 
 namespace wg::grasp {
 
-constexpr int kGraspDbSchemaVersion = 1;
+constexpr int kGraspDbSchemaVersion = 2;
 
 // Why a simulated candidate did not give a stored grasp.
 enum class CandidateOutcome : int {
@@ -67,7 +67,7 @@ struct GraspRow {
   std::string object;
   int64_t candidate = 0, face = 0, preshape = 0;
   double u = 0, v = 0, roll = 0, standoff = 0;
-  std::string x_oe, q_pre, q_gr, q_gr_distal, planes;  // blobs
+  std::string x_oe, q_pre, q_gr, q_gr_distal, hull;  // blobs
   int64_t force_closure = 0, rank = 0, n_primitives = 0, n_planes = 0;
   double epsilon = 0, volume = 0, torque_scale = 0;
   std::string reason, contacts;  // text

@@ -29,6 +29,8 @@ struct Hull {
   std::vector<Vector6> normals;
   std::vector<double> offsets;
   std::vector<int> vertex_ids;  // columns of the input that are hull vertices
+  // per plane, the input columns of its simplicial facet's vertices (filled on the Q0 path only)
+  std::vector<FacetVertices> facets;
   int rank = 0;
   double volume = 0;
   core::Status status;
@@ -59,11 +61,12 @@ std::string QhullCommand(double merge_tolerance) {
 // Runs qhull on coords (rank x n) and fills hull's planes (lifted by U), volume and vertices.
 // Returns false with the message in error when qhull throws; never lets an exception out.
 bool RunQhull(const Eigen::MatrixXd& coords, int rank, const Eigen::Matrix<double, 6, 6>& U,
-              const std::string& cmd, bool want_vertices, bool want_volume, Hull& hull,
-              std::string& error) {
+              const std::string& cmd, bool want_vertices, bool want_volume, bool want_facets,
+              Hull& hull, std::string& error) {
   hull.normals.clear();
   hull.offsets.clear();
   hull.vertex_ids.clear();
+  hull.facets.clear();
   hull.volume = 0;
   std::ostringstream qhull_out, qhull_err;
   try {
@@ -80,6 +83,15 @@ bool RunQhull(const Eigen::MatrixXd& coords, int rank, const Eigen::Matrix<doubl
       const Vector6 normal = rank == 6 ? Vector6(normal_r) : Vector6(U.leftCols(rank) * normal_r);
       hull.normals.push_back(normal.normalized());
       hull.offsets.push_back(-hp.offset() / normal.norm());
+      if (want_facets) {
+        // Q0 in 6-D: every facet is a simplex of 6 input points
+        FacetVertices ids{};
+        int k = 0;
+        for (const orgQhull::QhullVertex& v : f.vertices())
+          if (k < 6) ids[k++] = v.point().id();
+        if (k != 6 || f.vertices().count() != 6) throw std::runtime_error("non-simplicial facet");
+        hull.facets.push_back(ids);
+      }
     }
     if (rank == 6 && want_volume) hull.volume = qhull.volume();
     if (want_vertices) {
@@ -115,16 +127,18 @@ void DeduplicatePlanes(Hull& hull) {
     if (!seen.emplace(key, static_cast<int>(i)).second) continue;
     hull.normals[kept] = hull.normals[i];
     hull.offsets[kept] = hull.offsets[i];
+    if (!hull.facets.empty()) hull.facets[kept] = hull.facets[i];
     ++kept;
   }
   hull.normals.resize(kept);
   hull.offsets.resize(kept);
+  if (!hull.facets.empty()) hull.facets.resize(kept);
 }
 
 // Convex hull of the columns of pts (which should include the origin), in the linear span of
 // the points: qhull in rank dimensions, lifted back to 6-D with the complement planes added.
 Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vertices,
-                 bool want_volume) {
+                 bool want_volume, bool want_facets = false) {
   Hull hull;
   const int n = static_cast<int>(pts.cols());
   const double scale = n > 0 ? pts.colwise().norm().maxCoeff() : 0.0;
@@ -164,15 +178,16 @@ Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vert
   // are highly coplanar. When Q0 meets a precision problem it throws: redo with merging.
   std::string error;
   if (merge_tolerance <= 0) {
-    if (RunQhull(coords, rank, U, "Q0", want_vertices, want_volume, hull, error) &&
+    if (RunQhull(coords, rank, U, "Q0", want_vertices, want_volume, want_facets && rank == 6, hull,
+                 error) &&
         PlanesContain(hull, pts, 1e-9 * scale)) {
       DeduplicatePlanes(hull);
       AddComplementPlanes(U, rank, hull);
       return hull;
     }
   }
-  if (!RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume, hull,
-                error)) {
+  if (!RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume, false,
+                hull, error)) {
     hull = Hull{};
     hull.status = core::Status::Fail("qhull failed: " + error);
     return hull;
@@ -219,7 +234,119 @@ WrenchMatrix WithOrigin(const WrenchMatrix& pts) {
   return out;
 }
 
+// The origin and every scaled primitive, pruned: the points of the L1 hull.
+WrenchMatrix L1Points(const std::vector<WrenchMatrix>& scaled, double prune_distance) {
+  int total = 0;
+  for (const auto& s : scaled) total += static_cast<int>(s.cols());
+  WrenchMatrix all(6, total);
+  int col = 0;
+  for (const auto& s : scaled) {
+    all.middleCols(col, s.cols()) = s;
+    col += static_cast<int>(s.cols());
+  }
+  return Prune(WithOrigin(all), prune_distance);
+}
+
+// Primitive wrenches of every contact of `set` with the torque rows scaled by lambda; an error
+// message instead when a contact or the centre of mass is invalid.
+std::string ScaledPrimitives(const ContactSet& set, double lambda,
+                             std::vector<WrenchMatrix>& scaled) {
+  if (!set.com.allFinite()) return "non-finite centre of mass";
+  for (size_t i = 0; i < set.contacts.size(); ++i) {
+    const std::string why = ValidateContact(set.contacts[i], set.params);
+    if (!why.empty()) return "contact " + std::to_string(i) + ": " + why;
+    WrenchMatrix s = PrimitiveWrenches(set.contacts[i], set.params, set.com);
+    if (s.cols() == 0) continue;
+    s.bottomRows<3>() *= lambda;
+    scaled.push_back(std::move(s));
+  }
+  return "";
+}
+
+// The plane n.x = d through the six columns `ids` of pts (unit n, sign not yet chosen): the null
+// vector of the 6 x 7 system [p_k^T, -1] [n; d] = 0 by Gaussian elimination with complete
+// pivoting, which also covers planes through the origin (d = 0). False when the points do not
+// span a hyperplane.
+bool PlaneThrough(const WrenchMatrix& pts, const FacetVertices& ids, Vector6& n, double& d) {
+  double a[6][7];
+  double largest = 0;
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < 6; ++k) {
+      a[r][k] = pts(k, ids[r]);
+      largest = std::max(largest, std::abs(a[r][k]));
+    }
+    a[r][6] = -1;
+  }
+  int col[7] = {0, 1, 2, 3, 4, 5, 6};
+  const double tiny = 1e-12 * std::max(1.0, largest);
+  for (int k = 0; k < 6; ++k) {
+    int pr = k, pc = k;
+    double best = 0;
+    for (int r = k; r < 6; ++r)
+      for (int c = k; c < 7; ++c)
+        if (std::abs(a[r][col[c]]) > best) best = std::abs(a[r][col[c]]), pr = r, pc = c;
+    if (!(best > tiny)) return false;
+    if (pr != k)
+      for (int c = 0; c < 7; ++c) std::swap(a[k][c], a[pr][c]);
+    std::swap(col[k], col[pc]);
+    const double pivot = a[k][col[k]];
+    for (int r = k + 1; r < 6; ++r) {
+      const double f = a[r][col[k]] / pivot;
+      for (int c = k + 1; c < 7; ++c) a[r][col[c]] -= f * a[k][col[c]];
+    }
+  }
+  double x[7];
+  x[col[6]] = 1;
+  for (int k = 5; k >= 0; --k) {
+    double sum = -a[k][col[6]];
+    for (int c = k + 1; c < 6; ++c) sum -= a[k][col[c]] * x[col[c]];
+    x[col[k]] = sum / a[k][col[k]];
+  }
+  for (int k = 0; k < 6; ++k) n(k) = x[k];
+  const double norm = n.norm();
+  if (!(norm > 0) || !std::isfinite(norm)) return false;
+  n /= norm;
+  d = x[6] / norm;
+  return true;
+}
+
 }  // namespace
+
+WrenchMatrix L1HullPoints(const ContactSet& set, const GwsOptions& options) {
+  std::vector<WrenchMatrix> scaled;
+  if (!ScaledPrimitives(set, TorqueScale(set), scaled).empty()) return WrenchMatrix(6, 0);
+  return L1Points(scaled, options.prune_distance);
+}
+
+std::string PlanesFromFacets(const ContactSet& set, WrenchSpace& gws, const GwsOptions& options) {
+  const double lambda = TorqueScale(set);
+  if (!(std::abs(lambda - gws.torque_scale) <= 1e-12 * lambda))
+    return "torque scale " + std::to_string(gws.torque_scale) + " is not the contacts' " +
+           std::to_string(lambda);
+  std::vector<WrenchMatrix> scaled;
+  const std::string invalid = ScaledPrimitives(set, lambda, scaled);
+  if (!invalid.empty()) return invalid;
+  const WrenchMatrix pts = L1Points(scaled, options.prune_distance);
+  const double scale = pts.colwise().norm().maxCoeff();
+  const Vector6 centroid = pts.rowwise().mean();
+  const int P = static_cast<int>(gws.facets.size());
+  gws.normals.resize(P, 6);
+  gws.offsets.resize(P);
+  for (int i = 0; i < P; ++i) {
+    for (int id : gws.facets[i])
+      if (id < 0 || id >= pts.cols())
+        return "facet " + std::to_string(i) + ": point " + std::to_string(id) + " of " +
+               std::to_string(pts.cols());
+    Vector6 n;
+    double d = 0;
+    if (!PlaneThrough(pts, gws.facets[i], n, d))
+      return "facet " + std::to_string(i) + ": its points span no hyperplane";
+    if (n.dot(centroid) > d) n = -n, d = -d;  // outward: the centroid is inside
+    gws.normals.row(i) = n.transpose();
+    gws.offsets(i) = d <= kZeroOffsetTol * scale ? 0.0 : d;
+  }
+  return "";
+}
 
 WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_contact,
                                            double torque_scale, const GwsOptions& options) {
@@ -241,16 +368,8 @@ WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_
   WrenchMatrix points;
   Hull hull;
   if (options.norm == GwsNorm::kL1) {
-    int total = 0;
-    for (const auto& s : scaled) total += static_cast<int>(s.cols());
-    WrenchMatrix all(6, total);
-    int col = 0;
-    for (const auto& s : scaled) {
-      all.middleCols(col, s.cols()) = s;
-      col += static_cast<int>(s.cols());
-    }
-    points = Prune(WithOrigin(all), options.prune_distance);
-    hull = ComputeHull(points, options.merge_tolerance, false, options.compute_volume);
+    points = L1Points(scaled, options.prune_distance);
+    hull = ComputeHull(points, options.merge_tolerance, false, options.compute_volume, true);
   } else {
     // Minkowski sum contact by contact, keeping only hull vertices between steps
     points = WrenchMatrix::Zero(6, 1);
@@ -282,6 +401,7 @@ WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_
   WrenchSpace gws;
   gws.torque_scale = torque_scale;
   gws.norm = options.norm;
+  if (hull.facets.size() == hull.offsets.size()) gws.facets = std::move(hull.facets);
   gws.rank = hull.rank;
   gws.volume = hull.rank == 6 ? hull.volume : 0.0;
   gws.n_primitives =

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct GwsOptions {
   bool compute_volume = true;
 };
 
+// The six hull points (columns of the L1 hull's input, see L1HullPoints) spanning one facet.
+using FacetVertices = std::array<int, 6>;
+
 // Planes describe the hull: n_i . s <= d_i for every scaled wrench s inside, |n_i| = 1.
 struct WrenchSpace {
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> normals;  // P x 6, outward, unit
@@ -60,6 +64,10 @@ struct WrenchSpace {
   core::Status status;
   // Why the grasp is not force closure (empty when it is).
   std::string reason;
+  // L1, full rank, unmerged hull only (else empty): per plane, the simplicial facet it came from.
+  // Six small integers instead of seven doubles, from which PlanesFromFacets rebuilds the plane
+  // without a hull: the grasp database stores these (grasp_database.h).
+  std::vector<FacetVertices> facets;
 
   int n_planes() const { return static_cast<int>(offsets.size()); }
 };
@@ -69,6 +77,19 @@ struct WrenchSpace {
 // force closure; invalid contacts (NaN, non-unit normal) give a failed status. qhull errors are
 // caught and reported in status.
 WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options = {});
+
+// The points BuildWrenchSpace hulls for the L1 GWS of `set`: the origin (column 0) and every
+// primitive wrench in scaled coordinates, pruned as `options` says. Empty when `set` is invalid.
+WrenchMatrix L1HullPoints(const ContactSet& set, const GwsOptions& options = {});
+
+// Rebuilds gws.normals and gws.offsets from gws.facets and the points of L1HullPoints(set,
+// options): each plane through its facet's six points, unit normal, oriented so that the
+// points' centroid is inside, offsets snapped to 0 as BuildWrenchSpace snaps them. Equal to the
+// planes BuildWrenchSpace found to about 1e-12 (both solve for the plane through the same
+// points). Returns an empty string, or why the planes cannot be rebuilt (an invalid set, a torque
+// scale other than the set's, an index out of range, a degenerate facet).
+std::string PlanesFromFacets(const ContactSet& set, WrenchSpace& gws,
+                             const GwsOptions& options = {});
 
 // Lower level: the GWS of primitive wrenches given per contact (physical units, columns
 // [f; tau]) with an explicit torque scale > 0.

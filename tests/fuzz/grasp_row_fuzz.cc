@@ -3,7 +3,7 @@
 //
 // Input layout (tests/fuzz/corpus/grasp_row/ holds rows of a generated database in it): five blobs,
 // each a 2-byte little-endian length and that many bytes (a length beyond the end takes what is
-// left) in the order x_oe, q_pre, q_gr, q_gr_distal, planes; then a length-prefixed block of
+// left) in the order x_oe, q_pre, q_gr, q_gr_distal, hull; then a length-prefixed block of
 // 8-byte scalars: face, candidate, preshape, force_closure, rank, n_primitives, n_planes (int64),
 // u, v, roll, standoff, epsilon, volume, torque_scale (double), missing ones 0; then the contacts
 // text to the end.
@@ -60,7 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   row.q_pre = in.Field();
   row.q_gr = in.Field();
   row.q_gr_distal = in.Field();
-  row.planes = in.Field();
+  row.hull = in.Field();
   const std::string s = in.Field();
   row.face = Scalar<int64_t>(s, 0);
   row.candidate = Scalar<int64_t>(s, 1);

@@ -14,9 +14,12 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <random>
 #include <thread>
 
 #include "core/error.h"
+#include "grasp/hull_blob.h"
+#include "grasp/quality.h"
 
 namespace wg::grasp {
 namespace {
@@ -98,6 +101,20 @@ CandidateResult Synthetic(int i) {
   return r;
 }
 
+// Planes rebuilt from stored facets (grasp/hull_blob.h) against qhull's: the same plane through
+// the same six points, solved another way, so equal to round-off of unit normals and offsets of
+// order 0.1.
+constexpr double kRebuiltPlaneTolerance = 1e-12;
+
+void ExpectSamePlanes(const WrenchSpace& a, const WrenchSpace& b) {
+  ASSERT_EQ(a.n_planes(), b.n_planes());
+  if (a.n_planes() == 0) return;
+  EXPECT_LT((a.normals - b.normals).cwiseAbs().maxCoeff(), kRebuiltPlaneTolerance);
+  EXPECT_LT((a.offsets - b.offsets).cwiseAbs().maxCoeff(), kRebuiltPlaneTolerance);
+  // a plane through the origin stays exactly through it (WQ treats d = 0 apart)
+  EXPECT_EQ((a.offsets.array() == 0).count(), (b.offsets.array() == 0).count());
+}
+
 void ExpectSameGrasp(const GraspRecord& a, const GraspRecord& b) {
   EXPECT_EQ(a.candidate.index, b.candidate.index);
   EXPECT_EQ(a.candidate.face, b.candidate.face);
@@ -123,8 +140,7 @@ void ExpectSameGrasp(const GraspRecord& a, const GraspRecord& b) {
   EXPECT_EQ(a.gws.epsilon, b.gws.epsilon);
   EXPECT_EQ(a.gws.volume, b.gws.volume);
   EXPECT_EQ(a.gws.torque_scale, b.gws.torque_scale);
-  EXPECT_EQ(a.gws.normals, b.gws.normals);
-  EXPECT_EQ(a.gws.offsets, b.gws.offsets);
+  ExpectSamePlanes(a.gws, b.gws);
 }
 
 std::string Message(const std::function<void()>& f) {
@@ -187,6 +203,51 @@ TEST(GraspDatabase, StoredPlanesEqualARecomputationFromTheStoredContacts) {
     force_closure += g.gws.force_closure;
   }
   EXPECT_GT(force_closure, 0) << "the synthetic set must exercise force-closure hulls";
+}
+
+// The planes are stored as facets and rebuilt on load: M of the loaded set equals M of the set
+// as generated (relative 1e-12) for wrenches in every direction, and a hull without a facet list
+// (a flat wrench set: one contact) is stored as planes and comes back bit for bit.
+TEST(GraspDatabase, LoadedPlanesGiveTheMOfTheGeneratedSet) {
+  const std::string path = TempPath("m.sqlite");
+  std::vector<CandidateResult> batch;
+  for (int i = 0; i < 12; ++i) batch.push_back(Synthetic(i));
+  CandidateResult flat = Synthetic(12);
+  flat.grasp->contacts.contacts.resize(1);
+  flat.grasp->parts.resize(1);
+  flat.grasp->normal_forces.resize(1);
+  flat.grasp->gws = BuildWrenchSpace(flat.grasp->contacts);
+  ASSERT_LT(flat.grasp->gws.rank, 6);
+  ASSERT_TRUE(flat.grasp->gws.facets.empty());
+  batch.push_back(flat);
+  {
+    GraspDatabase db(path, OpenMode::kCreate);
+    db.CommitBatch(db.EnsureObject(Key()), batch);
+  }
+  std::vector<WrenchSpace> generated;
+  for (const CandidateResult& r : batch)
+    if (r.grasp) generated.push_back(r.grasp->gws);
+  const std::vector<GraspRecord> loaded =
+      GraspDatabase(path, OpenMode::kReadOnly).LoadGrasps("box");
+  ASSERT_EQ(loaded.size(), generated.size());
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n01(0, 1);
+  WrenchMatrix W(6, 200);
+  for (int j = 0; j < W.cols(); ++j)
+    for (int k = 0; k < 6; ++k) W(k, j) = (k < 3 ? 1.0 : 0.05) * n01(rng);
+  int facet_sets = 0;
+  for (size_t i = 0; i < loaded.size(); ++i) {
+    SCOPED_TRACE(i);
+    facet_sets += !loaded[i].gws.facets.empty();
+    for (int j = 0; j < W.cols(); ++j) {
+      const double want = WrenchQuality(generated[i], W.col(j));
+      const double got = WrenchQuality(loaded[i].gws, W.col(j));
+      EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, want)) << j;
+    }
+  }
+  EXPECT_EQ(facet_sets, static_cast<int>(loaded.size()) - 1) << "all but the flat one";
+  EXPECT_EQ(loaded.back().gws.normals, generated.back().normals);
+  EXPECT_EQ(loaded.back().gws.offsets, generated.back().offsets);
 }
 
 TEST(GraspDatabase, ABatchWrittenTwiceAddsNothing) {
@@ -308,6 +369,61 @@ TEST(GraspDatabase, MissingCorruptAndForeignFilesAreRefused) {
 // A child writes batches in candidate order until it is SIGKILLed; the file stays valid, the
 // grasps are exactly those of the candidates marked done, and finishing the writes gives the set
 // of an uninterrupted run.
+// A file as schema version 1 wrote it (planes as raw doubles), made here with SQLite alone.
+void WriteVersion1File(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  const char* sql = R"sql(
+    CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+    INSERT INTO meta VALUES ('format', 'wrenchgrasp-grasps'), ('schema', '1');
+    CREATE TABLE objects(id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, size_x REAL NOT NULL,
+      size_y REAL NOT NULL, size_z REAL NOT NULL, mass REAL NOT NULL, friction REAL NOT NULL,
+      hand_hash TEXT NOT NULL, params_hash TEXT NOT NULL, params_json TEXT NOT NULL,
+      n_candidates INTEGER NOT NULL, complete INTEGER NOT NULL DEFAULT 0);
+    INSERT INTO objects VALUES (1, 'box', 0.06, 0.06, 0.2, 0.5, 0.8, 'h', 'p', '{}', 1, 1);
+    CREATE TABLE candidates(object_id INTEGER NOT NULL, idx INTEGER NOT NULL,
+      outcome INTEGER NOT NULL, PRIMARY KEY(object_id, idx)) WITHOUT ROWID;
+    CREATE TABLE grasps(id INTEGER PRIMARY KEY, object_id INTEGER NOT NULL,
+      candidate INTEGER NOT NULL, face INTEGER NOT NULL, u REAL NOT NULL, v REAL NOT NULL,
+      roll REAL NOT NULL, preshape INTEGER NOT NULL, standoff REAL NOT NULL,
+      x_oe BLOB NOT NULL, q_pre BLOB NOT NULL, q_gr BLOB NOT NULL, q_gr_distal BLOB NOT NULL,
+      force_closure INTEGER NOT NULL, epsilon REAL NOT NULL, volume REAL NOT NULL,
+      torque_scale REAL NOT NULL, rank INTEGER NOT NULL, n_primitives INTEGER NOT NULL,
+      reason TEXT NOT NULL, n_planes INTEGER NOT NULL, planes BLOB NOT NULL,
+      contacts TEXT NOT NULL, UNIQUE(object_id, candidate));
+    PRAGMA user_version = 1;
+    PRAGMA application_id = 1464288322;
+  )sql";
+  char* err = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+  sqlite3_free(err);
+  sqlite3_close(db);
+}
+
+std::string FileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Refused, not migrated (grasp_database.cc says why): every mode names the file, its version
+// and the command that makes the set again, and leaves the file as it was.
+TEST(GraspDatabase, AVersion1FileIsRefusedNamingItsVersionAndTheCommandThatRegeneratesIt) {
+  const std::string path = TempPath("v1.sqlite");
+  WriteVersion1File(path);
+  const std::string before = FileBytes(path);
+  for (OpenMode mode : {OpenMode::kReadOnly, OpenMode::kReadWrite, OpenMode::kCreate}) {
+    const std::string m = Message([&] { GraspDatabase db(path, mode); });
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("schema version 1,"), std::string::npos) << m;
+    EXPECT_NE(m.find("reads version 2"), std::string::npos) << m;
+    EXPECT_NE(m.find("wrenchgrasp grasps generate --scenario"), std::string::npos) << m;
+    EXPECT_NE(m.find("--db " + path), std::string::npos) << m;
+  }
+  EXPECT_EQ(FileBytes(path), before) << "a refused file is not touched";
+  for (const char* suffix : {"-wal", "-shm", "-journal"})
+    EXPECT_FALSE(fs::exists(path + suffix)) << suffix;
+}
+
 TEST(GraspDatabase, SigkillWhileWritingLeavesAValidResumableFile) {
   constexpr int kTotal = 400, kBatch = 5;
   const std::string path = TempPath("killed.sqlite");
@@ -507,6 +623,34 @@ std::string DoublesLiteral(const std::vector<double>& v) {
   return hex + "'";
 }
 
+std::string BlobLiteral(const std::string& bytes) {
+  std::string hex = "x'";
+  for (unsigned char c : bytes) {
+    char two[3];
+    std::snprintf(two, sizeof(two), "%02x", c);
+    hex += two;
+  }
+  return hex + "'";
+}
+
+// A hull column of the given facets, with n_planes set to match (SQL assignments).
+std::string HullLiteral(const std::vector<FacetVertices>& facets) {
+  WrenchSpace gws;
+  gws.facets = facets;
+  gws.normals.setZero(facets.size(), 6);
+  gws.offsets.setZero(facets.size());
+  return BlobLiteral(EncodeHullBlob(gws)) + ", n_planes = " + std::to_string(facets.size());
+}
+
+std::string PlanesLiteral(const std::vector<double>& plane) {
+  WrenchSpace gws;
+  gws.normals.resize(1, 6);
+  gws.offsets.resize(1);
+  for (int k = 0; k < 6; ++k) gws.normals(0, k) = plane[k];
+  gws.offsets(0) = plane[6];
+  return BlobLiteral(EncodeHullBlob(gws)) + ", n_planes = 1";
+}
+
 TEST(GraspDatabase, ACorruptRowIsBadInputNamingFileTableRowAndColumn) {
   const std::string base = TempPath("base.sqlite");
   WriteSet(base, 6, true);
@@ -537,8 +681,14 @@ TEST(GraspDatabase, ACorruptRowIsBadInputNamingFileTableRowAndColumn) {
       {"q_gr", "q_gr = " + DoublesLiteral({-0.5, 1, 1, 1})},
       {"q_gr_distal", "q_gr_distal = " + DoublesLiteral({0.3, 0.3, 1.5})},
       {"q_gr_distal", "q_gr_distal = zeroblob(32)"},
-      {"planes", "planes = zeroblob(57)"},
-      {"n_planes", "n_planes = n_planes + 1"},
+      {"hull", "hull = zeroblob(57)"},
+      {"hull", "hull = substr(hull, 1, length(hull) / 2)"},
+      {"hull", "n_planes = n_planes + 1"},
+      {"hull", "n_planes = n_planes - 1"},
+      {"hull", "hull = " + HullLiteral({{0, 1, 2, 3, 4, 200}})},  // no point 200
+      {"hull", "hull = " + HullLiteral({{0, 1, 2, 3, 4, 4}})},    // five points: no hyperplane
+      {"hull", "hull = " + PlanesLiteral({1, 0, 0, 0, 0, 0, nan})},
+      {"n_planes", "n_planes = -1"},
       {"epsilon", "epsilon = -9e999"},
       {"volume", "volume = -1"},
       {"torque_scale", "torque_scale = 9e999"},
