@@ -1,11 +1,23 @@
 // GWS construction per grasp, and M for 1000 grasps against a 100-wrench task: the stacked
 // matrix product (GwsBatch) vs a naive per-plane loop (WrenchQuality) vs one LP per wrench (GLPK).
+// The grasp database: bytes per grasp and the time to open a set and load it (planes rebuilt
+// from the stored facets) against rebuilding the hulls with qhull.
+//   BM_GraspSetLoad: a set of 1000 generator-like grasps (2-6 contacts on the faces of the
+//     0.06 x 0.06 x 0.20 m box, 8-edge cones, mu 0.8) written once to a temporary file, or the
+//     file named by $WG_GRASP_DB (its first object) -> open + LoadGrasps per iteration,
+//     bytes_per_grasp, planes_per_grasp, ms_per_1000_grasps.
+//   BM_QhullRebuildPerGrasp: BuildWrenchSpace of the same grasps' contacts (no volume), what a
+//     rebuild on load without the facets would cost.
 #include <benchmark/benchmark.h>
 #include <glpk.h>
+#include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <vector>
 
+#include "grasp/grasp_database.h"
 #include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
 #include "grasp/wrench_space.h"
@@ -163,6 +175,113 @@ void BM_MinQualityLpPerWrench(benchmark::State& state) {
       count / 1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_MinQualityLpPerWrench)->Unit(benchmark::kMillisecond);
+
+// A grasp like the generator's: 2-6 contacts (3 most often, as in the shipped set) on the box's
+// faces with inward normals; pose and joints in range for the row decoder.
+GraspRecord GeneratorLikeGrasp(std::mt19937& rng, int index) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int counts[] = {2, 3, 3, 3, 3, 3, 4, 4, 5, 6, 6, 6};
+  const Eigen::Vector3d half(0.03, 0.03, 0.10);
+  GraspRecord g;
+  g.object = "box";
+  g.candidate.index = index;
+  g.candidate.standoff = 0.04;
+  g.q_pre << 0.5, 0.5, 0.5, 0.5;
+  g.q_gr << 0.5, 1.2, 1.2, 1.2;
+  g.q_gr_distal << 0.4, 0.4, 0.4;
+  g.contacts.params.mu = 0.8;
+  g.contacts.r_max = half.norm();
+  const int n = counts[std::uniform_int_distribution<int>(0, 11)(rng)];
+  for (int k = 0; k < n; ++k) {
+    const int face = std::uniform_int_distribution<int>(0, 5)(rng);
+    const int axis = face / 2;
+    const double sign = face % 2 ? -1 : 1;
+    Contact c;
+    for (int i = 0; i < 3; ++i) c.p(i) = 0.9 * half(i) * u(rng);
+    c.p(axis) = sign * half(axis);
+    c.n = -sign * Eigen::Vector3d::Unit(axis);
+    c.t = DefaultTangent(c.n);
+    g.contacts.contacts.push_back(c);
+    g.parts.push_back(k == 0 ? "palm" : "f" + std::to_string(1 + (k - 1) % 3));
+    g.normal_forces.push_back(10);
+  }
+  g.gws = BuildWrenchSpace(g.contacts);
+  return g;
+}
+
+// The database the load benchmarks read: $WG_GRASP_DB, else a synthetic one made once.
+struct LoadFixture {
+  std::string path, object;
+  std::vector<ContactSet> contacts;  // of the first grasps, for the qhull comparison
+
+  LoadFixture() {
+    if (const char* env = std::getenv("WG_GRASP_DB")) {
+      path = env;
+      object = GraspDatabase(path, OpenMode::kReadOnly).ListObjects().at(0).key.name;
+    } else {
+      path = (std::filesystem::temp_directory_path() /
+              ("wg_gws_bench_" + std::to_string(getpid()) + ".sqlite"))
+                 .string();
+      object = "box";
+      GraspDatabase db(path, OpenMode::kCreate);
+      ObjectKey key;
+      key.name = object;
+      key.size << 0.06, 0.06, 0.20;
+      key.friction = 0.8;
+      key.n_candidates = 1000;
+      const int64_t id = db.EnsureObject(key);
+      std::mt19937 rng(3);
+      std::vector<CandidateResult> batch;
+      for (int i = 0; i < key.n_candidates; ++i)
+        batch.push_back({i, CandidateOutcome::kGrasp, GeneratorLikeGrasp(rng, i)});
+      db.CommitBatch(id, batch);
+      db.MarkComplete(id);
+    }
+    for (const GraspRecord& g : GraspDatabase(path, OpenMode::kReadOnly).LoadGrasps(object)) {
+      if (contacts.size() == 50) break;
+      contacts.push_back(g.contacts);
+    }
+  }
+  ~LoadFixture() {
+    if (!std::getenv("WG_GRASP_DB")) std::filesystem::remove(path);
+  }
+};
+
+const LoadFixture& Fixture() {
+  static const LoadFixture fixture;
+  return fixture;
+}
+
+void BM_GraspSetLoad(benchmark::State& state) {
+  const LoadFixture& f = Fixture();
+  size_t grasps = 0, planes = 0;
+  for (auto _ : state) {
+    const GraspDatabase db(f.path, OpenMode::kReadOnly);
+    const std::vector<GraspRecord> set = db.LoadGrasps(f.object);
+    grasps = set.size();
+    planes = 0;
+    for (const GraspRecord& g : set) planes += g.gws.n_planes();
+  }
+  state.counters["grasps"] = double(grasps);
+  state.counters["planes_per_grasp"] = double(planes) / grasps;
+  state.counters["bytes_per_grasp"] = double(std::filesystem::file_size(f.path)) / grasps;
+  // ms per 1000 grasps = (s per iteration) * 1e6 / grasps
+  state.counters["ms_per_1000_grasps"] = benchmark::Counter(
+      grasps / 1e6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_GraspSetLoad)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_QhullRebuildPerGrasp(benchmark::State& state) {
+  const std::vector<ContactSet>& sets = Fixture().contacts;
+  GwsOptions options;
+  options.compute_volume = false;
+  size_t i = 0;
+  for (auto _ : state) {
+    const WrenchSpace gws = BuildWrenchSpace(sets[i++ % sets.size()], options);
+    benchmark::DoNotOptimize(gws.offsets.data());
+  }
+}
+BENCHMARK(BM_QhullRebuildPerGrasp)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wg::grasp

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "core/error.h"
 #include "grasp/contacts_json.h"
@@ -706,7 +707,7 @@ void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateRe
       grasp.Bind(18, int64_t(g.gws.n_primitives));
       grasp.Bind(19, g.gws.reason);
       grasp.Bind(20, int64_t(g.gws.n_planes()));
-      grasp.BindBlob(21, EncodeHullBlob(g.gws));
+      grasp.BindBlob(21, EncodeHullBlob(g.contacts, g.gws));
       grasp.Bind(22, ContactsDocument(g).dump());
       grasp.Step();
     }
@@ -724,15 +725,46 @@ void GraspDatabase::MarkComplete(int64_t object_id) {
   s.Step();
 }
 
+namespace {
+
+// DecodeGraspRow of every row on up to hardware_concurrency threads (rebuilding the planes is
+// most of a load: ~0.2 us per plane); the result and the error thrown, that of the first corrupt
+// row, do not depend on the thread count.
+std::vector<GraspRecord> DecodeRows(const std::vector<GraspRow>& rows, const std::string& path) {
+  constexpr size_t kRowsPerThread = 64;  // below this a thread costs more than it saves
+  const size_t threads = std::clamp<size_t>(rows.size() / kRowsPerThread, 1,
+                                            std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<GraspRecord> out(rows.size());
+  std::vector<std::exception_ptr> errors(rows.size());
+  auto work = [&](size_t t) {
+    for (size_t i = t; i < rows.size(); i += threads) {
+      try {
+        out[i] = DecodeGraspRow(rows[i], path);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
+}  // namespace
+
 std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object) const {
-  std::vector<GraspRecord> out;
+  std::vector<GraspRow> rows;
   Statement s(db_, (std::string("SELECT ") + kGraspColumns +
                     " FROM grasps g JOIN objects o ON g.object_id = o.id WHERE o.name = ? "
                     "ORDER BY g.id")
                        .c_str());
   s.Bind(1, object);
-  while (s.Step()) out.push_back(DecodeGraspRow(ReadRow(s), path_));
-  return out;
+  while (s.Step()) rows.push_back(ReadRow(s));
+  return DecodeRows(rows, path_);
 }
 
 std::optional<GraspRecord> GraspDatabase::LoadGrasp(int64_t id) const {

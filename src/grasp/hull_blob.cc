@@ -9,38 +9,44 @@
 namespace wg::grasp {
 namespace {
 
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
 constexpr unsigned char kFacets = 1;
 constexpr unsigned char kPlanes = 2;
+constexpr unsigned char kPlaneFollows = 255;  // in place of a facet's first index
 constexpr size_t kPlaneBytes = 7 * sizeof(double);
 
-bool HasByteFacets(const WrenchSpace& gws) {
-  if (gws.n_planes() == 0 || static_cast<int>(gws.facets.size()) != gws.n_planes()) return false;
-  for (const FacetVertices& f : gws.facets)
-    for (int id : f)
-      if (id < 0 || id > 255) return false;
+void AppendPlane(const WrenchSpace& gws, int i, std::string& raw) {
+  double row[7];
+  for (int k = 0; k < 6; ++k) row[k] = gws.normals(i, k);
+  row[6] = gws.offsets(i);
+  raw.append(reinterpret_cast<const char*>(row), kPlaneBytes);
+}
+
+// Reads one plane of doubles at raw[pos]; false when a number is not finite.
+bool ReadPlane(const std::string& raw, size_t pos, WrenchSpace& gws, int i) {
+  double row[7];
+  std::memcpy(row, raw.data() + pos, kPlaneBytes);
+  for (double x : row)
+    if (!std::isfinite(x)) return false;
+  for (int k = 0; k < 6; ++k) gws.normals(i, k) = row[k];
+  gws.offsets(i) = row[6];
   return true;
 }
 
-}  // namespace
+// Whether the reader will rebuild plane i from its facet within kFacetPlaneTolerance.
+bool FacetRebuilds(const FacetPlanes& planes, const WrenchSpace& gws, int i) {
+  const FacetVertices& f = gws.facets[i];
+  for (int id : f)
+    if (id >= kPlaneFollows) return false;
+  Vector6 n;
+  double d = 0;
+  if (!planes.Plane(f, n, d)) return false;
+  return (n - gws.normals.row(i).transpose()).cwiseAbs().maxCoeff() <= kFacetPlaneTolerance &&
+         std::abs(d - gws.offsets(i)) <= kFacetPlaneTolerance && (d == 0) == (gws.offsets(i) == 0);
+}
 
-std::string EncodeHullBlob(const WrenchSpace& gws) {
-  std::string raw;
-  if (HasByteFacets(gws)) {
-    raw.reserve(1 + 6 * gws.facets.size());
-    raw.push_back(static_cast<char>(kFacets));
-    for (const FacetVertices& f : gws.facets)
-      for (int id : f) raw.push_back(static_cast<char>(static_cast<unsigned char>(id)));
-  } else {
-    raw.push_back(static_cast<char>(kPlanes));
-    raw.resize(1 + size_t(gws.n_planes()) * kPlaneBytes);
-    char* out = raw.data() + 1;
-    for (int i = 0; i < gws.n_planes(); ++i) {
-      double row[7];
-      for (int k = 0; k < 6; ++k) row[k] = gws.normals(i, k);
-      row[6] = gws.offsets(i);
-      std::memcpy(out + i * kPlaneBytes, row, kPlaneBytes);
-    }
-  }
+std::string Deflate(const std::string& raw) {
   uLongf size = compressBound(raw.size());
   std::string blob(size, '\0');
   if (compress2(reinterpret_cast<Bytef*>(blob.data()), &size,
@@ -50,11 +56,71 @@ std::string EncodeHullBlob(const WrenchSpace& gws) {
   return blob;
 }
 
+std::string DecodeFacets(const std::string& raw, size_t P, const ContactSet& contacts,
+                         WrenchSpace& gws) {
+  const FacetPlanes planes(contacts);
+  if (!planes.error().empty()) return "facets of invalid contacts: " + planes.error();
+  if (!(std::abs(planes.torque_scale() - gws.torque_scale) <= 1e-12 * planes.torque_scale()))
+    return "torque_scale " + std::to_string(gws.torque_scale) + " is not the contacts' " +
+           std::to_string(planes.torque_scale());
+  gws.facets.assign(P, FacetVertices{});
+  size_t pos = 1;
+  for (size_t i = 0; i < P; ++i) {
+    const std::string at = "plane " + std::to_string(i) + ": ";
+    if (pos < raw.size() && static_cast<unsigned char>(raw[pos]) == kPlaneFollows) {
+      if (raw.size() < pos + 1 + kPlaneBytes) return at + "truncated";
+      if (!ReadPlane(raw, pos + 1, gws, static_cast<int>(i))) return at + "not a finite number";
+      pos += 1 + kPlaneBytes;
+      continue;
+    }
+    if (raw.size() < pos + 6) return at + "truncated";
+    FacetVertices& f = gws.facets[i];
+    for (int k = 0; k < 6; ++k) f[k] = static_cast<unsigned char>(raw[pos + k]);
+    pos += 6;
+    Vector6 n;
+    double d = 0;
+    if (!planes.Plane(f, n, d))
+      return at + "its facet's points (of " + std::to_string(planes.n_points()) +
+             ") span no hyperplane";
+    gws.normals.row(i) = n.transpose();
+    gws.offsets(i) = d;
+  }
+  if (pos != raw.size())
+    return std::to_string(raw.size() - pos) + " bytes after the n_planes = " + std::to_string(P) +
+           " planes";
+  return "";
+}
+
+}  // namespace
+
+std::string EncodeHullBlob(const ContactSet& contacts, const WrenchSpace& gws) {
+  const int P = gws.n_planes();
+  std::string raw;
+  if (P > 0 && static_cast<int>(gws.facets.size()) == P) {
+    const FacetPlanes planes(contacts);
+    raw.push_back(static_cast<char>(kFacets));
+    for (int i = 0; i < P; ++i) {
+      if (planes.error().empty() && FacetRebuilds(planes, gws, i)) {
+        for (int id : gws.facets[i]) raw.push_back(static_cast<char>(id));
+      } else {
+        raw.push_back(static_cast<char>(kPlaneFollows));
+        AppendPlane(gws, i, raw);
+      }
+    }
+  } else {
+    raw.push_back(static_cast<char>(kPlanes));
+    for (int i = 0; i < P; ++i) AppendPlane(gws, i, raw);
+  }
+  return Deflate(raw);
+}
+
 std::string DecodeHullBlob(const std::string& blob, int64_t n_planes, const ContactSet& contacts,
                            WrenchSpace& gws) {
   if (n_planes < 0 || n_planes > kMaxStoredPlanes) return "n_planes out of range";
-  // the larger of the two layouts, plus one byte to tell a longer stream
-  std::string raw(1 + size_t(n_planes) * kPlaneBytes + 1, '\0');
+  const size_t P = size_t(n_planes);
+  // the longest layout (every plane as doubles after a marker), plus one byte to tell a longer
+  // stream
+  std::string raw(1 + P * (1 + kPlaneBytes) + 1, '\0');
   uLongf size = raw.size();
   const int rc = uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
                             reinterpret_cast<const Bytef*>(blob.data()), blob.size());
@@ -62,33 +128,18 @@ std::string DecodeHullBlob(const std::string& blob, int64_t n_planes, const Cont
     return std::string("not a zlib stream of a hull (") +
            (rc == Z_BUF_ERROR ? "truncated, or longer than n_planes allows" : zError(rc)) + ")";
   raw.resize(size);
-  const size_t P = size_t(n_planes);
+  gws.normals.resize(P, 6);
+  gws.offsets.resize(P);
   const unsigned char kind = raw.empty() ? 0 : static_cast<unsigned char>(raw[0]);
-  if (kind == kFacets) {
-    if (raw.size() != 1 + 6 * P)
-      return std::to_string(raw.size() - 1) + " bytes of facets, but n_planes is " +
-             std::to_string(P) + " (6 bytes each)";
-    gws.facets.resize(P);
-    for (size_t i = 0; i < P; ++i)
-      for (int k = 0; k < 6; ++k) gws.facets[i][k] = static_cast<unsigned char>(raw[1 + 6 * i + k]);
-    const std::string why = PlanesFromFacets(contacts, gws);
-    return why.empty() ? "" : "the facets do not rebuild: " + why;
-  }
+  if (kind == kFacets) return DecodeFacets(raw, P, contacts, gws);
   if (kind != kPlanes) return "unknown hull kind " + std::to_string(kind);
+  gws.facets.clear();
   if (raw.size() != 1 + P * kPlaneBytes)
     return std::to_string(raw.size() - 1) + " bytes of planes, but n_planes is " +
            std::to_string(P) + " (56 bytes each)";
-  gws.facets.clear();
-  gws.normals.resize(P, 6);
-  gws.offsets.resize(P);
-  for (size_t i = 0; i < P; ++i) {
-    double row[7];
-    std::memcpy(row, raw.data() + 1 + i * kPlaneBytes, kPlaneBytes);
-    for (double x : row)
-      if (!std::isfinite(x)) return "plane " + std::to_string(i) + ": not a finite number";
-    for (int k = 0; k < 6; ++k) gws.normals(i, k) = row[k];
-    gws.offsets(i) = row[6];
-  }
+  for (size_t i = 0; i < P; ++i)
+    if (!ReadPlane(raw, 1 + i * kPlaneBytes, gws, static_cast<int>(i)))
+      return "plane " + std::to_string(i) + ": not a finite number";
   return "";
 }
 

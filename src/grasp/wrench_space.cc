@@ -29,7 +29,7 @@ struct Hull {
   std::vector<Vector6> normals;
   std::vector<double> offsets;
   std::vector<int> vertex_ids;  // columns of the input that are hull vertices
-  // per plane, the input columns of its simplicial facet's vertices (filled on the Q0 path only)
+  // per plane, six input columns of its facet's vertices (SpanningSix), when asked for
   std::vector<FacetVertices> facets;
   int rank = 0;
   double volume = 0;
@@ -58,6 +58,43 @@ std::string QhullCommand(double merge_tolerance) {
   return cmd.str();
 }
 
+// Six of a facet's vertices (columns of the 6 x n coords) that pin its plane down best: all of
+// them for a simplex (Q0), else the pivot rows of a complete-pivoting elimination of the rows
+// [p^T, -1] (a merged facet has more than six, some nearly dependent).
+FacetVertices SpanningSix(const Eigen::MatrixXd& coords, const std::vector<int>& ids) {
+  FacetVertices six{};
+  if (ids.size() < 6) return six;  // not a facet of a 6-D hull: FacetPlanes will refuse it
+  if (ids.size() == 6) {
+    std::copy(ids.begin(), ids.end(), six.begin());
+    return six;
+  }
+  std::vector<std::array<double, 7>> a(ids.size());
+  for (size_t r = 0; r < ids.size(); ++r) {
+    for (int k = 0; k < 6; ++k) a[r][k] = coords(k, ids[r]);
+    a[r][6] = -1;
+  }
+  std::vector<bool> row_used(ids.size(), false);
+  std::array<bool, 7> col_used{};
+  for (int step = 0; step < 6; ++step) {
+    size_t pr = 0;
+    int pc = -1;
+    double best = -1;
+    for (size_t r = 0; r < a.size(); ++r)
+      for (int c = 0; c < 7; ++c)
+        if (!row_used[r] && !col_used[c] && std::abs(a[r][c]) > best)
+          best = std::abs(a[r][c]), pr = r, pc = c;
+    row_used[pr] = col_used[pc] = true;
+    six[step] = ids[pr];
+    if (!(best > 0)) continue;
+    for (size_t r = 0; r < a.size(); ++r) {
+      if (row_used[r]) continue;
+      const double f = a[r][pc] / a[pr][pc];
+      for (int c = 0; c < 7; ++c) a[r][c] -= f * a[pr][c];
+    }
+  }
+  return six;
+}
+
 // Runs qhull on coords (rank x n) and fills hull's planes (lifted by U), volume and vertices.
 // Returns false with the message in error when qhull throws; never lets an exception out.
 bool RunQhull(const Eigen::MatrixXd& coords, int rank, const Eigen::Matrix<double, 6, 6>& U,
@@ -84,13 +121,9 @@ bool RunQhull(const Eigen::MatrixXd& coords, int rank, const Eigen::Matrix<doubl
       hull.normals.push_back(normal.normalized());
       hull.offsets.push_back(-hp.offset() / normal.norm());
       if (want_facets) {
-        // Q0 in 6-D: every facet is a simplex of 6 input points
-        FacetVertices ids{};
-        int k = 0;
-        for (const orgQhull::QhullVertex& v : f.vertices())
-          if (k < 6) ids[k++] = v.point().id();
-        if (k != 6 || f.vertices().count() != 6) throw std::runtime_error("non-simplicial facet");
-        hull.facets.push_back(ids);
+        std::vector<int> ids;
+        for (const orgQhull::QhullVertex& v : f.vertices()) ids.push_back(v.point().id());
+        hull.facets.push_back(SpanningSix(coords, ids));
       }
     }
     if (rank == 6 && want_volume) hull.volume = qhull.volume();
@@ -186,8 +219,8 @@ Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vert
       return hull;
     }
   }
-  if (!RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume, false,
-                hull, error)) {
+  if (!RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume,
+                want_facets && rank == 6, hull, error)) {
     hull = Hull{};
     hull.status = core::Status::Fail("qhull failed: " + error);
     return hull;
@@ -310,42 +343,63 @@ bool PlaneThrough(const WrenchMatrix& pts, const FacetVertices& ids, Vector6& n,
   return true;
 }
 
-}  // namespace
-
-WrenchMatrix L1HullPoints(const ContactSet& set, const GwsOptions& options) {
-  std::vector<WrenchMatrix> scaled;
-  if (!ScaledPrimitives(set, TorqueScale(set), scaled).empty()) return WrenchMatrix(6, 0);
-  return L1Points(scaled, options.prune_distance);
+// The plane through six points off the origin: V x = 1 (rows of V the points) by Gaussian
+// elimination with partial pivoting, n = x / |x|, d = 1 / |x|; about four times faster than
+// PlaneThrough's complete pivoting. False when V is near singular (the plane passes near the
+// origin, or the points are dependent).
+bool PlaneOffOrigin(const WrenchMatrix& pts, const FacetVertices& ids, Vector6& n, double& d) {
+  double a[6][7];
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < 6; ++k) a[r][k] = pts(k, ids[r]);
+    a[r][6] = 1;
+  }
+  for (int k = 0; k < 6; ++k) {
+    int pr = k;
+    for (int r = k + 1; r < 6; ++r)
+      if (std::abs(a[r][k]) > std::abs(a[pr][k])) pr = r;
+    if (!(std::abs(a[pr][k]) > 1e-9)) return false;
+    if (pr != k)
+      for (int c = k; c < 7; ++c) std::swap(a[k][c], a[pr][c]);
+    const double inv = 1 / a[k][k];
+    for (int r = k + 1; r < 6; ++r) {
+      const double f = a[r][k] * inv;
+      for (int c = k + 1; c < 7; ++c) a[r][c] -= f * a[k][c];
+    }
+  }
+  for (int k = 5; k >= 0; --k) {
+    double sum = a[k][6];
+    for (int c = k + 1; c < 6; ++c) sum -= a[k][c] * n(c);
+    n(k) = sum / a[k][k];
+  }
+  const double norm = n.norm();
+  if (!(norm > 0) || !std::isfinite(norm)) return false;
+  n /= norm;
+  d = 1 / norm;
+  return true;
 }
 
-std::string PlanesFromFacets(const ContactSet& set, WrenchSpace& gws, const GwsOptions& options) {
-  const double lambda = TorqueScale(set);
-  if (!(std::abs(lambda - gws.torque_scale) <= 1e-12 * lambda))
-    return "torque scale " + std::to_string(gws.torque_scale) + " is not the contacts' " +
-           std::to_string(lambda);
+}  // namespace
+
+FacetPlanes::FacetPlanes(const ContactSet& set, const GwsOptions& options)
+    : torque_scale_(TorqueScale(set)) {
   std::vector<WrenchMatrix> scaled;
-  const std::string invalid = ScaledPrimitives(set, lambda, scaled);
-  if (!invalid.empty()) return invalid;
-  const WrenchMatrix pts = L1Points(scaled, options.prune_distance);
-  const double scale = pts.colwise().norm().maxCoeff();
-  const Vector6 centroid = pts.rowwise().mean();
-  const int P = static_cast<int>(gws.facets.size());
-  gws.normals.resize(P, 6);
-  gws.offsets.resize(P);
-  for (int i = 0; i < P; ++i) {
-    for (int id : gws.facets[i])
-      if (id < 0 || id >= pts.cols())
-        return "facet " + std::to_string(i) + ": point " + std::to_string(id) + " of " +
-               std::to_string(pts.cols());
-    Vector6 n;
-    double d = 0;
-    if (!PlaneThrough(pts, gws.facets[i], n, d))
-      return "facet " + std::to_string(i) + ": its points span no hyperplane";
-    if (n.dot(centroid) > d) n = -n, d = -d;  // outward: the centroid is inside
-    gws.normals.row(i) = n.transpose();
-    gws.offsets(i) = d <= kZeroOffsetTol * scale ? 0.0 : d;
-  }
-  return "";
+  error_ = ScaledPrimitives(set, torque_scale_, scaled);
+  if (!error_.empty()) return;
+  points_ = L1Points(scaled, options.prune_distance);
+  centroid_ = points_.rowwise().mean();
+  scale_ = points_.colwise().norm().maxCoeff();
+}
+
+bool FacetPlanes::Plane(const FacetVertices& f, Vector6& n, double& d) const {
+  for (int id : f)
+    if (id < 0 || id >= points_.cols()) return false;
+  // column 0 is the origin (L1Points): its facets have d = 0 and need the general elimination
+  const bool through_origin = std::find(f.begin(), f.end(), 0) != f.end();
+  if ((through_origin || !PlaneOffOrigin(points_, f, n, d)) && !PlaneThrough(points_, f, n, d))
+    return false;
+  if (n.dot(centroid_) > d) n = -n, d = -d;  // outward: the centroid is inside
+  if (d <= kZeroOffsetTol * scale_) d = 0;
+  return true;
 }
 
 WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_contact,

@@ -64,9 +64,10 @@ struct WrenchSpace {
   core::Status status;
   // Why the grasp is not force closure (empty when it is).
   std::string reason;
-  // L1, full rank, unmerged hull only (else empty): per plane, the simplicial facet it came from.
-  // Six small integers instead of seven doubles, from which PlanesFromFacets rebuilds the plane
-  // without a hull: the grasp database stores these (grasp_database.h).
+  // L1 and full rank only (else empty): per plane, six of its facet's vertices (all of them for
+  // the simplices of the unmerged hull, the six that pin the plane down best for a merged facet).
+  // Six small integers instead of seven doubles, from which FacetPlanes rebuilds the plane
+  // without a hull: the grasp database stores these (grasp/hull_blob.h).
   std::vector<FacetVertices> facets;
 
   int n_planes() const { return static_cast<int>(offsets.size()); }
@@ -78,18 +79,30 @@ struct WrenchSpace {
 // caught and reported in status.
 WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options = {});
 
-// The points BuildWrenchSpace hulls for the L1 GWS of `set`: the origin (column 0) and every
-// primitive wrench in scaled coordinates, pruned as `options` says. Empty when `set` is invalid.
-WrenchMatrix L1HullPoints(const ContactSet& set, const GwsOptions& options = {});
+// The planes through facets of the L1 GWS of a contact set: its hull points (the origin, column
+// 0, and every primitive wrench in scaled coordinates, pruned as `options` says: the points
+// BuildWrenchSpace hulls) and the plane through any six of them.
+class FacetPlanes {
+ public:
+  explicit FacetPlanes(const ContactSet& set, const GwsOptions& options = {});
+  // Empty, or why the set has no hull points (an invalid contact or centre of mass).
+  const std::string& error() const { return error_; }
+  int n_points() const { return static_cast<int>(points_.cols()); }
+  double torque_scale() const { return torque_scale_; }
+  // The plane n.s <= d through the six points `f`: unit n, oriented so that the points' centroid
+  // is inside, d snapped to 0 as BuildWrenchSpace snaps it. Found as the null vector of the 6 x 7
+  // system [p_k^T, -1] [n; d] = 0, so equal to qhull's plane through the same points to
+  // round-off when the six are well apart. False when an index is out of range or the points
+  // span no hyperplane.
+  bool Plane(const FacetVertices& f, Eigen::Matrix<double, 6, 1>& n, double& d) const;
 
-// Rebuilds gws.normals and gws.offsets from gws.facets and the points of L1HullPoints(set,
-// options): each plane through its facet's six points, unit normal, oriented so that the
-// points' centroid is inside, offsets snapped to 0 as BuildWrenchSpace snaps them. Equal to the
-// planes BuildWrenchSpace found to about 1e-12 (both solve for the plane through the same
-// points). Returns an empty string, or why the planes cannot be rebuilt (an invalid set, a torque
-// scale other than the set's, an index out of range, a degenerate facet).
-std::string PlanesFromFacets(const ContactSet& set, WrenchSpace& gws,
-                             const GwsOptions& options = {});
+ private:
+  std::string error_;
+  double torque_scale_ = 1;
+  WrenchMatrix points_;
+  Eigen::Matrix<double, 6, 1> centroid_;
+  double scale_ = 0;
+};
 
 // Lower level: the GWS of primitive wrenches given per contact (physical units, columns
 // [f; tau]) with an explicit torque scale > 0.

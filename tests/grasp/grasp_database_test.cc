@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <chrono>
 #include <cstring>
@@ -18,7 +19,6 @@
 #include <thread>
 
 #include "core/error.h"
-#include "grasp/hull_blob.h"
 #include "grasp/quality.h"
 
 namespace wg::grasp {
@@ -633,22 +633,25 @@ std::string BlobLiteral(const std::string& bytes) {
   return hex + "'";
 }
 
-// A hull column of the given facets, with n_planes set to match (SQL assignments).
-std::string HullLiteral(const std::vector<FacetVertices>& facets) {
-  WrenchSpace gws;
-  gws.facets = facets;
-  gws.normals.setZero(facets.size(), 6);
-  gws.offsets.setZero(facets.size());
-  return BlobLiteral(EncodeHullBlob(gws)) + ", n_planes = " + std::to_string(facets.size());
+// A hull column holding `raw` (a kind byte and its payload, grasp/hull_blob.h) and n_planes =
+// `planes` (SQL assignments).
+std::string HullLiteral(const std::string& raw, int planes) {
+  uLongf size = compressBound(raw.size());
+  std::string blob(size, '\0');
+  compress2(reinterpret_cast<Bytef*>(blob.data()), &size,
+            reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 9);
+  blob.resize(size);
+  return BlobLiteral(blob) + ", n_planes = " + std::to_string(planes);
 }
 
-std::string PlanesLiteral(const std::vector<double>& plane) {
-  WrenchSpace gws;
-  gws.normals.resize(1, 6);
-  gws.offsets.resize(1);
-  for (int k = 0; k < 6; ++k) gws.normals(0, k) = plane[k];
-  gws.offsets(0) = plane[6];
-  return BlobLiteral(EncodeHullBlob(gws)) + ", n_planes = 1";
+std::string Facet(std::initializer_list<int> ids) {
+  std::string out;
+  for (int id : ids) out.push_back(static_cast<char>(id));
+  return out;
+}
+
+std::string PlaneBytes(const std::vector<double>& plane) {
+  return std::string(reinterpret_cast<const char*>(plane.data()), plane.size() * sizeof(double));
 }
 
 TEST(GraspDatabase, ACorruptRowIsBadInputNamingFileTableRowAndColumn) {
@@ -685,9 +688,13 @@ TEST(GraspDatabase, ACorruptRowIsBadInputNamingFileTableRowAndColumn) {
       {"hull", "hull = substr(hull, 1, length(hull) / 2)"},
       {"hull", "n_planes = n_planes + 1"},
       {"hull", "n_planes = n_planes - 1"},
-      {"hull", "hull = " + HullLiteral({{0, 1, 2, 3, 4, 200}})},  // no point 200
-      {"hull", "hull = " + HullLiteral({{0, 1, 2, 3, 4, 4}})},    // five points: no hyperplane
-      {"hull", "hull = " + PlanesLiteral({1, 0, 0, 0, 0, 0, nan})},
+      {"hull", "hull = " + HullLiteral("\x01" + Facet({0, 1, 2, 3, 4, 200}), 1)},  // no point 200
+      {"hull", "hull = " + HullLiteral("\x01" + Facet({0, 1, 2, 3, 4, 4}), 1)},    // 5 points
+      {"hull", "hull = " + HullLiteral("\x01" + Facet({0, 1, 2, 3, 4}), 1)},       // truncated
+      {"hull", "hull = " + HullLiteral("\x01\xff" + PlaneBytes({1, 0, 0, 0, 0, 0, nan}), 1)},
+      {"hull", "hull = " + HullLiteral("\x02" + PlaneBytes({1, 0, 0, 0, 0, 0, nan}), 1)},
+      {"hull", "hull = " + HullLiteral("\x02" + PlaneBytes({1, 0, 0, 0, 0, 0, 0}), 2)},
+      {"hull", "hull = " + HullLiteral("\x07", 0)},  // unknown kind
       {"n_planes", "n_planes = -1"},
       {"epsilon", "epsilon = -9e999"},
       {"volume", "volume = -1"},
