@@ -4,8 +4,8 @@
 // from the stored facets) against rebuilding the hulls with qhull.
 //   BM_GraspSetLoad: a set of 1000 generator-like grasps (2-6 contacts on the faces of the
 //     0.06 x 0.06 x 0.20 m box, 8-edge cones, mu 0.8) written once to a temporary file, or the
-//     file named by $WG_GRASP_DB (its first object) -> open + LoadGrasps per iteration,
-//     bytes_per_grasp, planes_per_grasp, ms_per_1000_grasps.
+//     file named by $WG_GRASP_DB (its first object) -> open + LoadGrasps per iteration (wall
+//     time, and CPU time summed over the decoding threads), bytes_per_grasp, planes_per_grasp.
 //   BM_QhullRebuildPerGrasp: BuildWrenchSpace of the same grasps' contacts (no volume), what a
 //     rebuild on load without the facets would cost.
 #include <benchmark/benchmark.h>
@@ -265,11 +265,8 @@ void BM_GraspSetLoad(benchmark::State& state) {
   state.counters["grasps"] = double(grasps);
   state.counters["planes_per_grasp"] = double(planes) / grasps;
   state.counters["bytes_per_grasp"] = double(std::filesystem::file_size(f.path)) / grasps;
-  // ms per 1000 grasps = (s per iteration) * 1e6 / grasps
-  state.counters["ms_per_1000_grasps"] = benchmark::Counter(
-      grasps / 1e6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_GraspSetLoad)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GraspSetLoad)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_QhullRebuildPerGrasp(benchmark::State& state) {
   const std::vector<ContactSet>& sets = Fixture().contacts;

@@ -56,6 +56,32 @@ std::string Deflate(const std::string& raw) {
   return blob;
 }
 
+// Inflates `blob` into `raw`: first into room for the usual layout (facets only), then, when
+// the stream goes on, up to the longest one n_planes allows (every plane as doubles after a
+// marker) plus a byte, so a longer stream shows. Sizing for the longest layout up front costs a
+// zero-filled buffer ten times the data, a fifth of a load.
+std::string Inflate(const std::string& blob, size_t P, std::string& raw) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw std::bad_alloc();
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(blob.data()));
+  z.avail_in = static_cast<uInt>(blob.size());
+  int rc = Z_OK;
+  size_t done = 0;
+  for (const size_t room : {1 + 6 * P, 1 + P * (1 + kPlaneBytes) + 1}) {
+    raw.resize(room);
+    z.next_out = reinterpret_cast<Bytef*>(raw.data() + done);
+    z.avail_out = static_cast<uInt>(room - done);
+    rc = inflate(&z, Z_FINISH);
+    done = room - z.avail_out;
+    if (rc != Z_BUF_ERROR || z.avail_in == 0) break;  // finished, failed or out of input
+  }
+  inflateEnd(&z);
+  raw.resize(done);
+  if (rc == Z_STREAM_END) return "";
+  if (rc == Z_BUF_ERROR) return z.avail_in ? "longer than n_planes allows" : "truncated";
+  return z.msg ? z.msg : zError(rc);
+}
+
 std::string DecodeFacets(const std::string& raw, size_t P, const ContactSet& contacts,
                          WrenchSpace& gws) {
   const FacetPlanes planes(contacts);
@@ -118,16 +144,9 @@ std::string DecodeHullBlob(const std::string& blob, int64_t n_planes, const Cont
                            WrenchSpace& gws) {
   if (n_planes < 0 || n_planes > kMaxStoredPlanes) return "n_planes out of range";
   const size_t P = size_t(n_planes);
-  // the longest layout (every plane as doubles after a marker), plus one byte to tell a longer
-  // stream
-  std::string raw(1 + P * (1 + kPlaneBytes) + 1, '\0');
-  uLongf size = raw.size();
-  const int rc = uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
-                            reinterpret_cast<const Bytef*>(blob.data()), blob.size());
-  if (rc != Z_OK)
-    return std::string("not a zlib stream of a hull (") +
-           (rc == Z_BUF_ERROR ? "truncated, or longer than n_planes allows" : zError(rc)) + ")";
-  raw.resize(size);
+  std::string raw;
+  const std::string why = Inflate(blob, P, raw);
+  if (!why.empty()) return "not a zlib stream of a hull (" + why + ")";
   gws.normals.resize(P, 6);
   gws.offsets.resize(P);
   const unsigned char kind = raw.empty() ? 0 : static_cast<unsigned char>(raw[0]);
