@@ -11,12 +11,13 @@
 //   BM_SimulateCandidate/20: 30.0 ms/candidate = 33.3 candidates/s per core, 1023 steps each
 //   BM_SimulateCandidate/40: 21.0 ms/candidate = 47.5 candidates/s per core, 580 steps each
 //   BM_Generate/1 (336 candidates): 30.4 candidates/s, 23.2 grasps/s
-//   BM_Generate/2 (336 candidates): 58.9 candidates/s, 45.0 grasps/s, 38.1 kB per grasp,
+//   BM_Generate/2 (336 candidates): 58.9 candidates/s, 45.0 grasps/s, 38.1 kB per grasp (schema
+//     1; schema 2 stores the planes as facets, 3.8 kB per grasp, see bench/gws_bench.cc),
 //     53 % of candidates force closure, 76 % give a grasp
 // The whole default grid with the CLI (`wrenchgrasp grasps generate --scenario
 // scenes/lift_up.yaml --db full.sqlite --jobs 2`): 1344 candidates in 22.0 s (61.2 /s), 1064
-// grasps (48.5 /s), 783 force closure (58 % of candidates), 40.7 MB (38.2 kB per grasp; the GWS
-// planes, ~650 x 7 doubles on average, are most of it).
+// grasps (48.5 /s), 783 force closure (58 % of candidates), 40.7 MB with schema 1 (38.2 kB per
+// grasp, the GWS planes as ~650 x 7 doubles), 4.0 MB with schema 2 (3.8 kB per grasp).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 

@@ -9,10 +9,12 @@
 //   candidates(object_id, idx, outcome)   one row per simulated candidate (primary key both)
 //   grasps(id, object_id, candidate UNIQUE per object, face, u, v, roll, preshape, standoff,
 //          x_oe, q_pre, q_gr, q_gr_distal, force_closure, epsilon, volume, torque_scale, rank,
-//          n_primitives, n_planes, planes, contacts)
-// Blobs are little-endian IEEE doubles: x_oe = R_OE row-major then p_OE (12), q_* (4 or 3),
-// planes = n_planes rows of (n_1..n_6, d). contacts is the contacts.json document of
+//          n_primitives, n_planes, hull, contacts)
+// Blobs are little-endian IEEE doubles: x_oe = R_OE row-major then p_OE (12), q_* (4 or 3);
+// hull holds the n_planes GWS planes as facets of the contacts' hull points, deflated
+// (grasp/hull_blob.h), rebuilt on load. contacts is the contacts.json document of
 // grasp/contacts_json.h (plus a "part" and "normal_force" per contact, ignored by the parser).
+// Version 1 stored the planes as doubles (38 kB per grasp, now 3.8 kB); its files are refused.
 //
 // Durability: WAL journal while a writer has the file open. A candidate's grasp row and its
 // candidates row are written in the same transaction (CommitBatch), so a kill at any moment leaves
@@ -78,8 +80,9 @@ struct GraspRow {
 // generator writes: face outside 0..5, a negative candidate or preshape, a non-finite number, a
 // blob of the wrong size, an X_OE whose rotation is not orthonormal with determinant +1, q outside
 // the BarrettHand's joint ranges (robot/barrett_hand.h, with a small tolerance for the simulated
-// joints' soft limits), n_planes disagreeing with the planes blob, a GWS measure out of range, or
-// contacts that are not a valid contacts.json document.
+// joints' soft limits), a hull blob that does not inflate, disagrees with n_planes or holds a
+// facet whose points span no hyperplane, a GWS measure out of range, or contacts that are not a
+// valid contacts.json document.
 GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path);
 
 // What a grasp set was made for: a stored set is used only when all of it matches.
@@ -116,7 +119,7 @@ class GraspDatabase {
   // Opens `path` (see OpenMode). Throws core::InputError naming the file when it is missing
   // (kReadOnly, kReadWrite), is not an SQLite file, is corrupt (PRAGMA quick_check), is not a
   // wrenchgrasp grasp database (application id, meta.format, a missing table or column), or has
-  // another schema version.
+  // another schema version (the message names the version and the command that regenerates it).
   GraspDatabase(const std::string& path, OpenMode mode);
   ~GraspDatabase();
   GraspDatabase(const GraspDatabase&) = delete;
@@ -151,7 +154,8 @@ class GraspDatabase {
   // Marks the object's set complete (every candidate simulated).
   void MarkComplete(int64_t object_id);
 
-  // Every stored grasp of an object, by id, each through DecodeGraspRow.
+  // Every stored grasp of an object, by id, each through DecodeGraspRow (rows decoded on up to
+  // hardware_concurrency threads; the first corrupt row by id is the one reported).
   std::vector<GraspRecord> LoadGrasps(const std::string& object) const;
   std::optional<GraspRecord> LoadGrasp(int64_t id) const;
 
