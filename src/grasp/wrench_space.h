@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct GwsOptions {
   bool compute_volume = true;
 };
 
+// The six hull points (columns of the L1 hull's input, see L1HullPoints) spanning one facet.
+using FacetVertices = std::array<int, 6>;
+
 // Planes describe the hull: n_i . s <= d_i for every scaled wrench s inside, |n_i| = 1.
 struct WrenchSpace {
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> normals;  // P x 6, outward, unit
@@ -60,6 +64,11 @@ struct WrenchSpace {
   core::Status status;
   // Why the grasp is not force closure (empty when it is).
   std::string reason;
+  // L1 and full rank only (else empty): per plane, six of its facet's vertices (all of them for
+  // the simplices of the unmerged hull, the six that pin the plane down best for a merged facet).
+  // Six small integers instead of seven doubles, from which FacetPlanes rebuilds the plane
+  // without a hull: the grasp database stores these (grasp/hull_blob.h).
+  std::vector<FacetVertices> facets;
 
   int n_planes() const { return static_cast<int>(offsets.size()); }
 };
@@ -69,6 +78,31 @@ struct WrenchSpace {
 // force closure; invalid contacts (NaN, non-unit normal) give a failed status. qhull errors are
 // caught and reported in status.
 WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options = {});
+
+// The planes through facets of the L1 GWS of a contact set: its hull points (the origin, column
+// 0, and every primitive wrench in scaled coordinates, pruned as `options` says: the points
+// BuildWrenchSpace hulls) and the plane through any six of them.
+class FacetPlanes {
+ public:
+  explicit FacetPlanes(const ContactSet& set, const GwsOptions& options = {});
+  // Empty, or why the set has no hull points (an invalid contact or centre of mass).
+  const std::string& error() const { return error_; }
+  int n_points() const { return static_cast<int>(points_.cols()); }
+  double torque_scale() const { return torque_scale_; }
+  // The plane n.s <= d through the six points `f`: unit n, oriented so that the points' centroid
+  // is inside, d snapped to 0 as BuildWrenchSpace snaps it. Found as the null vector of the 6 x 7
+  // system [p_k^T, -1] [n; d] = 0, so equal to qhull's plane through the same points to
+  // round-off when the six are well apart. False when an index is out of range or the points
+  // span no hyperplane.
+  bool Plane(const FacetVertices& f, Eigen::Matrix<double, 6, 1>& n, double& d) const;
+
+ private:
+  std::string error_;
+  double torque_scale_ = 1;
+  WrenchMatrix points_;
+  Eigen::Matrix<double, 6, 1> centroid_;
+  double scale_ = 0;
+};
 
 // Lower level: the GWS of primitive wrenches given per contact (physical units, columns
 // [f; tau]) with an explicit torque scale > 0.
