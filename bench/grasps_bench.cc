@@ -36,25 +36,49 @@ core::ObjectSpec Box() {
   return o;
 }
 
+// Arg 1 of both benchmarks: 0 = the generator as shipped (GraspGenerator::Mode::kFast), 1 = the
+// reference mode without the closing probe (the algorithm before it; the same grasps).
+GraspGenerator::Mode ModeArg(int64_t arg) {
+  return arg ? GraspGenerator::Mode::kReference : GraspGenerator::Mode::kFast;
+}
+
 void BM_SimulateCandidate(benchmark::State& state) {
   GeneratorParams params;
   params.close_velocity = 0.1 * static_cast<double>(state.range(0));  // [rad/s] x 10
   const std::vector<grasp::GraspCandidate> candidates = EnumerateCandidates(Box(), params);
-  GraspGenerator generator(Box(), params);
+  GraspGenerator generator(Box(), params, ModeArg(state.range(1)));
   size_t i = 0;
-  int64_t n = 0, grasps = 0;
+  int64_t n = 0, grasps = 0, rejected = 0;
   for (auto _ : state) {
     const grasp::CandidateResult r = generator.Simulate(candidates[i]);
     grasps += r.grasp.has_value();
+    rejected += r.outcome == grasp::CandidateOutcome::kTooFewContacts;
     i = (i + 37) % candidates.size();  // stride over faces, rolls, preshapes and standoffs
     ++n;
   }
+  const GeneratorStats& s = generator.stats();
+  const double dt_ms = 1e3 * s.timestep;
   state.SetItemsProcessed(n);
-  state.counters["steps_per_candidate"] = double(generator.steps()) / n;
+  state.counters["steps_per_candidate"] = double(s.steps()) / n;
+  state.counters["sim_ms_approach"] = dt_ms * s.approach_steps / n;
+  state.counters["sim_ms_backoff"] = dt_ms * s.backoff_steps / n;
+  state.counters["sim_ms_close"] = dt_ms * s.close_steps / n;
+  state.counters["sweep_checks"] = double(s.sweep_checks) / n;
+  state.counters["probe_checks"] = double(s.probe_checks) / n;
   state.counters["grasp_share"] = double(grasps) / n;
+  state.counters["rejected_share"] = double(rejected) / n;
+  state.counters["probe_rejects"] = double(s.probe_rejects) / n;
+  state.counters["probe_violations"] = double(s.probe_violations);
 }
-// the default closing velocity (2 rad/s, near the BH8-280's ~2.4 rad/s) and a faster one
-BENCHMARK(BM_SimulateCandidate)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+// the default closing velocity (2 rad/s, near the BH8-280's ~2.4 rad/s) and a faster one, each
+// as shipped and in the reference mode; 336 distinct candidates (a quarter of the grid) each
+BENCHMARK(BM_SimulateCandidate)
+    ->Args({20, 0})
+    ->Args({20, 1})
+    ->Args({40, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(336);
 
 void BM_Generate(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
@@ -70,6 +94,7 @@ void BM_Generate(benchmark::State& state) {
     GenerateOptions options;
     options.jobs = jobs;
     options.limit = 336;  // a quarter of the grid: faces +x and half of -x
+    options.mode = ModeArg(state.range(1));
     report = GenerateGrasps(db, Box(), params, options);
     state.PauseTiming();
     bytes = db.FileBytes();
@@ -81,8 +106,16 @@ void BM_Generate(benchmark::State& state) {
   state.counters["bytes_per_grasp"] = report.grasps ? double(bytes) / report.grasps : 0;
   state.counters["force_closure_share"] = double(report.force_closure) / report.simulated;
   state.counters["grasp_share"] = double(report.grasps) / report.simulated;
+  state.counters["probe_rejects"] = double(report.stats.probe_rejects);
 }
-BENCHMARK(BM_Generate)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Generate)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace wg::sim

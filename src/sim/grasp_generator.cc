@@ -54,6 +54,12 @@ std::string PartOf(const std::string& body) {
     if (body.find(std::string("_") + f + "_") != std::string::npos) return f;
   return "palm";
 }
+unsigned PartBit(const std::string& part) {
+  if (part == "f1") return kF1Bit;
+  if (part == "f2") return kF2Bit;
+  if (part == "f3") return kF3Bit;
+  return kPalmBit;
+}
 
 // The hand-object contacts at stall above the force threshold, merged per hand part: contacts of
 // one part within merge_distance of the part's first one become one, at their force-weighted
@@ -123,6 +129,12 @@ std::string Fmt(const Eigen::VectorXd& v) {
 }
 
 }  // namespace
+
+int CountPartBits(unsigned mask) {
+  int n = 0;
+  for (unsigned bit : {kPalmBit, kF1Bit, kF2Bit, kF3Bit}) n += (mask & bit) != 0;
+  return n;
+}
 
 nlohmann::json GeneratorParams::ToJson() const {
   nlohmann::json j;
@@ -260,18 +272,23 @@ grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorPa
   return MakeObjectKey(object, CurrentGraspSetInputs(params));
 }
 
-GraspGenerator::GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params)
+GraspGenerator::GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params,
+                               Mode mode)
     : object_(object),
       params_(params),
+      mode_(mode),
       sim_(std::make_unique<HandSimulation>(object, false, params.hand)) {
   FindJoints();
+  MakeProbe();
 }
 
 GraspGenerator::GraspGenerator(const GraspGenerator& other)
     : object_(other.object_),
       params_(other.params_),
+      mode_(other.mode_),
       sim_(std::make_unique<HandSimulation>(*other.sim_)) {
   FindJoints();
+  MakeProbe();
 }
 
 void GraspGenerator::FindJoints() {
@@ -281,6 +298,66 @@ void GraspGenerator::FindJoints() {
   for (int k = 1; k <= 3; ++k)
     for (const char* j : {"_proximal_joint", "_distal_joint"})
       finger_dofs_.push_back(m->jnt_dofadr[HandJoint(m, "hand_f" + std::to_string(k) + j)]);
+  for (int k = 0; k < 3; ++k) {
+    const std::string f = "hand_f" + std::to_string(k + 1);
+    prox_qpos_[k] = m->jnt_qposadr[HandJoint(m, f + "_proximal_joint")];
+    dist_qpos_[k] = m->jnt_qposadr[HandJoint(m, f + "_distal_joint")];
+  }
+}
+
+void GraspGenerator::MakeProbe() {
+  // a copy of the model whose object geoms have the probe's margin: MuJoCo then reports every
+  // hand-object pair closer than the margin as a contact (with its distance), which is the test
+  const mjModel* m = sim_->model();
+  probe_model_ = ModelPtr(mj_copyModel(nullptr, m));
+  const int object_body = m->nbody - 1;  // the object is composed last (hand_simulation.cc)
+  for (int g = 0; g < m->ngeom; ++g)
+    if (m->geom_bodyid[g] == object_body) probe_model_->geom_margin[g] = kProbeMargin;
+  probe_data_ = DataPtr(mj_makeData(probe_model_.get()));
+  stats_.timestep = m->opt.timestep;
+  part_of_body_.assign(m->nbody, 0);
+  for (int b = 0; b < m->nbody; ++b) {
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (b != object_body && name && std::string(name).rfind("hand_", 0) == 0)
+      part_of_body_[b] = PartBit(PartOf(name));
+  }
+}
+
+unsigned GraspGenerator::PartsInReachWhileClosing() {
+  const mjModel* m = probe_model_.get();
+  mjData* d = probe_data_.get();
+  const mjData* live = sim_->data();
+  mju_copy(d->qpos, live->qpos, m->nq);
+  mju_copy(d->mocap_pos, live->mocap_pos, 3 * m->nmocap);
+  mju_copy(d->mocap_quat, live->mocap_quat, 4 * m->nmocap);
+  // every finger goes from where it is to the closing target, its distal coupled, in steps of at
+  // most kProbeStep: a free finger follows this path, a finger that meets the object is flagged
+  std::array<double, 3> q0{};
+  double travel = 0;
+  for (int k = 0; k < 3; ++k) {
+    q0[k] = live->qpos[prox_qpos_[k]];
+    travel = std::max(travel, kProximalMax - q0[k]);
+  }
+  const int samples = 1 + static_cast<int>(std::ceil(std::max(0.0, travel) / kProbeStep));
+  const int object_body = m->nbody - 1;
+  unsigned parts = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double s = samples > 1 ? double(i) / (samples - 1) : 1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double q = q0[k] + s * std::max(0.0, kProximalMax - q0[k]);
+      d->qpos[prox_qpos_[k]] = q;
+      d->qpos[dist_qpos_[k]] = robot::barrett::CoupledDistal(q);
+    }
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+    ++stats_.probe_checks;
+    for (int c = 0; c < d->ncon; ++c) {
+      const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
+      if (b1 == object_body) parts |= part_of_body_[b2];
+      if (b2 == object_body) parts |= part_of_body_[b1];
+    }
+  }
+  return parts;
 }
 
 bool GraspGenerator::TouchesObject() {
@@ -308,6 +385,7 @@ void GraspGenerator::PlaceForSweep(const grasp::GraspCandidate& c) {
 }
 
 bool GraspGenerator::TouchesAt(double gap) {
+  ++stats_.sweep_checks;
   ShiftHand(kSweepStart - gap);
   mj_kinematics(sim_->model(), sim_->data());
   mj_collision(sim_->model(), sim_->data());
@@ -353,7 +431,7 @@ std::optional<double> GraspGenerator::Approach(const grasp::GraspCandidate& c, d
     gap -= params_.approach_speed * dt;
     sim_->SetHandTarget(CandidatePose(object_, c, gap));
     sim_->Step();
-    ++steps_;
+    ++stats_.approach_steps;
     if (TouchesObject()) return gap;
   }
   return std::nullopt;
@@ -374,7 +452,7 @@ void GraspGenerator::BackOff(const grasp::GraspCandidate& c, double touch_gap) {
     target.translation() = p_touch - s * z_E;
     hs.SetHandTarget(target);
     hs.Step();
-    ++steps_;
+    ++stats_.backoff_steps;
   }
 }
 
@@ -389,7 +467,7 @@ void GraspGenerator::CloseUntilStall(double spread) {
   double t = 0, still = 0;
   while (t < params_.close_timeout) {
     hs.Step();
-    ++steps_;
+    ++stats_.close_steps;
     t += dt;
     double fastest = 0;
     for (int dof : finger_dofs_) fastest = std::max(fastest, std::abs(hs.data()->qvel[dof]));
@@ -443,16 +521,26 @@ grasp::CandidateOutcome GraspGenerator::SimulateCandidate(
   if (!contact_gap) return grasp::CandidateOutcome::kNoTouch;
   // 3. back off by the standoff from the actual touch position
   BackOff(c, *contact_gap);
-  // 4. close the fingers with the gripper model until they stall
+  // 4. close the fingers with the gripper model until they stall, unless the probe shows that
+  // fewer than two parts can touch (closing would end with kTooFewContacts, a second later)
+  const unsigned in_reach = PartsInReachWhileClosing();
+  if (CountPartBits(in_reach) < 2) {
+    ++stats_.probe_rejects;
+    if (mode_ == Mode::kFast) return grasp::CandidateOutcome::kTooFewContacts;
+  }
   CloseUntilStall(params_.preshapes[c.preshape](0));
   // 5. contacts at stall, merged per hand part; a grasp needs two parts
   const std::vector<PartContact> merged = MergeByPart(sim_->Contacts(), params_);
+  unsigned touching = 0;
+  for (const PartContact& mg : merged) touching |= PartBit(mg.part);
+  if ((touching & ~in_reach) != 0) ++stats_.probe_violations;
   if (CountParts(merged) < 2) return grasp::CandidateOutcome::kTooFewContacts;
   *record = RecordAtStall(c, merged);
   return grasp::CandidateOutcome::kGrasp;
 }
 
 grasp::CandidateResult GraspGenerator::Simulate(const grasp::GraspCandidate& c) {
+  ++stats_.candidates;
   grasp::CandidateResult result;
   result.index = c.index;
   try {
@@ -490,7 +578,7 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   const int jobs = std::max(1, std::min<int>(options.jobs, std::max<size_t>(1, todo.size())));
   std::vector<std::unique_ptr<GraspGenerator>> generators;
   if (!todo.empty()) {
-    generators.push_back(std::make_unique<GraspGenerator>(object, params));
+    generators.push_back(std::make_unique<GraspGenerator>(object, params, options.mode));
     for (int w = 1; w < jobs; ++w)
       generators.push_back(std::make_unique<GraspGenerator>(*generators[0]));
   }
@@ -581,7 +669,20 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   stop = true;
   for (auto& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
-  for (const auto& g : generators) report.steps += g->steps();
+  for (const auto& g : generators) {
+    const GeneratorStats& s = g->stats();
+    GeneratorStats& sum = report.stats;
+    sum.timestep = s.timestep;
+    sum.candidates += s.candidates;
+    sum.approach_steps += s.approach_steps;
+    sum.backoff_steps += s.backoff_steps;
+    sum.close_steps += s.close_steps;
+    sum.sweep_checks += s.sweep_checks;
+    sum.probe_checks += s.probe_checks;
+    sum.probe_rejects += s.probe_rejects;
+    sum.probe_violations += s.probe_violations;
+  }
+  report.steps = report.stats.steps();
   report.complete = report.resumed + report.simulated == report.total;
   if (report.complete) db.MarkComplete(object_id);
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -19,7 +19,11 @@
 //  3. back off by the standoff from the actual touch pose at backoff_speed, settle;
 //  4. close F1-F3 with the gripper model (coupling, breakaway, current limit, worm brake) at
 //     close_velocity / close_current until every finger joint is slower than stall_speed for
-//     stall_time (or close_timeout);
+//     stall_time (or close_timeout). Before closing, a kinematic probe sweeps the fingers along
+//     their free closing path (proximal to its limit, distal coupled) with the object's collision
+//     margin widened to kProbeMargin: a candidate where fewer than two hand parts come that close
+//     to the object cannot end with two parts touching, so it is rejected without closing (the
+//     result is the one closing would give: see the README and the reference-mode test);
 //  5. record the hand-object contacts at stall with a normal force above min_contact_force,
 //     merging those of one hand part closer than merge_distance (force-weighted); fewer than two
 //     parts (palm, F1, F2, F3) touching rejects the candidate. X_OE is the actual hand pose.
@@ -27,6 +31,7 @@
 // r_max = half the object's diagonal, no pruning beyond duplicates) is built from the contacts.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -108,6 +113,32 @@ grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GraspSetInp
 // MakeObjectKey(object, CurrentGraspSetInputs(params)).
 grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params);
 
+// The closing probe (GraspGenerator::Simulate, step 4). Margin: a hand part that never comes
+// within this distance of the object along its free closing path does not touch it while closing;
+// it covers the probe's sampling (a finger point moves at most 0.16 m/rad x kProbeStep = 8 mm
+// between samples, so it stays >= 6 mm clear in between) and the dynamic deviations from the
+// kinematic path (the weld's sag, the coupling's slack: well below a millimetre).
+constexpr double kProbeMargin = 0.010;  // [m]
+constexpr double kProbeStep = 0.05;     // [rad] proximal angle between probe samples
+
+// Hand parts as bits of a mask: palm (with knuckles and mount), F1, F2, F3.
+enum HandPartBit : unsigned { kPalmBit = 1, kF1Bit = 2, kF2Bit = 4, kF3Bit = 8 };
+int CountPartBits(unsigned mask);
+
+// Where a generator's work went (GraspGenerator::stats()): the benchmark reports it per candidate.
+struct GeneratorStats {
+  int64_t candidates = 0;
+  int64_t approach_steps = 0, backoff_steps = 0, close_steps = 0;  // physics steps by phase
+  int64_t sweep_checks = 0, probe_checks = 0;  // kinematic collision checks (no physics step)
+  // rejected by the closing probe without closing (kReference: closed all the same)
+  int64_t probe_rejects = 0;
+  // reference mode only: candidates closed whose touching parts the probe had not flagged (the
+  // probe would have been wrong about them); must stay 0
+  int64_t probe_violations = 0;
+  double timestep = 0;  // [s] of one physics step
+  int64_t steps() const { return approach_steps + backoff_steps + close_steps; }
+};
+
 // The hand-object contacts of one hand part at stall, merged (GraspGenerator::Simulate, step 5).
 struct PartContact {
   std::string part;                                 // "palm", "f1", "f2" or "f3"
@@ -122,18 +153,29 @@ struct PartContact {
 // The result of a candidate depends on the candidate alone (the simulation is reset for each).
 class GraspGenerator {
  public:
+  // How a candidate is simulated. kFast rejects by the closing probe; kReference closes every
+  // candidate to its stall (the algorithm without the probe: the tests compare the two) and
+  // counts the probe's violations.
+  enum class Mode { kFast, kReference };
   // Compiles the hand-only model. Throws core::InputError for a bad object or model file.
-  GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params);
+  GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params,
+                 Mode mode = Mode::kFast);
   // A generator on an independent copy of `other`'s model (cheaper than compiling).
   GraspGenerator(const GraspGenerator& other);
 
   grasp::CandidateResult Simulate(const grasp::GraspCandidate& c);
   HandSimulation& simulation() { return *sim_; }
-  int64_t steps() const { return steps_; }  // physics steps taken so far
+  int64_t steps() const { return stats_.steps(); }  // physics steps taken so far
+  const GeneratorStats& stats() const { return stats_; }
+  // The hand parts (HandPartBit) that touch the object now or come within kProbeMargin of it
+  // along the fingers' free closing path from the current state (kinematics and collisions on a
+  // scratch copy; the simulation is not changed).
+  unsigned PartsInReachWhileClosing();
 
  private:
   // The phases of Simulate, in order; each leaves the simulation where the next one starts.
   void FindJoints();
+  void MakeProbe();
   grasp::CandidateOutcome SimulateCandidate(const grasp::GraspCandidate& c,
                                             std::optional<grasp::GraspRecord>* record);
   // Places the preshaped hand at the start of the kinematic sweep along the candidate's approach.
@@ -161,10 +203,17 @@ class GraspGenerator {
 
   core::ObjectSpec object_;
   GeneratorParams params_;
+  Mode mode_ = Mode::kFast;
   std::unique_ptr<HandSimulation> sim_;
-  int64_t steps_ = 0;
+  GeneratorStats stats_;
   int free_qpos_ = 0;             // the hand's free joint in qpos
   std::vector<int> finger_dofs_;  // F1..F3 proximal and distal joints in qvel
+  // F1..F3 proximal and distal joints in qpos
+  std::array<int, 3> prox_qpos_{}, dist_qpos_{};
+  // the closing probe's model (the object's margin widened) and data, made once
+  ModelPtr probe_model_;
+  DataPtr probe_data_;
+  std::vector<unsigned> part_of_body_;  // HandPartBit of each hand body, 0 for others
   Eigen::Vector3d sweep_p0_ = Eigen::Vector3d::Zero(), sweep_z_ = Eigen::Vector3d::UnitZ();
 };
 
@@ -183,6 +232,8 @@ struct GenerateOptions {
   ProgressFn progress;  // called from the calling thread after each commit
   const std::atomic<bool>* cancel = nullptr;  // set to stop after the next commit
   int limit = -1;  // simulate at most this many candidates in this run (< 0: all)
+  // kReference: without the closing probe (the same set, slower; for the tests)
+  GraspGenerator::Mode mode = GraspGenerator::Mode::kFast;
 };
 
 struct GenerateReport {
@@ -190,6 +241,7 @@ struct GenerateReport {
   std::vector<int> outcome_counts = std::vector<int>(grasp::kNumCandidateOutcomes, 0);  // this run
   double seconds = 0;
   int64_t steps = 0;
+  GeneratorStats stats;  // summed over the workers
   bool cancelled = false;
   bool complete = false;  // every candidate of the object is done
 };

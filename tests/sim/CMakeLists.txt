@@ -17,3 +17,4 @@ wg_test(sim_scene_sanity_test SOURCES scene_sanity_test.cc LIBS wg_sim LABELS si
 wg_test(sim_divergence_test SOURCES divergence_test.cc LIBS wg_sim LABELS sim)
 wg_test(render_video_writer_test SOURCES video_writer_test.cc LIBS wg_render LABELS sim)
 wg_test(render_overlay_test SOURCES tactile_inset_test.cc LIBS wg_render wg_sim LABELS sim)
+wg_test(sim_grasp_probe_test SOURCES grasp_probe_test.cc LIBS wg_sim LABELS sim)

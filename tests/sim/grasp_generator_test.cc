@@ -22,6 +22,7 @@
 #include "core/statistics.h"
 #include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
+#include "grasp_set_compare.h"
 
 namespace wg::sim {
 namespace {
@@ -47,24 +48,10 @@ std::string TempPath(const std::string& name) {
   return p.string();
 }
 
+// Every stored field, exactly (grasp_set_compare.h).
 void ExpectSameSet(const std::vector<grasp::GraspRecord>& a,
                    const std::vector<grasp::GraspRecord>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t i = 0; i < a.size(); ++i) {
-    SCOPED_TRACE("grasp " + std::to_string(i));
-    EXPECT_EQ(a[i].id, b[i].id);
-    EXPECT_EQ(a[i].candidate.index, b[i].candidate.index);
-    EXPECT_EQ(a[i].X_OE.matrix(), b[i].X_OE.matrix());
-    EXPECT_EQ(a[i].q_gr, b[i].q_gr);
-    EXPECT_EQ(a[i].q_gr_distal, b[i].q_gr_distal);
-    ASSERT_EQ(a[i].contacts.contacts.size(), b[i].contacts.contacts.size());
-    for (size_t k = 0; k < a[i].contacts.contacts.size(); ++k) {
-      EXPECT_EQ(a[i].contacts.contacts[k].p, b[i].contacts.contacts[k].p);
-      EXPECT_EQ(a[i].contacts.contacts[k].n, b[i].contacts.contacts[k].n);
-    }
-    EXPECT_EQ(a[i].gws.offsets, b[i].gws.offsets);
-    EXPECT_EQ(a[i].gws.force_closure, b[i].gws.force_closure);
-  }
+  EXPECT_EQ(testing::FirstSetDifference(a, b), "");
 }
 
 // One reference run (jobs 1) shared by the tests below. ctest runs each test in its own process,
