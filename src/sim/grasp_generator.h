@@ -113,13 +113,15 @@ grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GraspSetInp
 // MakeObjectKey(object, CurrentGraspSetInputs(params)).
 grasp::ObjectKey MakeObjectKey(const core::ObjectSpec& object, const GeneratorParams& params);
 
-// The closing probe (GraspGenerator::Simulate, step 4). Margin: a hand part that never comes
-// within this distance of the object along its free closing path does not touch it while closing;
-// it covers the probe's sampling (a finger point moves at most 0.16 m/rad x kProbeStep = 8 mm
-// between samples, so it stays >= 6 mm clear in between) and the dynamic deviations from the
-// kinematic path (the weld's sag, the coupling's slack: well below a millimetre).
-constexpr double kProbeMargin = 0.010;  // [m]
-constexpr double kProbeStep = 0.05;     // [rad] proximal angle between probe samples
+// The closing probe (GraspGenerator::Simulate, step 4). A hand part that never comes within
+// kProbeMargin of the object along its free closing path does not touch it while closing. Why the
+// margin suffices: a finger point is at most 0.157 m from the proximal axis (0.135 m, plus the
+// distal's third of the turn at 0.065 m), so between samples kProbeStep apart it stays within
+// 0.157 x 0.02 / 2 = 1.6 mm of a sampled position, which leaves 1.4 mm for the dynamic deviation
+// from the kinematic path: measured at most 0.48 mm of hand sag on its weld and 0.4 mrad of
+// distal coupling slack (0.03 mm) over the coarse grid.
+constexpr double kProbeMargin = 0.003;  // [m]
+constexpr double kProbeStep = 0.02;     // [rad] proximal angle between probe samples
 
 // Hand parts as bits of a mask: palm (with knuckles and mount), F1, F2, F3.
 enum HandPartBit : unsigned { kPalmBit = 1, kF1Bit = 2, kF2Bit = 4, kF3Bit = 8 };

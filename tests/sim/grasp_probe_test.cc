@@ -48,11 +48,10 @@ TEST(ClosingProbe, NothingIsInReachFarFromTheObjectAndThePalmOnlyWithinTheMargin
   const std::vector<double> before = Qpos(g);
   EXPECT_EQ(g.PartsInReachWhileClosing(), 0u);
   EXPECT_EQ(Qpos(g), before) << "the probe must not move the simulated hand";
-  // the palm 5 mm before the long face (inside the 10 mm margin): the palm is in reach
-  g.simulation().PlaceHand(CandidatePose(Box(), OnFace(0, 0, 1), 0.005), open);
+  // the palm half the margin before the long face is in reach, twice the margin before it not
+  g.simulation().PlaceHand(CandidatePose(Box(), OnFace(0, 0, 1), 0.5 * kProbeMargin), open);
   EXPECT_NE(g.PartsInReachWhileClosing() & kPalmBit, 0u);
-  // 15 mm before the face the palm is out of reach
-  g.simulation().PlaceHand(CandidatePose(Box(), OnFace(0, 0, 1), 0.015), open);
+  g.simulation().PlaceHand(CandidatePose(Box(), OnFace(0, 0, 1), 2 * kProbeMargin), open);
   EXPECT_EQ(g.PartsInReachWhileClosing() & kPalmBit, 0u);
   EXPECT_EQ(CountPartBits(kPalmBit | kF3Bit), 2);
   EXPECT_GT(g.stats().probe_checks, 3 * 30) << "each probe samples the whole closing path";
