@@ -1,22 +1,25 @@
 // Grasp generation throughput on the paper's 0.06 x 0.06 x 0.20 m cuboid with the default
-// generator parameters (0.03 m rays, 4 rolls, 3 preshapes, 2 standoffs: 1344 candidates).
-//   BM_SimulateCandidate/v: one generator on one thread, closing at v / 10 rad/s, candidates taken
-//   evenly over the whole grid
-//     -> candidates per second per core (items_per_second), physics steps per candidate.
-//   BM_Generate/jobs: GenerateGrasps into a fresh database for the first `kSubset` candidates of
-//     an evenly strided grid -> candidates/s and grasps/s, database bytes per grasp, share of
-//     candidates that end in force closure.
+// generator parameters (0.03 m rays, 4 rolls, 3 preshapes, 2 standoffs: 1344 candidates). The
+// second argument of each: 0 = the generator as shipped (with the closing probe), 1 = its
+// reference mode (every candidate closed to the stall: the code before the probe, same grasps).
+//   BM_SimulateCandidate/v/mode: one generator on one thread, closing at v / 10 rad/s, 336
+//     distinct candidates taken evenly over the whole grid -> candidates per second per core
+//     (items_per_second, CPU time), physics steps and simulated ms per candidate by phase, probe
+//     checks per candidate, share rejected by the probe, probe violations (must be 0).
+//   BM_Generate/jobs/mode: GenerateGrasps into a fresh database for the first 336 candidates
+//     (faces +x and half of -x) -> candidates/s and grasps/s (wall), database bytes per grasp,
+//     share of candidates in force closure.
 //
-// Measured (2 shared cores, Release, load ~1.5), `build/bench/grasps_bench`:
-//   BM_SimulateCandidate/20: 30.0 ms/candidate = 33.3 candidates/s per core, 1023 steps each
-//   BM_SimulateCandidate/40: 21.0 ms/candidate = 47.5 candidates/s per core, 580 steps each
-//   BM_Generate/1 (336 candidates): 30.4 candidates/s, 23.2 grasps/s
-//   BM_Generate/2 (336 candidates): 58.9 candidates/s, 45.0 grasps/s, 38.1 kB per grasp,
-//     53 % of candidates force closure, 76 % give a grasp
-// The whole default grid with the CLI (`wrenchgrasp grasps generate --scenario
-// scenes/lift_up.yaml --db full.sqlite --jobs 2`): 1344 candidates in 22.0 s (61.2 /s), 1064
-// grasps (48.5 /s), 783 force closure (58 % of candidates), 40.7 MB (38.2 kB per grasp; the GWS
-// planes, ~650 x 7 doubles on average, are most of it).
+// Measured in one sitting (2 cores, Release, while other builds kept the load average at 7-9, so
+// the wall figures are half what an idle machine gives; the CPU-time figures hold):
+//   BM_SimulateCandidate/20/1: 27.2 ms CPU/candidate = 36.7 candidates/s per core, 1020 steps
+//   BM_SimulateCandidate/20/0: 24.2 ms CPU/candidate = 41.3 candidates/s per core, 791 steps
+//     (closing 960 -> 731 simulated ms per candidate; 21.7 % of candidates rejected by the
+//     probe out of 26.2 % rejected; 107 probe checks per candidate)
+//   BM_SimulateCandidate/40/1 -> /40/0: 58.8 -> 65.3 candidates/s per core, 579 -> 455 steps
+//   BM_Generate/1 (336 candidates): 16.4 -> 20.9 candidates/s (wall, loaded)
+//   BM_Generate/2 (336 candidates): 18.6 -> 17.4 candidates/s (wall, loaded: no second core
+//     was free), 38.1 kB per grasp, 53 % of candidates force closure, 76 % give a grasp
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
