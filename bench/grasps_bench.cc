@@ -83,6 +83,21 @@ BENCHMARK(BM_SimulateCandidate)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(336);
 
+// The closing probe alone, from the open hand 5 mm before the +x face (samples the whole path).
+void BM_ClosingProbe(benchmark::State& state) {
+  const GeneratorParams params;
+  GraspGenerator generator(Box(), params);
+  grasp::GraspCandidate c;
+  c.preshape = 1;
+  generator.simulation().PlaceHand(CandidatePose(Box(), c, 0.005), params.preshapes[1]);
+  unsigned parts = 0;
+  for (auto _ : state) parts |= generator.PartsInReachWhileClosing();
+  benchmark::DoNotOptimize(parts);
+  state.counters["checks_per_probe"] =
+      double(generator.stats().probe_checks) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ClosingProbe)->Unit(benchmark::kMicrosecond);
+
 void BM_Generate(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   const GeneratorParams params;

@@ -305,6 +305,18 @@ void GraspGenerator::FindJoints() {
   }
 }
 
+bool GraspGenerator::AnyHandGeomNear(const mjModel* m, const mjData* d, double margin) const {
+  // bounding spheres against the object's box (object frame = world): when every hand geom's
+  // sphere stays `margin` clear of the box, mj_collision can report no hand-object contact
+  const Eigen::Vector3d half = 0.5 * object_.size;
+  for (int g : hand_geoms_) {
+    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
+    const double outside = (p.cwiseAbs() - half).cwiseMax(0.0).norm();
+    if (outside < m->geom_rbound[g] + margin) return true;
+  }
+  return false;
+}
+
 void GraspGenerator::MakeProbe() {
   // a copy of the model whose object geoms have the probe's margin: MuJoCo then reports every
   // hand-object pair closer than the margin as a contact (with its distance), which is the test
@@ -321,9 +333,13 @@ void GraspGenerator::MakeProbe() {
     if (b != object_body && name && std::string(name).rfind("hand_", 0) == 0)
       part_of_body_[b] = PartBit(PartOf(name));
   }
+  hand_geoms_.clear();
+  for (int g = 0; g < m->ngeom; ++g)
+    if (part_of_body_[m->geom_bodyid[g]] != 0 && (m->geom_contype[g] || m->geom_conaffinity[g]))
+      hand_geoms_.push_back(g);
 }
 
-unsigned GraspGenerator::PartsInReachWhileClosing() {
+unsigned GraspGenerator::PartsInReachWhileClosing(int enough) {
   const mjModel* m = probe_model_.get();
   mjData* d = probe_data_.get();
   const mjData* live = sim_->data();
@@ -341,7 +357,7 @@ unsigned GraspGenerator::PartsInReachWhileClosing() {
   const int samples = 1 + static_cast<int>(std::ceil(std::max(0.0, travel) / kProbeStep));
   const int object_body = m->nbody - 1;
   unsigned parts = 0;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < samples && CountPartBits(parts) < enough; ++i) {
     const double s = samples > 1 ? double(i) / (samples - 1) : 1.0;
     for (int k = 0; k < 3; ++k) {
       const double q = q0[k] + s * std::max(0.0, kProximalMax - q0[k]);
@@ -349,8 +365,9 @@ unsigned GraspGenerator::PartsInReachWhileClosing() {
       d->qpos[dist_qpos_[k]] = robot::barrett::CoupledDistal(q);
     }
     mj_kinematics(m, d);
-    mj_collision(m, d);
     ++stats_.probe_checks;
+    if (!AnyHandGeomNear(m, d, kProbeMargin)) continue;
+    mj_collision(m, d);
     for (int c = 0; c < d->ncon; ++c) {
       const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
       if (b1 == object_body) parts |= part_of_body_[b2];
@@ -388,6 +405,9 @@ bool GraspGenerator::TouchesAt(double gap) {
   ++stats_.sweep_checks;
   ShiftHand(kSweepStart - gap);
   mj_kinematics(sim_->model(), sim_->data());
+  // far from the object there is nothing to collide (the sweep's contacts are only read here:
+  // MoveToStart's mj_forward recomputes them)
+  if (mode_ != Mode::kReference && !AnyHandGeomNear(sim_->model(), sim_->data(), 0.0)) return false;
   mj_collision(sim_->model(), sim_->data());
   return TouchesObject();
 }
@@ -523,17 +543,21 @@ grasp::CandidateOutcome GraspGenerator::SimulateCandidate(
   BackOff(c, *contact_gap);
   // 4. close the fingers with the gripper model until they stall, unless the probe shows that
   // fewer than two parts can touch (closing would end with kTooFewContacts, a second later)
-  const unsigned in_reach = PartsInReachWhileClosing();
-  if (CountPartBits(in_reach) < 2) {
-    ++stats_.probe_rejects;
-    if (mode_ == Mode::kFast) return grasp::CandidateOutcome::kTooFewContacts;
+  unsigned in_reach = 0;
+  if (mode_ != Mode::kReference) {
+    // kFast needs to know only whether two parts are in reach
+    in_reach = PartsInReachWhileClosing(mode_ == Mode::kFast ? 2 : 4);
+    if (CountPartBits(in_reach) < 2) {
+      ++stats_.probe_rejects;
+      if (mode_ == Mode::kFast) return grasp::CandidateOutcome::kTooFewContacts;
+    }
   }
   CloseUntilStall(params_.preshapes[c.preshape](0));
   // 5. contacts at stall, merged per hand part; a grasp needs two parts
   const std::vector<PartContact> merged = MergeByPart(sim_->Contacts(), params_);
   unsigned touching = 0;
   for (const PartContact& mg : merged) touching |= PartBit(mg.part);
-  if ((touching & ~in_reach) != 0) ++stats_.probe_violations;
+  if (mode_ == Mode::kChecked && (touching & ~in_reach) != 0) ++stats_.probe_violations;
   if (CountParts(merged) < 2) return grasp::CandidateOutcome::kTooFewContacts;
   *record = RecordAtStall(c, merged);
   return grasp::CandidateOutcome::kGrasp;

@@ -132,10 +132,10 @@ struct GeneratorStats {
   int64_t candidates = 0;
   int64_t approach_steps = 0, backoff_steps = 0, close_steps = 0;  // physics steps by phase
   int64_t sweep_checks = 0, probe_checks = 0;  // kinematic collision checks (no physics step)
-  // rejected by the closing probe without closing (kReference: closed all the same)
+  // rejected by the closing probe without closing (kChecked: would be; closed all the same)
   int64_t probe_rejects = 0;
-  // reference mode only: candidates closed whose touching parts the probe had not flagged (the
-  // probe would have been wrong about them); must stay 0
+  // kChecked only: candidates closed whose touching parts the probe had not flagged (it would
+  // have been wrong about them); must stay 0
   int64_t probe_violations = 0;
   double timestep = 0;  // [s] of one physics step
   int64_t steps() const { return approach_steps + backoff_steps + close_steps; }
@@ -156,9 +156,10 @@ struct PartContact {
 class GraspGenerator {
  public:
   // How a candidate is simulated. kFast rejects by the closing probe; kReference closes every
-  // candidate to its stall (the algorithm without the probe: the tests compare the two) and
-  // counts the probe's violations.
-  enum class Mode { kFast, kReference };
+  // candidate to its stall without probing (the algorithm before the probe: the tests and the
+  // benchmark compare the two); kChecked closes every candidate too, after a full probe whose
+  // would-be rejects and violations it counts (the probe's test).
+  enum class Mode { kFast, kReference, kChecked };
   // Compiles the hand-only model. Throws core::InputError for a bad object or model file.
   GraspGenerator(const core::ObjectSpec& object, const GeneratorParams& params,
                  Mode mode = Mode::kFast);
@@ -171,13 +172,16 @@ class GraspGenerator {
   const GeneratorStats& stats() const { return stats_; }
   // The hand parts (HandPartBit) that touch the object now or come within kProbeMargin of it
   // along the fingers' free closing path from the current state (kinematics and collisions on a
-  // scratch copy; the simulation is not changed).
-  unsigned PartsInReachWhileClosing();
+  // scratch copy; the simulation is not changed). Stops early once `enough` parts are found.
+  unsigned PartsInReachWhileClosing(int enough = 4);
 
  private:
   // The phases of Simulate, in order; each leaves the simulation where the next one starts.
   void FindJoints();
   void MakeProbe();
+  // Whether a hand geom's bounding sphere comes within `margin` of the object's box, after the
+  // kinematics of `d` (a cheap test that decides when mj_collision can be skipped).
+  bool AnyHandGeomNear(const mjModel* m, const mjData* d, double margin) const;
   grasp::CandidateOutcome SimulateCandidate(const grasp::GraspCandidate& c,
                                             std::optional<grasp::GraspRecord>* record);
   // Places the preshaped hand at the start of the kinematic sweep along the candidate's approach.
@@ -216,6 +220,7 @@ class GraspGenerator {
   ModelPtr probe_model_;
   DataPtr probe_data_;
   std::vector<unsigned> part_of_body_;  // HandPartBit of each hand body, 0 for others
+  std::vector<int> hand_geoms_;         // the hand's colliding geoms
   Eigen::Vector3d sweep_p0_ = Eigen::Vector3d::Zero(), sweep_z_ = Eigen::Vector3d::UnitZ();
 };
 

@@ -58,14 +58,16 @@ TEST(ClosingProbe, NothingIsInReachFarFromTheObjectAndThePalmOnlyWithinTheMargin
 }
 
 TEST(ClosingProbe, FlagsEveryPartThatTouchesAtStallOverTheGrid) {
-  // in the reference mode each candidate is closed and the parts touching at stall are checked
-  // against the probe's reach (GeneratorStats::probe_violations)
+  // the reference closes every candidate without probing; the checked mode closes each too and
+  // checks the parts touching at stall against the full probe's reach (probe_violations)
   GraspGenerator reference(Box(), Coarse(), GraspGenerator::Mode::kReference);
+  GraspGenerator checked(Box(), Coarse(), GraspGenerator::Mode::kChecked);
   GraspGenerator fast(Box(), Coarse());
   int grasps = 0, rejected = 0;
   std::vector<std::string> differences;
   for (const grasp::GraspCandidate& c : EnumerateCandidates(Box(), Coarse())) {
     const grasp::CandidateResult a = reference.Simulate(c), b = fast.Simulate(c);
+    checked.Simulate(c);
     ASSERT_EQ(a.outcome, b.outcome) << "candidate " << c.index;
     ASSERT_EQ(a.grasp.has_value(), b.grasp.has_value()) << "candidate " << c.index;
     if (a.grasp) {
@@ -76,19 +78,20 @@ TEST(ClosingProbe, FlagsEveryPartThatTouchesAtStallOverTheGrid) {
     rejected += a.outcome == grasp::CandidateOutcome::kTooFewContacts;
   }
   EXPECT_TRUE(differences.empty()) << differences.front();
-  const GeneratorStats &r = reference.stats(), &f = fast.stats();
+  const GeneratorStats &r = reference.stats(), &f = fast.stats(), &k = checked.stats();
   std::printf(
       "84 candidates: %d grasps, %d rejected, %lld rejected by the probe; physics steps "
       "%lld (reference) -> %lld (probe)\n",
       grasps, rejected, static_cast<long long>(f.probe_rejects), static_cast<long long>(r.steps()),
       static_cast<long long>(f.steps()));
-  EXPECT_EQ(r.probe_violations, 0);
-  EXPECT_EQ(f.probe_violations, 0);
+  EXPECT_EQ(k.probe_violations, 0);
+  EXPECT_EQ(r.probe_checks, 0) << "the reference must not probe";
   // the probe decided something on this grid (else the comparison above proves nothing) and
   // only about candidates that closing rejects
   EXPECT_GT(f.probe_rejects, 10);
   EXPECT_LE(f.probe_rejects, rejected);
-  EXPECT_EQ(r.probe_rejects, f.probe_rejects) << "the reference counts the would-be rejects";
+  EXPECT_EQ(k.probe_rejects, f.probe_rejects) << "the checked mode counts the would-be rejects";
+  EXPECT_EQ(k.close_steps, r.close_steps);
   EXPECT_LT(f.close_steps, r.close_steps);
   EXPECT_EQ(f.approach_steps, r.approach_steps);
   EXPECT_EQ(f.backoff_steps, r.backoff_steps);
