@@ -10,16 +10,18 @@
 //     (faces +x and half of -x) -> candidates/s and grasps/s (wall), database bytes per grasp,
 //     share of candidates in force closure.
 //
-// Measured in one sitting (2 cores, Release, while other builds kept the load average at 7-9, so
-// the wall figures are half what an idle machine gives; the CPU-time figures hold):
-//   BM_SimulateCandidate/20/1: 27.2 ms CPU/candidate = 36.7 candidates/s per core, 1020 steps
-//   BM_SimulateCandidate/20/0: 24.2 ms CPU/candidate = 41.3 candidates/s per core, 791 steps
-//     (closing 960 -> 731 simulated ms per candidate; 21.7 % of candidates rejected by the
-//     probe out of 26.2 % rejected; 107 probe checks per candidate)
-//   BM_SimulateCandidate/40/1 -> /40/0: 58.8 -> 65.3 candidates/s per core, 579 -> 455 steps
-//   BM_Generate/1 (336 candidates): 16.4 -> 20.9 candidates/s (wall, loaded)
-//   BM_Generate/2 (336 candidates): 18.6 -> 17.4 candidates/s (wall, loaded: no second core
-//     was free), 38.1 kB per grasp, 53 % of candidates force closure, 76 % give a grasp
+// Measured in one sitting (2 cores, Release, while other builds kept the load average at 5-6, so
+// every figure is below an idle machine's; mode 1 -> mode 0, i.e. before -> after):
+//   BM_SimulateCandidate/20: 30.2 -> 32.9 candidates/s per core (CPU time), 1020 -> 791 steps
+//     per candidate (closing 960 -> 731 simulated ms), 21.7 % of candidates rejected by the
+//     probe of 26.2 % rejected, 57 probe checks per candidate
+//   BM_SimulateCandidate/40: 47.4 -> 63.4 candidates/s per core, 579 -> 455 steps
+//   BM_ClosingProbe: 1.4 ms for the whole path (99 checks)
+//   BM_Generate/1 (336 candidates): 28.5 -> 30.8 candidates/s (wall)
+//   BM_Generate/2 (336 candidates): 32.4 -> 37.6 candidates/s (wall; no second core was free),
+//     38.1 kB per grasp, 53 % of candidates force closure, 76 % give a grasp
+// The CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate --json`), main's binary
+// -> this one: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the same 1064 grasps.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
