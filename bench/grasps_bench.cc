@@ -1,23 +1,29 @@
 // Grasp generation throughput on the paper's 0.06 x 0.06 x 0.20 m cuboid with the default
-// generator parameters (0.03 m rays, 4 rolls, 3 preshapes, 2 standoffs: 1344 candidates).
-//   BM_SimulateCandidate/v: one generator on one thread, closing at v / 10 rad/s, candidates taken
-//   evenly over the whole grid
-//     -> candidates per second per core (items_per_second), physics steps per candidate.
-//   BM_Generate/jobs: GenerateGrasps into a fresh database for the first `kSubset` candidates of
-//     an evenly strided grid -> candidates/s and grasps/s, database bytes per grasp, share of
-//     candidates that end in force closure.
+// generator parameters (0.03 m rays, 4 rolls, 3 preshapes, 2 standoffs: 1344 candidates). The
+// second argument of each: 0 = the generator as shipped (with the closing probe), 1 = its
+// reference mode (every candidate closed to the stall: the code before the probe, same grasps).
+//   BM_SimulateCandidate/v/mode: one generator on one thread, closing at v / 10 rad/s, 336
+//     distinct candidates taken evenly over the whole grid -> candidates per second per core
+//     (items_per_second, CPU time), physics steps and simulated ms per candidate by phase, probe
+//     checks per candidate, share rejected by the probe, probe violations (must be 0).
+//   BM_Generate/jobs/mode: GenerateGrasps into a fresh database for the first 336 candidates
+//     (faces +x and half of -x) -> candidates/s and grasps/s (wall), database bytes per grasp,
+//     share of candidates in force closure.
 //
-// Measured (2 shared cores, Release, load ~1.5), `build/bench/grasps_bench`:
-//   BM_SimulateCandidate/20: 30.0 ms/candidate = 33.3 candidates/s per core, 1023 steps each
-//   BM_SimulateCandidate/40: 21.0 ms/candidate = 47.5 candidates/s per core, 580 steps each
-//   BM_Generate/1 (336 candidates): 30.4 candidates/s, 23.2 grasps/s
-//   BM_Generate/2 (336 candidates): 58.9 candidates/s, 45.0 grasps/s, 38.1 kB per grasp (schema
-//     1; schema 2 stores the planes as facets, 3.8 kB per grasp, see bench/gws_bench.cc),
-//     53 % of candidates force closure, 76 % give a grasp
-// The whole default grid with the CLI (`wrenchgrasp grasps generate --scenario
-// scenes/lift_up.yaml --db full.sqlite --jobs 2`): 1344 candidates in 22.0 s (61.2 /s), 1064
-// grasps (48.5 /s), 783 force closure (58 % of candidates), 40.7 MB with schema 1 (38.2 kB per
-// grasp, the GWS planes as ~650 x 7 doubles), 4.0 MB with schema 2 (3.8 kB per grasp).
+// Measured in one sitting (2 cores, Release, while other builds kept the load average at 5-6, so
+// every figure is below an idle machine's; mode 1 -> mode 0, i.e. before -> after):
+//   BM_SimulateCandidate/20: 30.2 -> 32.9 candidates/s per core (CPU time), 1020 -> 791 steps
+//     per candidate (closing 960 -> 731 simulated ms), 21.7 % of candidates rejected by the
+//     probe of 26.2 % rejected, 57 probe checks per candidate
+//   BM_SimulateCandidate/40: 47.4 -> 63.4 candidates/s per core, 579 -> 455 steps
+//   BM_ClosingProbe: 1.4 ms for the whole path (99 checks)
+//   BM_Generate/1 (336 candidates): 28.5 -> 30.8 candidates/s (wall)
+//   BM_Generate/2 (336 candidates): 32.4 -> 37.6 candidates/s (wall; no second core was free),
+//     38.1 kB per grasp (schema 1), 53 % of candidates force closure, 76 % give a grasp
+// The CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate --json`), main's binary
+// -> this one: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the same 1064 grasps.
+// Database size: 38.1 kB per grasp with schema 1 (the GWS planes as ~650 x 7 doubles), 3.8 kB
+// with schema 2 (the planes as hull facets, see bench/gws_bench.cc).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -37,25 +43,64 @@ core::ObjectSpec Box() {
   return o;
 }
 
+// Arg 1 of both benchmarks: 0 = the generator as shipped (GraspGenerator::Mode::kFast), 1 = the
+// reference mode without the closing probe (the algorithm before it; the same grasps).
+GraspGenerator::Mode ModeArg(int64_t arg) {
+  return arg ? GraspGenerator::Mode::kReference : GraspGenerator::Mode::kFast;
+}
+
 void BM_SimulateCandidate(benchmark::State& state) {
   GeneratorParams params;
   params.close_velocity = 0.1 * static_cast<double>(state.range(0));  // [rad/s] x 10
   const std::vector<grasp::GraspCandidate> candidates = EnumerateCandidates(Box(), params);
-  GraspGenerator generator(Box(), params);
+  GraspGenerator generator(Box(), params, ModeArg(state.range(1)));
   size_t i = 0;
-  int64_t n = 0, grasps = 0;
+  int64_t n = 0, grasps = 0, rejected = 0;
   for (auto _ : state) {
     const grasp::CandidateResult r = generator.Simulate(candidates[i]);
     grasps += r.grasp.has_value();
+    rejected += r.outcome == grasp::CandidateOutcome::kTooFewContacts;
     i = (i + 37) % candidates.size();  // stride over faces, rolls, preshapes and standoffs
     ++n;
   }
+  const GeneratorStats& s = generator.stats();
+  const double dt_ms = 1e3 * s.timestep;
   state.SetItemsProcessed(n);
-  state.counters["steps_per_candidate"] = double(generator.steps()) / n;
+  state.counters["steps_per_candidate"] = double(s.steps()) / n;
+  state.counters["sim_ms_approach"] = dt_ms * s.approach_steps / n;
+  state.counters["sim_ms_backoff"] = dt_ms * s.backoff_steps / n;
+  state.counters["sim_ms_close"] = dt_ms * s.close_steps / n;
+  state.counters["sweep_checks"] = double(s.sweep_checks) / n;
+  state.counters["probe_checks"] = double(s.probe_checks) / n;
   state.counters["grasp_share"] = double(grasps) / n;
+  state.counters["rejected_share"] = double(rejected) / n;
+  state.counters["probe_rejects"] = double(s.probe_rejects) / n;
+  state.counters["probe_violations"] = double(s.probe_violations);
 }
-// the default closing velocity (2 rad/s, near the BH8-280's ~2.4 rad/s) and a faster one
-BENCHMARK(BM_SimulateCandidate)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+// the default closing velocity (2 rad/s, near the BH8-280's ~2.4 rad/s) and a faster one, each
+// as shipped and in the reference mode; 336 distinct candidates (a quarter of the grid) each
+BENCHMARK(BM_SimulateCandidate)
+    ->Args({20, 0})
+    ->Args({20, 1})
+    ->Args({40, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(336);
+
+// The closing probe alone, from the open hand 5 mm before the +x face (samples the whole path).
+void BM_ClosingProbe(benchmark::State& state) {
+  const GeneratorParams params;
+  GraspGenerator generator(Box(), params);
+  grasp::GraspCandidate c;
+  c.preshape = 1;
+  generator.simulation().PlaceHand(CandidatePose(Box(), c, 0.005), params.preshapes[1]);
+  unsigned parts = 0;
+  for (auto _ : state) parts |= generator.PartsInReachWhileClosing();
+  benchmark::DoNotOptimize(parts);
+  state.counters["checks_per_probe"] =
+      double(generator.stats().probe_checks) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ClosingProbe)->Unit(benchmark::kMicrosecond);
 
 void BM_Generate(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
@@ -71,6 +116,7 @@ void BM_Generate(benchmark::State& state) {
     GenerateOptions options;
     options.jobs = jobs;
     options.limit = 336;  // a quarter of the grid: faces +x and half of -x
+    options.mode = ModeArg(state.range(1));
     report = GenerateGrasps(db, Box(), params, options);
     state.PauseTiming();
     bytes = db.FileBytes();
@@ -82,8 +128,16 @@ void BM_Generate(benchmark::State& state) {
   state.counters["bytes_per_grasp"] = report.grasps ? double(bytes) / report.grasps : 0;
   state.counters["force_closure_share"] = double(report.force_closure) / report.simulated;
   state.counters["grasp_share"] = double(report.grasps) / report.simulated;
+  state.counters["probe_rejects"] = double(report.stats.probe_rejects);
 }
-BENCHMARK(BM_Generate)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Generate)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace wg::sim
