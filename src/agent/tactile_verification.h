@@ -43,10 +43,17 @@ const char* VerificationMethodName(VerificationMethod m);
 
 struct VerificationParams {
   VerificationMethod method = VerificationMethod::kPads;
-  double d_max = 1.0;                 // [N/cm^2], the paper's test only
-  double contact_force = 0.25;        // [N] a pad carrying less touches nothing
-  double min_force_ratio = 0.2;       // beta / alpha force of a pad that touched at the grasp
-  double max_centroid_shift = 0.005;  // [m] of a pad's pressure centroid
+  double d_max = 1.0;            // [N/cm^2], the paper's test only
+  double contact_force = 0.25;   // [N] a pad carrying less touches nothing
+  double min_force_ratio = 0.2;  // beta / alpha force of a pad that touched at the grasp
+  // [m] of a pad's pressure centroid. Calibrated on simulated truth (bench agent on 430 variants
+  // and 28 deliberate losses run without the hand-only trial): held grasps moved a pad's centroid
+  // up to 9.2 mm with under 1 mm of object drift in the hand (the fingertips roll and the force
+  // redistributes as the load comes on), while every loss that reached B_grver with pads in
+  // contact lost a pad's contact or showed nothing at all (a flat face sliding along the pads
+  // leaves their pressure pattern unchanged). At 5 mm, 16 of 371 held grasps were false alarms
+  // and no loss was caught by the centroid; at 10 mm, none.
+  double max_centroid_shift = 0.010;
 };
 
 struct PadChange {

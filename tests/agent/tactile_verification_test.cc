@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace wg::agent {
 namespace {
 
@@ -38,20 +40,25 @@ TEST(TactileVerification, IdenticalReadingsHold) {
   EXPECT_EQ(r.pads[2].shift, 0.0);
 }
 
-TEST(TactileVerification, AContactThatMovesOneRowAlongTheFingerIsASlip) {
-  // cells 3 * row + column: row 0 -> row 1 is 6.0 mm along the finger (22.25 -> 28.25 mm)
+TEST(TactileVerification, AContactThatMovesTwoRowsAlongTheFingerIsASlip) {
+  // cells 3 * row + column: row 0 -> row 2 is 12.0 mm along the finger (22.25 -> 34.25 mm, 0.09 mm
+  // across)
   const TactileVector a = OneCell(1, 1, 10.0);
   const TactileVector b =
-      OneCell(1, 4, 10.0 * tac::FingertipCells()[1].area_cm2 / tac::FingertipCells()[4].area_cm2);
+      OneCell(1, 7, 10.0 * tac::FingertipCells()[1].area_cm2 / tac::FingertipCells()[7].area_cm2);
   const VerificationResult r = VerifyGrasp(a, b, VerificationParams{});
-  EXPECT_NEAR(r.pads[1].shift, 0.006, 1e-9);
+  EXPECT_NEAR(r.pads[1].shift, std::hypot(0.012, 0.00009), 1e-9);
   EXPECT_FALSE(r.held);
-  EXPECT_NE(r.reason.find("pad F1: the pressure centre moved 6.0 mm"), std::string::npos)
+  EXPECT_NE(r.reason.find("pad F1: the pressure centre moved 12.0 mm (at most 10.0 mm)"),
+            std::string::npos)
       << r.reason;
-  // half a row (one neighbouring column, 5.2 mm) is within a looser threshold
-  VerificationParams loose;
-  loose.max_centroid_shift = 0.0065;
-  EXPECT_TRUE(VerifyGrasp(a, b, loose).held);
+  // one row (6.0 mm) is within the default and a slip for a tighter threshold
+  const TactileVector one_row =
+      OneCell(1, 4, 10.0 * tac::FingertipCells()[1].area_cm2 / tac::FingertipCells()[4].area_cm2);
+  EXPECT_TRUE(VerifyGrasp(a, one_row, VerificationParams{}).held);
+  VerificationParams tight;
+  tight.max_centroid_shift = 0.005;
+  EXPECT_FALSE(VerifyGrasp(a, one_row, tight).held);
 }
 
 TEST(TactileVerification, LoadRedistributionWithinAFactorHoldsALostPadDoesNot) {
