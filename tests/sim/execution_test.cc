@@ -123,7 +123,6 @@ TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
   const core::Pose X_WO0 = b.sim.ObjectPose("box");
   b.exec.Start(plan, 0);
   double f_free = 0;
-  Eigen::Vector3d f_free_W = Eigen::Vector3d::Zero();
   int n_free = 0;
   core::Pose X_EO_grasp;
   bool grasped = false;
@@ -131,7 +130,6 @@ TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
     // the free hand, on its way down (action 2, the approach): the force estimate's zero
     if (b.exec.status().action == 2) {
       f_free += b.e_man.EstimatedToolWrench().head<3>().norm(), ++n_free;
-      f_free_W += b.sim.arm_state().X_WE.linear() * b.e_man.EstimatedToolWrench().head<3>();
     }
     if (b.exec.grasp() && !grasped) {
       grasped = true;
@@ -154,18 +152,24 @@ TEST(Execution, ShippedTopGraspPlanLiftsAndHoldsTheCuboid) {
   const auto drift = core::ComparePoses(X_EO_grasp, b.sim.arm_state().X_WE.inverse() * X_WO);
   EXPECT_LT(drift.position, 0.005);
   EXPECT_LT(drift.rotation, 3.0 * M_PI / 180);
-  // the estimated tool force rises by m g once the object hangs in the hand
+  // the load-data determination after Grasp found the object's weight from the joint torques,
+  // and the controller's model carries it: what is left of the estimated tool force is the
+  // difference between the identified and the true load, and the wrist F/T sensor (the
+  // simulator's truth) sees the whole weight pulling the hand down along world z
+  ASSERT_TRUE(b.exec.load() && b.exec.load()->estimate.ok);
+  EXPECT_NEAR(b.exec.load()->estimate.mass, m, 0.1 * m);
   const double rise = f_hold.head<3>().norm() - f_free / std::max(1, n_free);
-  EXPECT_NEAR(rise, m * 9.81, 0.15 * m * 9.81) << "hold " << f_hold.transpose();
-  // and it is the weight: it pulls the hand down along world z
-  const Eigen::Vector3d f_hold_W = b.sim.arm_state().X_WE.linear() * f_hold.head<3>();
-  EXPECT_NEAR(f_hold_W.z() - f_free_W.z() / std::max(1, n_free), -m * 9.81, 0.15 * m * 9.81)
-      << f_hold_W.transpose();
-  // the wrist F/T sensor (the simulator's truth) agrees with the estimate while holding
+  EXPECT_NEAR(rise, 0, 0.15 * m * 9.81) << "hold " << f_hold.transpose();
   const core::Wrench truth = b.sim.WristWrenchE();
-  EXPECT_NEAR((truth.head<3>() - f_hold.head<3>()).norm(), 0, 0.15 * m * 9.81) << truth.transpose();
+  const Eigen::Vector3d truth_W = b.sim.arm_state().X_WE.linear() * truth.head<3>();
+  EXPECT_NEAR(truth_W.z(), -m * 9.81, 0.15 * m * 9.81) << truth.transpose();
+  const Eigen::Vector3d load_W(0, 0, -b.exec.load()->estimate.mass * 9.81);
+  EXPECT_NEAR((truth_W - load_W - b.sim.arm_state().X_WE.linear() * f_hold.head<3>()).norm(), 0,
+              0.15 * m * 9.81)
+      << truth.transpose();
   std::printf(
-      "top grasp: lifted %.1f mm, drift %.2f mm / %.2f deg, force rise %.2f N (m g = %.2f N)\n",
+      "top grasp: lifted %.1f mm, drift %.2f mm / %.2f deg, tool force left %.2f N (m g = %.2f "
+      "N)\n",
       lifted * 1e3, drift.position * 1e3, drift.rotation * 180 / M_PI, rise, m * 9.81);
 }
 
