@@ -12,7 +12,10 @@ unit_tests=(core_test image_io_test robot_test grasp_test grasp_database_test pe
   collision_world_test joint_planner_test manipulation_planner_test agent_test)
 if [ "${WG_SANITIZE_SIM:-0}" = 1 ]; then unit_tests+=(sim_hand_test sim_xml_test sim_task_trial_test); fi
 if [ ! -f "$build/Makefile" ]; then
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWG_SANITIZE=address,undefined \
+  # -O1 with line tables only: sanitizer reports keep file:line, and the instrumented build, which
+  # CI makes from nothing, compiles in less time than at RelWithDebInfo (-O2, full -g)
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DCMAKE_C_FLAGS_RELEASE="-O1 -g1" -DWG_SANITIZE=address,undefined \
     -DWG_BUILD_BENCH=OFF >"$build-configure.log" 2>&1 || { cat "$build-configure.log"; exit 1; }
 fi
 cmake --build "$build" -j"${WG_JOBS:-2}" --target "${unit_tests[@]}" >"$build-build.log" 2>&1 ||

@@ -88,7 +88,8 @@ GwsBatch::GwsBatch(const std::vector<WrenchSpace>& grasps) {
 void GwsBatch::Append(Eigen::MatrixXd& m, int& rows, const Eigen::Matrix<double, 1, 6>& row) {
   if (rows == m.rows()) {
     Eigen::MatrixXd grown(std::max<Eigen::Index>(64, 2 * m.rows()), 6);
-    grown.topRows(rows) = m.topRows(rows);
+    // the first growth starts from an empty 0 x 0 matrix, whose rows are not 6 wide
+    if (rows > 0) grown.topRows(rows) = m.topRows(rows);
     m.swap(grown);
   }
   m.row(rows++) = row;
