@@ -10,7 +10,7 @@ packages=(
   libmujoco-dev libmujoco-samples libeigen3-dev libompl-dev libfcl-dev liburdfdom-dev libtinyxml2-dev
   libosmesa6-dev libopencv-dev libapriltag-dev libqhull-dev libgtest-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libyaml-cpp-dev nlohmann-json3-dev libsqlite3-dev libcli11-dev libspdlog-dev ffmpeg libpng-dev
+  libyaml-cpp-dev nlohmann-json3-dev libsqlite3-dev libcli11-dev libspdlog-dev ffmpeg libpng-dev zlib1g-dev
   libglpk-dev liborocos-kdl-dev clang-format clang libclang-rt-14-dev libplplot-dev plplot-driver-cairo
 )
 
