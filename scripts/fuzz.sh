@@ -3,6 +3,8 @@
 # (grasp_row) with libFuzzer under ASan and UBSan for a bounded time each, seeded from the shipped
 # scenes/ and tests/fuzz/corpus/.
 #   scripts/fuzz.sh [seconds per harness, default 60]
+# The mutation seed is $WG_FUZZ_SEED (default 1): a run is repeatable up to how many inputs fit in
+# the time.
 # Fails on a crash, a hang (an input slower than 10 s), a leak or a sanitizer report; the input that
 # did it is copied into tests/fuzz/corpus/<harness>/ so it stays a regression case (commit it).
 set -euo pipefail
@@ -28,7 +30,7 @@ for harness in scenario plan contacts grasp_row; do
   for s in "${seeds[@]}"; do [ -d "$s" ] && cp "$s"/* "$seed_dir"/ 2>/dev/null || cp "$s" "$seed_dir"/ 2>/dev/null || true; done
   echo "fuzz_$harness: ${seconds} s"
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$build/tests/fuzz/fuzz_$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    "$build/tests/fuzz/fuzz_$harness" -max_total_time="$seconds" -seed="${WG_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
     -max_len=8192 -artifact_prefix="$work/" -print_final_stats=1 "$work/new" "$seed_dir" \
     >"$work/log" 2>&1; then
     failed=$((failed + 1))

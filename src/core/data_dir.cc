@@ -33,6 +33,15 @@ std::string Tried(const std::vector<std::string>& tried) {
 
 }  // namespace
 
+bool PathExists(const std::string& path) noexcept {
+  std::error_code ec;
+  try {
+    return fs::exists(fs::path(path), ec);
+  } catch (...) {  // fs::path's constructor may allocate
+    return false;
+  }
+}
+
 std::string FindDataDir(const std::string& env_override, const std::string& executable) {
   if (!env_override.empty()) {
     if (HoldsModels(env_override)) return fs::path(env_override).lexically_normal().string();

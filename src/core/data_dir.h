@@ -22,6 +22,11 @@ std::string FindDataDir(const std::string& env_override, const std::string& exec
 // FindDataDir for this process: $WRENCHGRASP_DATA_DIR and /proc/self/exe.
 std::string DataDir();
 
+// Whether `path` names an existing file or folder. A path that cannot be examined (too long for the
+// file system, a folder without search permission) counts as absent instead of throwing, so that a
+// reader reports it as a missing file of the field that named it.
+bool PathExists(const std::string& path) noexcept;
+
 // DataDir() / relative, e.g. DataPath("models/lwr4plus.urdf").
 std::string DataPath(const std::string& relative);
 

@@ -290,7 +290,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   s.seed = f.Get<int>("seed", 1);
   if (s.seed < 0) f.Fail("seed", "must not be negative");
   s.workcell = ResolvePath(f.Get<std::string>("workcell", "scenes/workcell.xml"), dir);
-  if (!fs::exists(s.workcell)) f.Fail("workcell", "file not found: " + s.workcell);
+  if (!PathExists(s.workcell)) f.Fail("workcell", "file not found: " + s.workcell);
   if (f.Has("robot")) {
     const Fields r = f.Sub("robot");
     r.Known({"q0", "hand_q0"});
@@ -385,10 +385,10 @@ std::string ResolvePath(const std::string& path, const std::string& relative_to_
   if (p.is_absolute()) return path;
   for (const fs::path& base : {fs::path(relative_to_dir), fs::current_path()}) {
     const fs::path candidate = base / p;
-    if (fs::exists(candidate)) return candidate.lexically_normal().string();
+    if (PathExists(candidate.string())) return candidate.lexically_normal().string();
   }
   const fs::path shipped = fs::path(DataDir()) / p;
-  return fs::exists(shipped) ? shipped.lexically_normal().string() : path;
+  return PathExists(shipped.string()) ? shipped.lexically_normal().string() : path;
 }
 
 Pose MarkerPoseOnFace(const std::string& face, const Eigen::Vector3d& size,

@@ -38,7 +38,7 @@ std::string FmtQuat(const Eigen::Matrix3d& R) {
 }
 
 void LoadXmlFile(XMLDocument& doc, const std::string& path) {
-  if (!fs::exists(path)) throw core::InputError(path, "", "model file not found");
+  if (!core::PathExists(path)) throw core::InputError(path, "", "model file not found");
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw core::InputError(path, "", std::string("malformed XML: ") + doc.ErrorStr());
   if (!doc.RootElement() || std::string(doc.RootElement()->Name()) != "mujoco")

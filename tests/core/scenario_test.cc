@@ -148,6 +148,14 @@ TEST(Scenario, KeysThatAreNotNamesAreErrors) {
             std::string::npos);
 }
 
+TEST(Scenario, AWorkcellPathTooLongToExamineIsAMissingFile) {
+  // found by fuzzing: std::filesystem::exists threw "File name too long" out of the reader
+  std::string long_name = With("0.5", "+x");
+  long_name.replace(long_name.find("workcell.xml"), 12, std::string(5000, 'w') + ".xml");
+  EXPECT_NE(ErrorOf(long_name).find("workcell: file not found"), std::string::npos)
+      << ErrorOf(long_name);
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   // the known keys of the reader cover every key the shipped files use
   for (const char* name : {"lift_up", "lift_rotate", "lift_up_push", "out_of_reach", "no_marker",
