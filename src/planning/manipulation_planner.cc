@@ -83,6 +83,7 @@ namespace {
 struct StepFailure {
   PlanStep step = PlanStep::kNone;
   std::string reason;
+  bool every_candidate = false;  // the failure does not depend on the IK candidate
 };
 
 // The verified motions of one IK candidate, from which its plan is made.
@@ -216,7 +217,8 @@ class GraspSteps {
     out_.time.ik += m->retreat.ik_seconds;
     out_.time.checks += m->retreat.check_seconds;
     if (!m->retreat.status.ok)
-      return StepFailure{PlanStep::kRetreat, "approach: " + m->retreat.status.reason};
+      return StepFailure{PlanStep::kRetreat, "approach: " + m->retreat.status.reason,
+                         m->retreat.no_solution_at_a_sample};
     m->q_pregrasp = m->retreat.q_end;
     const CollisionVerdict vp = TimedCheck(m->q_pregrasp, grasp_.q_pre, kInflated);
     if (vp.collision)
@@ -246,7 +248,8 @@ class GraspSteps {
     if (m->task.status.ok) return std::nullopt;
     const bool at_grasp = m->task.samples == 0;  // the start configuration itself failed
     return StepFailure{at_grasp ? PlanStep::kGrasp : PlanStep::kTaskPath,
-                       (at_grasp ? "grasp: " : "task path: ") + m->task.status.reason};
+                       (at_grasp ? "grasp: " : "task path: ") + m->task.status.reason,
+                       m->task.no_solution_at_a_sample};
   }
 
   // step 3: BiRRT from the start to the pre-grasp configuration, then its timing
@@ -336,7 +339,9 @@ GraspOutcome ManipulationPlanner::PlanGrasp(const ManipulationProblem& problem,
     std::optional<StepFailure> f =
         steps.VerifyCandidate(s->q, seed + out.candidates_tried - 1, &motions);
     if (f) {
+      const bool every_candidate = f->every_candidate;
       if (!first_failure) first_failure = std::move(f);
+      if (every_candidate) break;  // the other candidates would fail the same way
       continue;
     }
     steps.MakePlan(*s, motions);

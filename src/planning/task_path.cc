@@ -6,6 +6,7 @@
 
 #include "core/interpolation.h"
 #include "core/plan.h"
+#include "planning/task_path_search.h"
 
 namespace wg::planning {
 namespace {
@@ -62,30 +63,12 @@ std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, con
   return SelectClosest(solutions, q_prev, max_jump);
 }
 
-TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core::Vector7& v_max,
-                             const core::Vector7& q_start, const core::Pose& X_WE_start,
-                             const std::vector<core::Pose>& X_WE_targets,
-                             const std::vector<double>& durations, const ConfigurationCheck& check,
-                             const TaskPathOptions& options) {
-  TaskPathResult out;
-  out.q.push_back(q_start);
-  core::Vector7 q_prev = q_start;
+TaskPathSamples SampleTaskPath(const core::Pose& X_WE_start,
+                               const std::vector<core::Pose>& X_WE_targets,
+                               const std::vector<double>& durations,
+                               const TaskPathOptions& options) {
+  TaskPathSamples out;
   core::Pose X_prev = X_WE_start;
-  char buf[256];
-  double ik_time = 0, check_time = 0;
-  auto finish = [&](core::Status status) {
-    out.status = std::move(status);
-    out.q_end = q_prev;
-    out.ik_seconds = ik_time;
-    out.check_seconds = check_time;
-    return out;
-  };
-  {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::string why = check(q_start);
-    check_time += Seconds(t0);
-    if (!why.empty()) return finish(core::Status::Fail("start configuration: " + why));
-  }
   for (std::size_t k = 0; k < X_WE_targets.size(); ++k) {
     const core::Pose& X_next = X_WE_targets[k];
     const core::PoseError d = core::ComparePoses(X_prev, X_next);
@@ -96,45 +79,103 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
         std::max(d.position / options.max_linear_speed, d.rotation / options.max_angular_speed);
     if (k < durations.size() && durations[k] > 0) t = durations[k];
     t = std::max(t, core::kMinSegmentDuration);
-    const double dt = t / n;
+    out.segments.push_back({static_cast<int>(out.X_WE.size()), n, t});
     for (int i = 1; i <= n; ++i) {
-      const core::Pose X =
-          core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n, options.pivot_E);
-      const auto t0 = std::chrono::steady_clock::now();
-      std::optional<IkSolution> s =
-          SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump, options.free_neighbours);
-      if (!s) s = SolveAcrossFreeJoint(ik, X_WB, X_prev, X, q_prev, options, &out.q);
-      ik_time += Seconds(t0);
-      ++out.samples;
-      if (!s) {
-        std::snprintf(buf, sizeof(buf),
-                      "segment %zu, sample %d/%d: no IK solution within %.3f rad of the previous "
-                      "configuration",
-                      k, i, n, options.max_joint_jump);
-        return finish(core::Status::Fail(buf));
-      }
-      const core::Vector7 dq = s->q - q_prev;
-      const double ratio = (dq.cwiseAbs() / dt).cwiseQuotient(v_max).maxCoeff();
-      if (ratio > options.joint_velocity_fraction) {
-        std::snprintf(buf, sizeof(buf),
-                      "segment %zu, sample %d/%d: joint speed %.0f %% of the limit (max %.0f %%)",
-                      k, i, n, 100 * ratio, 100 * options.joint_velocity_fraction);
-        return finish(core::Status::Fail(buf));
-      }
-      const auto t1 = std::chrono::steady_clock::now();
-      const std::string why = check(s->q);
-      check_time += Seconds(t1);
-      if (!why.empty()) {
-        std::snprintf(buf, sizeof(buf), "segment %zu, sample %d/%d: ", k, i, n);
-        return finish(core::Status::Fail(buf + why));
-      }
-      q_prev = s->q;
-      out.q.push_back(q_prev);
+      out.X_WE.push_back(
+          core::InterpolatePose(X_prev, X_next, static_cast<double>(i) / n, options.pivot_E));
+      out.dt.push_back(t / n);
     }
-    out.s_r.push_back({X_next, t});
     X_prev = X_next;
   }
+  return out;
+}
+
+std::string SampleName(const TaskPathSamples& samples, int j) {
+  std::size_t k = 0;
+  while (k + 1 < samples.segments.size() && samples.segments[k + 1].first <= j) ++k;
+  const TaskPathSamples::Segment& seg = samples.segments[k];
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "segment %zu, sample %d/%d", k, j - seg.first + 1, seg.n);
+  return buf;
+}
+
+double JointSpeedRatio(const core::Vector7& dq, double dt, const core::Vector7& v_max) {
+  return (dq.cwiseAbs() / dt).cwiseQuotient(v_max).maxCoeff();
+}
+
+namespace {
+
+// The greedy walk (see task_path.h); fails naming the first sample it cannot pass.
+TaskPathResult WalkTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core::Vector7& v_max,
+                            const core::Vector7& q_start, const core::Pose& X_WE_start,
+                            const TaskPathSamples& samples, const ConfigurationCheck& check,
+                            const TaskPathOptions& options) {
+  TaskPathResult out;
+  out.q.push_back(q_start);
+  core::Vector7 q_prev = q_start;
+  core::Pose X_prev = X_WE_start;
+  char buf[128];
+  auto finish = [&](core::Status status) {
+    out.status = std::move(status);
+    out.q_end = q_prev;
+    return out;
+  };
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string why = check(q_start);
+    out.check_seconds += Seconds(t0);
+    if (!why.empty()) return finish(core::Status::Fail("start configuration: " + why));
+  }
+  for (int j = 0; j < static_cast<int>(samples.X_WE.size()); ++j) {
+    const core::Pose& X = samples.X_WE[j];
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<IkSolution> s =
+        SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump, options.free_neighbours);
+    if (!s) s = SolveAcrossFreeJoint(ik, X_WB, X_prev, X, q_prev, options, &out.q);
+    out.ik_seconds += Seconds(t0);
+    ++out.samples;
+    if (!s) {
+      std::snprintf(buf, sizeof(buf),
+                    ": no IK solution within %.3f rad of the previous configuration",
+                    options.max_joint_jump);
+      return finish(core::Status::Fail(SampleName(samples, j) + buf));
+    }
+    const double ratio = JointSpeedRatio(s->q - q_prev, samples.dt[j], v_max);
+    if (ratio > options.joint_velocity_fraction) {
+      std::snprintf(buf, sizeof(buf), ": joint speed %.0f %% of the limit (max %.0f %%)",
+                    100 * ratio, 100 * options.joint_velocity_fraction);
+      return finish(core::Status::Fail(SampleName(samples, j) + buf));
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::string why = check(s->q);
+    out.check_seconds += Seconds(t1);
+    if (!why.empty()) return finish(core::Status::Fail(SampleName(samples, j) + ": " + why));
+    q_prev = s->q;
+    X_prev = X;
+    out.q.push_back(q_prev);
+  }
   return finish(core::Status::Ok());
+}
+
+}  // namespace
+
+TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core::Vector7& v_max,
+                             const core::Vector7& q_start, const core::Pose& X_WE_start,
+                             const std::vector<core::Pose>& X_WE_targets,
+                             const std::vector<double>& durations, const ConfigurationCheck& check,
+                             const TaskPathOptions& options) {
+  const TaskPathSamples samples = SampleTaskPath(X_WE_start, X_WE_targets, durations, options);
+  TaskPathResult out = WalkTaskPath(ik, X_WB, v_max, q_start, X_WE_start, samples, check, options);
+  if (!out.status.ok && out.samples > 0 && options.search_on_failure) {
+    TaskPathResult searched = SearchTaskPath(ik, X_WB, v_max, q_start, samples, check, options);
+    searched.ik_seconds += out.ik_seconds;
+    searched.check_seconds += out.check_seconds;
+    out = std::move(searched);
+  }
+  if (out.status.ok)
+    for (std::size_t k = 0; k < X_WE_targets.size(); ++k)
+      out.s_r.push_back({X_WE_targets[k], samples.segments[k].t});
+  return out;
 }
 
 }  // namespace wg::planning

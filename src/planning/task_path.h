@@ -6,6 +6,11 @@
 // joint jump: the closed form can jump branches near singularities, which the arm could not
 // follow), and the configuration is collision-checked. The result is a MoveTask segment list with
 // durations that respect a maximum Cartesian speed, and the joint configuration at the end.
+//
+// That walk is greedy: it keeps the free joint near where it was, so a path that the arm can only
+// follow by moving its elbow early (around the wrist singularity, away from the table) is called
+// discontinuous. When the walk fails past the start, SearchTaskPath (task_path_search.h) searches
+// the same samples over every free-joint value and IK branch before the path is given up.
 #pragma once
 
 #include <functional>
@@ -34,7 +39,38 @@ struct TaskPathOptions {
   // The point of E that moves straight while E turns (core::InterpolatePose): the carried object's
   // centre for the carry, as the Cartesian effector interpolates it (MoveTaskAction::pivot_E).
   Eigen::Vector3d pivot_E = Eigen::Vector3d::Zero();
+  // The search after a failed walk: the free joint on a grid of this step [rad] (the walk's
+  // continuity bound still applies between samples); false keeps the greedy walk's verdict.
+  bool search_on_failure = true;
+  double search_free_step = 0.05;
+  // The search finds a path, then collision-checks it; a colliding sample's reachable
+  // configurations are all checked and the search is repeated, at most this many times.
+  int search_max_repairs = 12;
+  // Added per sample to the search's path cost ||dq||^2, times the IK cost of the configuration
+  // (ik_lwr.h), so that among continuous paths it keeps away from joint limits and the wrist
+  // singularity as the IK ranking does. A joint step of 0.03 rad costs 9e-4.
+  double search_ik_cost_weight = 1e-2;
 };
+
+// The samples CheckTaskPath (and the search) visit: the poses, and the time between a sample and
+// the one before it; segment[k] holds target k's first sample index, count and duration.
+struct TaskPathSamples {
+  struct Segment {
+    int first = 0, n = 0;
+    double t = 0;  // [s]
+  };
+  std::vector<core::Pose> X_WE;
+  std::vector<double> dt;
+  std::vector<Segment> segments;
+};
+TaskPathSamples SampleTaskPath(const core::Pose& X_WE_start,
+                               const std::vector<core::Pose>& X_WE_targets,
+                               const std::vector<double>& durations,
+                               const TaskPathOptions& options);
+// "segment k, sample i/n" of sample index j, as failures name it.
+std::string SampleName(const TaskPathSamples& samples, int j);
+// The largest |dq_i| / dt / v_max_i: 1 is a joint at its speed limit.
+double JointSpeedRatio(const core::Vector7& dq, double dt, const core::Vector7& v_max);
 
 struct TaskPathResult {
   core::Status status;                  // fails naming the segment, the sample and the reason
@@ -42,6 +78,9 @@ struct TaskPathResult {
   std::vector<core::Vector7> q;         // the configuration at every sample, start included
   core::Vector7 q_end = core::Vector7::Zero();
   int samples = 0;
+  bool searched = false;  // the greedy walk failed and SearchTaskPath gave this result
+  // A sample has no IK solution at all: the path fails from every start configuration.
+  bool no_solution_at_a_sample = false;
   double ik_seconds = 0, check_seconds = 0;
 };
 

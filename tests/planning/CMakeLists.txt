@@ -3,3 +3,4 @@ wg_test(collision_world_test SOURCES collision_world_test.cc LIBS wg_planning Th
 wg_test(joint_planner_test SOURCES joint_planner_test.cc LIBS wg_planning)
 wg_test(manipulation_planner_test SOURCES manipulation_planner_test.cc LIBS wg_planning)
 wg_test(reach_test SOURCES reach_test.cc LIBS wg_planning)
+wg_test(task_path_test SOURCES task_path_test.cc LIBS wg_planning)
