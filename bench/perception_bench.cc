@@ -1,6 +1,6 @@
 // Perception benchmark: (1) localisation error of B_env over a sweep of the default cuboid's yaw
 // and distance from the camera, printed as a table before (2) the timings per 640x480 frame of the
-// render, the detection (+ pose estimation) at quad_decimate 1 and 2, and both together.
+// render, the detection (+ pose estimation) at quad_decimate 1, 1.5 and 2, and both together.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -29,17 +29,19 @@ Fixture& Shared() {
 
 // The box stands on the table at points along the table-plane projection of the camera's view
 // direction, at every 15 deg of yaw; errors by camera distance.
-void LocalisationSweep(double noise) {
+void LocalisationSweep(double noise, float quad_decimate) {
   Fixture& f = Shared();
   render::CameraReceptorConfig config;
   config.noise_sigma = noise;
+  config.detector.quad_decimate = quad_decimate;
   render::CameraReceptor receptor(f.sim.model(), f.scenario, config);
   const core::Pose X_WC = receptor.CameraPose(f.sim.data());
   const Eigen::Vector3d p0 = f.scenario.objects[0].X_WO.translation();
   Eigen::Vector3d dir = p0 - X_WC.translation();
   dir.z() = 0;
   dir.normalize();
-  std::printf("localisation sweep, noise sigma %.1f: 24 yaws per distance\n", noise);
+  std::printf("localisation sweep, noise sigma %.1f, quad_decimate %.1f: 24 yaws per distance\n",
+              noise, quad_decimate);
   std::printf("%8s %6s %10s %10s %10s %10s %8s\n", "dist[m]", "loc", "mean[mm]", "max[mm]",
               "mean[deg]", "max[deg]", "markers");
   for (double s : {-0.25, -0.15, -0.05, 0.05, 0.12}) {
@@ -85,7 +87,7 @@ void BM_DetectAndEstimate(benchmark::State& state) {
   render::CameraReceptor receptor(f.sim.model(), f.scenario);
   const render::CameraFrame frame = receptor.Sense(f.sim.data());
   perception::DetectorConfig config;
-  config.quad_decimate = float(state.range(0));
+  config.quad_decimate = float(state.range(0)) / 10;  // the argument is 10 x the factor
   perception::TagDetector detector(config);
   const perception::TagSizes sizes = perception::TagSizesOf(f.scenario.objects);
   std::size_t found = 0;
@@ -97,7 +99,7 @@ void BM_DetectAndEstimate(benchmark::State& state) {
   }
   state.counters["markers"] = double(found);
 }
-BENCHMARK(BM_DetectAndEstimate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectAndEstimate)->Arg(10)->Arg(15)->Arg(20)->Unit(benchmark::kMillisecond);
 
 void BM_SenseAndLocalise(benchmark::State& state) {
   Fixture& f = Shared();
@@ -120,8 +122,10 @@ BENCHMARK(BM_SenseAndLocalise)->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  LocalisationSweep(0.0);
-  LocalisationSweep(3.0);
+  for (float quad_decimate : {1.0f, 1.5f, 2.0f}) {
+    LocalisationSweep(0.0, quad_decimate);
+    LocalisationSweep(3.0, quad_decimate);
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
