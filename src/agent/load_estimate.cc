@@ -22,7 +22,8 @@ core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::
   return w;
 }
 
-LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass) {
+LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass,
+                          const std::optional<Eigen::Vector3d>& com_prior_E) {
   LoadEstimate e;
   e.samples = int(samples.size());
   if (samples.empty()) {
@@ -59,6 +60,12 @@ LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mas
   svd.setThreshold(1e-3);
   e.com_E = svd.solve(b);
   e.observed_axes = int(svd.rank());
+  if (com_prior_E && e.observed_axes < 3) {
+    // the minimum-norm solution is zero along the null space of A: add the prior's part there
+    const Eigen::MatrixXd N = svd.matrixV().rightCols(3 - e.observed_axes);
+    e.com_E += N * (N.transpose() * *com_prior_E);
+    e.prior_used = true;
+  }
   e.force_residual = std::sqrt(force_sq / n);
   e.moment_residual = std::sqrt((A * e.com_E - b).squaredNorm() / n);
   e.ok = true;

@@ -6,12 +6,17 @@
 // only, so the wrench on E about E's origin is f_E = R_EW m g_W and tau_E = c_E x f_E, with
 // g_W = (0, 0, -9.81). The mass follows from the force along gravity, c_E from the moments by
 // least squares. From one orientation the component of c_E along gravity cannot be seen (it makes
-// no moment); the estimate then takes the point of the line of action nearest to E's origin, which
-// gives the right gravity torque in that orientation and in every orientation turned about the
-// vertical. Samples in several orientations determine c_E fully.
+// no moment). Without a prior the estimate takes the point of the line of action nearest to E's
+// origin, which gives the right gravity torque in that orientation and in every orientation turned
+// about the vertical, but not once the hand tilts: a tall box held from the top has its centre of
+// mass 0.2 m down the line, and turned 90 deg that is a 1.6 Nm moment per kg the impedance never
+// sees. With a prior (where the object model puts the centre of mass, e.g. the carried object's
+// centre), the unseen component is taken from the prior and the seen ones from the wrench.
+// Samples in several orientations determine c_E fully, and the prior is then not used.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +24,8 @@
 
 namespace wg::agent {
 
-constexpr double kGravity = 9.81;  // [m/s^2], along -z of the world
+constexpr double kGravity = 9.81;      // [m/s^2], along -z of the world
+constexpr double kMinLoadMass = 0.02;  // [kg] below this the hand is taken to carry nothing
 
 struct LoadSample {
   Eigen::Matrix3d R_WE = Eigen::Matrix3d::Identity();  // hand orientation
@@ -33,13 +39,16 @@ struct LoadEstimate {
   // what the model does not explain: RMS of the force across gravity [N] and of the moment [Nm]
   double force_residual = 0, moment_residual = 0;
   int samples = 0;
-  int observed_axes = 0;  // 2 from one orientation, 3 from orientations turned apart
-  std::string reason;     // why not ok
+  int observed_axes = 0;    // 2 from one orientation, 3 from orientations turned apart
+  bool prior_used = false;  // the unseen component of com_E came from the prior
+  std::string reason;       // why not ok
 };
 
 // Estimates the load from samples taken while the hand holds still. Not ok (with a reason) when
 // there are no samples or the mass is below min_mass [kg] (nothing carried).
-LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass = 0.02);
+// `com_prior_E`: the expected centre of mass in E, for the components the samples cannot see.
+LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass = kMinLoadMass,
+                          const std::optional<Eigen::Vector3d>& com_prior_E = std::nullopt);
 
 // The wrench the load's weight exerts on the hand, in E about E's origin, at orientation R_WE.
 core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE);

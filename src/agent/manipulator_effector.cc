@@ -54,16 +54,18 @@ void ManipulatorEffector::StartTask(const core::MoveTaskAction& action, double t
   const bool continuous = have_setpoint_ && setpoint_.mode == ArmControlMode::kCartesianImpedance;
   times_ = {0.0};
   X_way_ = {continuous ? setpoint_.X_WE_d : reading_.X_WE};
+  q_null_way_ = {reading_.q};
   for (const auto& w : action.s_r) {
     times_.push_back(times_.back() + w.t);
     X_way_.push_back(w.X_WE);
+    q_null_way_.push_back(w.q.value_or(q_null_way_.back()));
   }
   pivot_E_ = action.pivot_E;
   setpoint_.mode = ArmControlMode::kCartesianImpedance;
   setpoint_.cartesian_stiffness =
       action.stiffness.value_or(grasping_ ? config_.grasping_stiffness : config_.free_stiffness);
   setpoint_.cartesian_damping = action.damping.value_or(config_.cartesian_damping);
-  setpoint_.q_null = reading_.q;
+  setpoint_.q_null = q_null_way_.front();
   t_start_ = t_now;
   t_end_ = t_now + times_.back();
   motion_ = Motion::kTask;
@@ -144,6 +146,8 @@ EffectorStatus ManipulatorEffector::Step(double t_now) {
                           : Vector6::Zero().eval();
     setpoint_.X_WE_d = X;
     setpoint_.twist_d = twist;
+    // the null-space target follows the planned configurations (where the plan has them)
+    setpoint_.q_null = q_null_way_[k - 1] + (q_null_way_[k] - q_null_way_[k - 1]) * (u / T);
     const Eigen::Vector3d dp = X.translation() - reading_.X_WE.translation();
     const double rot = core::RotationDistance(X.linear(), reading_.X_WE.linear());
     max_error_ = std::max(max_error_, dp.norm());

@@ -78,6 +78,7 @@ class ManipulatorEffector {
   std::vector<double> times_;  // waypoint times from t_start_ (first = 0: the start state)
   std::vector<Vector7> q_way_, v_way_;
   std::vector<core::Pose> X_way_;
+  std::vector<Vector7> q_null_way_;                    // null-space targets at the task waypoints
   Eigen::Vector3d pivot_E_ = Eigen::Vector3d::Zero();  // of the running MoveTask
   core::Wrench wrench_E_ = core::Wrench::Zero();
   double max_error_ = 0;

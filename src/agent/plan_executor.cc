@@ -151,7 +151,10 @@ bool PlanExecutor::StartLoadIdentification(double t_now) {
 
 void PlanExecutor::FinishLoadIdentification() {
   LoadIdentification& l = pending_load_;
-  l.estimate = EstimateLoad(load_samples_);
+  // the object's centre where the plan holds it: the centre of mass of a uniform cuboid, for the
+  // component along gravity that holding still cannot show
+  const auto& carry = std::get<core::MoveTaskAction>(plan_.actions[core::CarryActionIndex(plan_)]);
+  l.estimate = EstimateLoad(load_samples_, kMinLoadMass, carry.pivot_E);
   l.t_start = t_sample_start_;
   l.t_end = t_sample_end_;
   l.X_WE = manipulator_.reading().X_WE;

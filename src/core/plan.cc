@@ -154,12 +154,13 @@ class PlanReader {
       const YAML::Node s = Segments(body, "s_r", p);
       for (size_t i = 0; i < s.size(); ++i) {
         const std::string sp = p + ".s_r[" + std::to_string(i) + "]";
-        Map(s[i], sp, {"pose", "t"});
+        Map(s[i], sp, {"pose", "t", "q"});
         const Vector7 v = Vec(s[i], "pose", 7, sp);
         if (v.tail<4>().norm() < 1e-9) Fail(sp + ".pose", "quaternion has zero norm");
         TaskWaypoint w;
         w.X_WE = PoseFromVector7(v);
         w.t = Duration(s[i], sp);
+        if (s[i]["q"].IsDefined()) w.q = Vector7(Vec(s[i], "q", 7, sp));
         a.s_r.push_back(w);
       }
       if (body["pivot"].IsDefined()) a.pivot_E = Vec(body, "pivot", 3, p);
@@ -193,8 +194,11 @@ nlohmann::json ToJson(const Plan& plan) {
       if (a->stiffness) body["stiffness"] = Vec(*a->stiffness);
       if (a->damping) body["damping"] = *a->damping;
     } else if (const auto* a = std::get_if<MoveTaskAction>(&action)) {
-      for (const auto& w : a->s_r)
-        body["s_r"].push_back({{"pose", Vec(Vector7FromPose(w.X_WE))}, {"t", w.t}});
+      for (const auto& w : a->s_r) {
+        nlohmann::json jw = {{"pose", Vec(Vector7FromPose(w.X_WE))}, {"t", w.t}};
+        if (w.q) jw["q"] = Vec(*w.q);
+        body["s_r"].push_back(jw);
+      }
       if (!a->pivot_E.isZero(0)) body["pivot"] = Vec(a->pivot_E);
       if (a->stiffness) body["stiffness"] = Vec(*a->stiffness);
       if (a->damping) body["damping"] = *a->damping;

@@ -39,6 +39,11 @@ struct JointWaypoint {
 struct TaskWaypoint {
   Pose X_WE = Pose::Identity();
   double t = 0;
+  // The arm configuration the planner reaches this pose with (plan key "q", omitted when absent):
+  // the Cartesian impedance's null-space target moves towards it along the segment, so that the
+  // redundant arm takes the elbow path that was checked (against joint limits and collisions)
+  // instead of drifting back to where the motion began.
+  std::optional<Vector7> q;
 };
 
 struct MoveJointAction {

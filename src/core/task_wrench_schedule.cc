@@ -42,7 +42,7 @@ std::vector<TaskWaypoint> WithTaskPoseDwells(const std::vector<TaskWaypoint>& s_
   std::vector<TaskWaypoint> out;
   for (const TaskWaypoint& w : s_r) {
     out.push_back(w);
-    out.push_back({w.X_WE, dwell});
+    out.push_back({w.X_WE, dwell, w.q});
   }
   return out;
 }

@@ -188,7 +188,7 @@ json VerificationJson(const agent::Memory& m, const core::Scenario& s) {
 // each window of the task's user wrenches: where and when it acted, and what it did to the grasp
 json AppliedWrenchesJson(const std::vector<AppliedWrench>& wrenches) {
   json out = json::array();
-  for (const AppliedWrench& a : wrenches)
+  for (const AppliedWrench& a : wrenches) {
     out.push_back({{"pose", a.window.pose},
                    {"wrench", a.window.wrench},
                    {"force", {a.w(0), a.w(1), a.w(2)}},
@@ -201,6 +201,8 @@ json AppliedWrenchesJson(const std::vector<AppliedWrench>& wrenches) {
                    {"drift", {{"m", a.drift_m}, {"deg", a.drift_deg}}},
                    {"peak_force", a.peak_force},
                    {"peak_torque", a.peak_torque}});
+    if (a.t_released) out.back()["released_t"] = *a.t_released;  // the object had left the hand
+  }
   return out;
 }
 
@@ -221,6 +223,7 @@ json LoadJson(const LoadCheck& l) {
   if (!e.ok) return j;
   j["com_E_m"] = Vec3Json(e.com_E);
   j["observed_axes"] = e.observed_axes;
+  j["com_prior_used"] = e.prior_used;
   j["force_residual_N"] = e.force_residual;
   j["moment_residual_Nm"] = e.moment_residual;
   j["mass_error_kg"] = e.mass - l.true_mass;

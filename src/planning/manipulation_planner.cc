@@ -175,7 +175,7 @@ class GraspSteps {
     core::MoveJointAction move;
     move.s_q = m.joint_path.segments;
     core::MoveTaskAction approach;
-    approach.s_r.push_back({X_WE_grasp_, m.retreat.s_r.front().t});
+    approach.s_r.push_back({X_WE_grasp_, m.retreat.s_r.front().t, s.q});
     core::MoveGripperAction close;
     close.q = grasp_.q_gr;
     for (int f = 1; f < 4; ++f)

@@ -1,5 +1,6 @@
 #include "planning/task_path.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,14 +28,15 @@ std::optional<IkSolution> SolveAcrossFreeJoint(const LwrIk& ik, const core::Pose
   // the sample split into finer steps so the free joint can follow a fast-turning branch.
   const int wide =
       static_cast<int>(std::ceil(options.max_joint_jump / ik.options().free_increment));
-  std::optional<IkSolution> s = SolveNear(ik, X_WB, X_to, q_from, options.max_joint_jump, wide);
+  std::optional<IkSolution> s =
+      SolveNear(ik, X_WB, X_to, q_from, options.max_joint_jump, wide, options.limit_margin);
   if (s) return s;
   std::vector<core::Vector7> path;
   core::Vector7 q = q_from;
   for (int i = 1; i <= options.split_steps; ++i) {
     const double u = static_cast<double>(i) / options.split_steps;
     s = SolveNear(ik, X_WB, core::InterpolatePose(X_from, X_to, u, options.pivot_E), q,
-                  options.max_joint_jump, wide);
+                  options.max_joint_jump, wide, options.limit_margin);
     if (!s) return std::nullopt;
     q = s->q;
     if (i < options.split_steps) path.push_back(q);
@@ -45,7 +47,7 @@ std::optional<IkSolution> SolveAcrossFreeJoint(const LwrIk& ik, const core::Pose
 
 std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, const core::Pose& X_WE,
                                     const core::Vector7& q_prev, double max_jump,
-                                    int free_neighbours) {
+                                    int free_neighbours, double limit_margin) {
   const core::Pose X_BF = ik.FlangeTarget(X_WB.inverse() * X_WE, IkFrame::kHand);
   const int f = ik.options().free_joint;
   const double inc = ik.options().free_increment;
@@ -60,7 +62,15 @@ std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, con
       ik.SolveInto(X_BF, value, &solutions);
     }
   }
+  solutions.erase(
+      std::remove_if(solutions.begin(), solutions.end(),
+                     [&](const IkSolution& s) { return !ClearOfLimits(ik, s.q, limit_margin); }),
+      solutions.end());
   return SelectClosest(solutions, q_prev, max_jump);
+}
+
+bool ClearOfLimits(const LwrIk& ik, const core::Vector7& q, double margin) {
+  return ((q - ik.lower()).array() >= margin).all() && ((ik.upper() - q).array() >= margin).all();
 }
 
 TaskPathSamples SampleTaskPath(const core::Pose& X_WE_start,
@@ -99,6 +109,12 @@ std::string SampleName(const TaskPathSamples& samples, int j) {
   return buf;
 }
 
+bool IsLastOfItsSegment(const TaskPathSamples& samples, int j) {
+  for (const TaskPathSamples::Segment& seg : samples.segments)
+    if (j == seg.first + seg.n - 1) return true;
+  return false;
+}
+
 double JointSpeedRatio(const core::Vector7& dq, double dt, const core::Vector7& v_max) {
   return (dq.cwiseAbs() / dt).cwiseQuotient(v_max).maxCoeff();
 }
@@ -129,8 +145,8 @@ TaskPathResult WalkTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core:
   for (int j = 0; j < static_cast<int>(samples.X_WE.size()); ++j) {
     const core::Pose& X = samples.X_WE[j];
     const auto t0 = std::chrono::steady_clock::now();
-    std::optional<IkSolution> s =
-        SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump, options.free_neighbours);
+    std::optional<IkSolution> s = SolveNear(ik, X_WB, X, q_prev, options.max_joint_jump,
+                                            options.free_neighbours, options.limit_margin);
     if (!s) s = SolveAcrossFreeJoint(ik, X_WB, X_prev, X, q_prev, options, &out.q);
     out.ik_seconds += Seconds(t0);
     ++out.samples;
@@ -153,6 +169,7 @@ TaskPathResult WalkTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core:
     q_prev = s->q;
     X_prev = X;
     out.q.push_back(q_prev);
+    if (IsLastOfItsSegment(samples, j)) out.s_r.push_back({X, 0, q_prev});
   }
   return finish(core::Status::Ok());
 }
@@ -172,9 +189,12 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
     searched.check_seconds += out.check_seconds;
     out = std::move(searched);
   }
-  if (out.status.ok)
-    for (std::size_t k = 0; k < X_WE_targets.size(); ++k)
-      out.s_r.push_back({X_WE_targets[k], samples.segments[k].t});
+  if (!out.status.ok) out.s_r.clear();
+  // the waypoints are the targets themselves (the last sample of a segment is its target)
+  for (std::size_t k = 0; k < out.s_r.size(); ++k) {
+    out.s_r[k].X_WE = X_WE_targets[k];
+    out.s_r[k].t = samples.segments[k].t;
+  }
   return out;
 }
 

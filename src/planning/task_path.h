@@ -28,6 +28,11 @@ struct TaskPathOptions {
   double position_step = 0.005;             // [m] between samples
   double rotation_step = 2.0 * M_PI / 180;  // [rad] between samples
   double max_joint_jump = 0.15;             // [rad] largest joint change between two samples
+  // [rad] every sample's configuration keeps this far inside each joint's limits. The arm follows
+  // the path with an impedance controller whose tracking error is a few hundredths of a radian;
+  // a path that rides a limit (the walk can, by moving the free joint) makes that joint stop
+  // against it while the hand falls behind its goal.
+  double limit_margin = 0.1;
   int free_neighbours = 2;  // free joint tried at q_prev +- k increments, k = 0..free_neighbours
   // When no solution is near enough at a sample: every free value within max_joint_jump is
   // tried, then the sample is split into this many finer steps (see SolveAcrossFreeJoint).
@@ -69,12 +74,14 @@ TaskPathSamples SampleTaskPath(const core::Pose& X_WE_start,
                                const TaskPathOptions& options);
 // "segment k, sample i/n" of sample index j, as failures name it.
 std::string SampleName(const TaskPathSamples& samples, int j);
+// Whether sample j is the last of its segment, i.e. at the segment's target pose.
+bool IsLastOfItsSegment(const TaskPathSamples& samples, int j);
 // The largest |dq_i| / dt / v_max_i: 1 is a joint at its speed limit.
 double JointSpeedRatio(const core::Vector7& dq, double dt, const core::Vector7& v_max);
 
 struct TaskPathResult {
   core::Status status;                  // fails naming the segment, the sample and the reason
-  std::vector<core::TaskWaypoint> s_r;  // one per target pose
+  std::vector<core::TaskWaypoint> s_r;  // one per target pose, with the configuration there
   std::vector<core::Vector7> q;         // the configuration at every sample, start included
   core::Vector7 q_end = core::Vector7::Zero();
   int samples = 0;
@@ -96,11 +103,14 @@ TaskPathResult CheckTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core
                              const std::vector<double>& durations, const ConfigurationCheck& check,
                              const TaskPathOptions& options = {});
 
-// The IK solution for X_WE closest to q_prev with the free joint near q_prev's (see above), or
-// nullopt. Used for single poses (the pre-grasp) too.
+// The IK solution for X_WE closest to q_prev with the free joint near q_prev's (see above), at
+// least limit_margin inside every joint limit, or nullopt.
 std::optional<IkSolution> SolveNear(const LwrIk& ik, const core::Pose& X_WB, const core::Pose& X_WE,
                                     const core::Vector7& q_prev, double max_jump,
-                                    int free_neighbours);
+                                    int free_neighbours, double limit_margin);
+
+// Whether q is at least `margin` inside each joint's limits.
+bool ClearOfLimits(const LwrIk& ik, const core::Vector7& q, double margin);
 
 // The retry of a sample X_to that SolveNear could not reach from q_from (at X_from): the whole
 // free-joint range within one jump, then the step split into options.split_steps; the split's

@@ -64,6 +64,7 @@ class Search {
       solutions.clear();
       ik_.SolveInto(X_BF, lower_ + b * options_.search_free_step, &solutions);
       for (const IkSolution& s : solutions) {
+        if (!ClearOfLimits(ik_, s.q, options_.limit_margin)) continue;
         Node n;
         n.q = s.q;
         n.ik_cost = s.cost;
@@ -200,9 +201,10 @@ TaskPathResult SearchTaskPath(const LwrIk& ik, const core::Pose& X_WB, const cor
     const int stuck = search.Relax(from);
     if (stuck >= 0 && search.Empty(stuck)) {
       out.no_solution_at_a_sample = true;
-      out.status = core::Status::Fail(SampleName(samples, stuck - 1) +
-                                      ": no IK solution within the joint limits at any free-joint "
-                                      "value (the pose is out of the arm's reach)");
+      out.status =
+          core::Status::Fail(SampleName(samples, stuck - 1) +
+                             ": no IK solution within the joint limits (less their margin) "
+                             "at any free-joint value (the pose is out of the arm's reach)");
       break;
     }
     if (stuck >= 0) {
@@ -219,7 +221,11 @@ TaskPathResult SearchTaskPath(const LwrIk& ik, const core::Pose& X_WB, const cor
     const std::vector<int> path = search.CheapestPath();
     const int hit = search.FirstCollision(path, &collision);
     if (hit < 0) {
-      for (int l = 1; l < static_cast<int>(path.size()); ++l) out.q.push_back(search.Q(l, path[l]));
+      for (int l = 1; l < static_cast<int>(path.size()); ++l) {
+        out.q.push_back(search.Q(l, path[l]));
+        if (IsLastOfItsSegment(samples, l - 1))
+          out.s_r.push_back({samples.X_WE[l - 1], 0, search.Q(l, path[l])});
+      }
       out.q.insert(out.q.begin(), q_start);
       out.q_end = out.q.back();
       out.status = core::Status::Ok();

@@ -16,8 +16,9 @@
 namespace wg::planning {
 
 // Precondition: `check(q_start)` passed. The result has q (start included, one per sample) and
-// q_end, or a failure naming the first sample no continuous motion reaches, or the sample whose
-// every reachable configuration collides, with the last collision. s_r is left to CheckTaskPath.
+// q_end and s_r (the configuration at each segment's last sample; CheckTaskPath sets the poses
+// and times), or a failure naming the first sample no continuous motion reaches, or the sample
+// whose every reachable configuration collides, with the last collision.
 TaskPathResult SearchTaskPath(const LwrIk& ik, const core::Pose& X_WB, const core::Vector7& v_max,
                               const core::Vector7& q_start, const TaskPathSamples& samples,
                               const ConfigurationCheck& check, const TaskPathOptions& options);

@@ -101,6 +101,31 @@ TEST(ManipulatorEffector, JointMotionPassesThroughTheWaypointsWithTheirVelocitie
   EXPECT_TRUE(arm.setpoint().qdot_d.isZero());  // comes to rest at the end
 }
 
+TEST(ManipulatorEffector, TheNullSpaceTargetFollowsThePlannedConfigurations) {
+  testing::FakeArm arm;
+  arm.reading().q << 0.1, 0.5, 0, -1.4, 0, 1.2, 0;
+  ManipulatorEffector e_man(arm);
+  const Vector7 q_start = arm.reading().q;
+  core::MoveTaskAction a;
+  core::TaskWaypoint planned, unplanned;
+  planned.X_WE = arm.reading().X_WE;
+  planned.t = 1.0;
+  planned.q = (Vector7() << 0.3, 0.4, -0.6, -1.3, 0.2, 1.1, 0.5).finished();
+  unplanned.X_WE = planned.X_WE;
+  unplanned.t = 1.0;
+  a.s_r = {planned, unplanned};
+  e_man.StartTask(a, 0.0);
+  e_man.Step(0.0);
+  EXPECT_EQ(arm.setpoint().q_null, q_start);
+  double t = 0;
+  for (; t < 0.5 - 1e-9; t += kDt) e_man.Step(t), arm.Advance(kDt);
+  e_man.Step(0.5);  // halfway to the planned configuration
+  EXPECT_NEAR((arm.setpoint().q_null - 0.5 * (q_start + *planned.q)).norm(), 0, 1e-9);
+  for (t = 0.5; t < 1.5 + 1e-9; t += kDt) e_man.Step(t), arm.Advance(kDt);
+  // a waypoint without a configuration keeps the last one
+  EXPECT_NEAR((arm.setpoint().q_null - *planned.q).norm(), 0, 1e-9);
+}
+
 TEST(ManipulatorEffector, BlockedJointRaisesTheToleranceErrorAndStops) {
   testing::FakeArm arm;
   arm.Block(3, -0.2);  // joint 4 cannot go below -0.2 rad

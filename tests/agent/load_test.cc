@@ -42,6 +42,33 @@ TEST(EstimateLoad, OneOrientationGivesTheMassAndTheCentreOfMassAcrossGravity) {
   EXPECT_LT((LoadWrench(e.mass, e.com_E, R_turned) - WeightOnE(0.7, c_E, R_turned)).norm(), 1e-9);
 }
 
+TEST(EstimateLoad, APriorFillsOnlyTheComponentAlongGravity) {
+  const Eigen::Matrix3d R_WE = Rot(2.5, Eigen::Vector3d(1, 0.3, 0));
+  const Eigen::Vector3d c_E(0.01, -0.02, 0.22);
+  const Eigen::Vector3d g_E = R_WE.transpose() * Eigen::Vector3d::UnitZ();
+  // a prior right along gravity but 3 cm off across it: the wrench decides across, the prior along
+  const Eigen::Vector3d off_across = (g_E.cross(Eigen::Vector3d::UnitX())).normalized() * 0.03;
+  const Eigen::Vector3d prior = c_E + off_across;
+  const LoadEstimate e = EstimateLoad({{R_WE, WeightOnE(0.7, c_E, R_WE)}}, kMinLoadMass, prior);
+  ASSERT_TRUE(e.ok) << e.reason;
+  EXPECT_TRUE(e.prior_used);
+  EXPECT_EQ(e.observed_axes, 2);
+  EXPECT_LT((e.com_E - c_E).norm(), 1e-9);
+  // so the gravity wrench is right after a tilt too, where the estimate without a prior is not
+  const Eigen::Matrix3d R_tilted = Rot(M_PI / 2, Eigen::Vector3d::UnitX()) * R_WE;
+  EXPECT_LT((LoadWrench(e.mass, e.com_E, R_tilted) - WeightOnE(0.7, c_E, R_tilted)).norm(), 1e-9);
+  const LoadEstimate blind = EstimateLoad({{R_WE, WeightOnE(0.7, c_E, R_WE)}});
+  EXPECT_FALSE(blind.prior_used);
+  EXPECT_GT((LoadWrench(blind.mass, blind.com_E, R_tilted) - WeightOnE(0.7, c_E, R_tilted)).norm(),
+            0.5);
+  // with every axis seen the prior is not used
+  const Eigen::Matrix3d B = Rot(M_PI / 2, Eigen::Vector3d::UnitY()) * R_WE;
+  const LoadEstimate full = EstimateLoad(
+      {{R_WE, WeightOnE(0.7, c_E, R_WE)}, {B, WeightOnE(0.7, c_E, B)}}, kMinLoadMass, prior);
+  EXPECT_FALSE(full.prior_used);
+  EXPECT_LT((full.com_E - c_E).norm(), 1e-9);
+}
+
 TEST(EstimateLoad, TwoOrientationsGiveTheWholeCentreOfMass) {
   const Eigen::Vector3d c_E(0.02, 0.01, 0.12);
   const Eigen::Matrix3d A = Rot(M_PI, Eigen::Vector3d::UnitX());

@@ -47,6 +47,8 @@ TEST(Plan, ParsesEveryActionAndRoundTripsThroughYamlAndJson) {
       ParsePlan("actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 1, 0, 0, 0], t: 1}]}\n", "p");
   EXPECT_TRUE(std::get<MoveTaskAction>(plain.actions[0]).pivot_E.isZero(0));
   EXPECT_EQ(PlanToJson(plain).find("pivot"), std::string::npos);
+  EXPECT_FALSE(std::get<MoveTaskAction>(plain.actions[0]).s_r[0].q.has_value());
+  EXPECT_EQ(PlanToJson(plain).find("\"q\""), std::string::npos);
 }
 
 std::string ErrorOf(const std::string& text) {
@@ -56,6 +58,27 @@ std::string ErrorOf(const std::string& text) {
     return e.what();
   }
   return "no error";
+}
+
+TEST(Plan, ATaskWaypointKeepsItsPlannedConfiguration) {
+  const Plan p = ParsePlan(
+      "actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 1, 0, 0, 0], t: 1, q: [0.1, 0.2, 0.3, -1, "
+      "0.5, 0.6, 0.7]}, {pose: [0, 0, 1.1, 1, 0, 0, 0], t: 1}]}\n",
+      "p");
+  const auto& s_r = std::get<MoveTaskAction>(p.actions[0]).s_r;
+  ASSERT_TRUE(s_r[0].q.has_value());
+  EXPECT_EQ(*s_r[0].q, (Vector7() << 0.1, 0.2, 0.3, -1, 0.5, 0.6, 0.7).finished());
+  EXPECT_FALSE(s_r[1].q.has_value());
+  for (const std::string& text : {PlanToYaml(p), PlanToJson(p)}) {
+    const Plan parsed = ParsePlan(text, "roundtrip");
+    const auto& back = std::get<MoveTaskAction>(parsed.actions[0]).s_r;
+    EXPECT_EQ(back[0].q, s_r[0].q) << text;
+    EXPECT_FALSE(back[1].q.has_value()) << text;
+  }
+  EXPECT_NE(
+      ErrorOf("actions:\n  - MoveTask: {s_r: [{pose: [0, 0, 1, 1, 0, 0, 0], t: 1, q: [1, 2]}]}\n")
+          .find("actions[0].MoveTask.s_r[0].q"),
+      std::string::npos);
 }
 
 TEST(Plan, BadPlansNameTheActionAndTheField) {

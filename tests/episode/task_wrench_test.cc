@@ -143,6 +143,12 @@ TEST(TaskWrenches, A150NewtonPushPushesTheObjectOutOfTheHand) {
   EXPECT_TRUE(a.started);
   EXPECT_TRUE(a.completed);  // the push runs to its end even after the agent has failed
   EXPECT_GT(a.drift_m, 0.01);
+  // but stops acting once the object has left the hand, within the window
+  ASSERT_TRUE(a.t_released.has_value());
+  EXPECT_GT(*a.t_released, a.window.t_start);
+  EXPECT_LT(*a.t_released, a.window.t_end);
+  EXPECT_EQ(EpisodeReportJson(r).at("physics").at("applied_wrenches").at(0).at("released_t"),
+            *a.t_released);
   EXPECT_FALSE(r.physics.held);
   EXPECT_FALSE(r.outcome.success);
   std::cout << "150 N push: peak " << a.peak_force << " N, window drift " << a.drift_m * 1e3

@@ -68,8 +68,8 @@ TEST_F(TaskPath, TheWalkStopsAtTheWallAndTheSearchGoesAroundIt) {
     EXPECT_LT(e.position, 1e-9) << j;
     EXPECT_LT(e.rotation, 1e-9) << j;
     for (int i = 0; i < 7; ++i) {
-      EXPECT_GE(r.q[j](i), ik_.lower()(i) - 1e-12);
-      EXPECT_LE(r.q[j](i), ik_.upper()(i) + 1e-12);
+      EXPECT_GE(r.q[j](i), ik_.lower()(i) + options.limit_margin) << j;
+      EXPECT_LE(r.q[j](i), ik_.upper()(i) - options.limit_margin) << j;
     }
   }
   EXPECT_GE(std::abs(r.q_end(2)), 0.3);  // it went around, not through
