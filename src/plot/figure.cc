@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "plot/colours.h"
+#include "plot/layout.h"
 
 namespace wg::plot {
 namespace {
@@ -78,6 +79,13 @@ void Figure::Draw(const Rect& a, const BarChart& c) {
   pls.box("bc", 0, 0, "bcnstv", 0, 0);
   pls.lab(EscapeText(c.x_label).c_str(), EscapeText(c.y_label).c_str(),
           EscapeText(c.title).c_str());
+  // labels wider than a bar's slot alternate between two rows, so neighbours do not run together
+  PLFLT sx0, sx1, sy0, sy1, def_mm, char_mm;
+  pls.gspa(sx0, sx1, sy0, sy1);
+  pls.gchr(def_mm, char_mm);
+  const double slot_mm = (a.x1 - a.x0) * (sx1 - sx0) / n;
+  bool stagger = false;
+  for (const Bar& b : c.bars) stagger = stagger || TextWidth(b.label, char_mm) > 0.9 * slot_mm;
   for (int i = 0; i < int(c.bars.size()); ++i) {
     const Bar& b = c.bars[i];
     const double x0 = i + 0.15, x1 = i + 0.85, v = std::clamp(b.value, c.y_min, y_max);
@@ -85,7 +93,8 @@ void Figure::Draw(const Rect& a, const BarChart& c) {
     pls.col0(kBarFill);
     pls.fill(4, xs, ys);
     pls.col0(kInk);
-    pls.mtex("b", 1.2, (i + 0.5) / n, 0.5, EscapeText(b.label).c_str());
+    pls.mtex("b", stagger && i % 2 == 1 ? 2.6 : 1.2, (i + 0.5) / n, 0.5,
+             EscapeText(b.label).c_str());
     if (b.lo && b.hi) {
       const PLFLT x = i + 0.5, lo = *b.lo, hi = *b.hi;
       pls.col0(kInterval);
@@ -95,9 +104,13 @@ void Figure::Draw(const Rect& a, const BarChart& c) {
       pls.col0(kInk);
     }
     if (!b.annotation.empty()) {
+      // shrunk to fit its slot: PLplot clips text at the chart's edge
+      const double fit = 0.9 * slot_mm / std::max(1e-9, TextWidth(b.annotation, char_mm));
+      pls.schr(0, 0.8 * std::min(1.0, fit));
       const double top = std::max(v, b.hi.value_or(v));
       pls.ptex(i + 0.5, top + 0.04 * (y_max - c.y_min), 1, 0, 0.5,
                EscapeText(b.annotation).c_str());
+      pls.schr(0, 0.8);
     }
   }
   pls.schr(0, 1.0);
