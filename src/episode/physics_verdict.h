@@ -20,9 +20,10 @@ struct AppliedWrench {
   // started: the carry was still running when the window began (a window, once begun, runs to
   // its end whatever the agent does: the push is external); completed: its end was reached
   bool started = false, completed = false;
-  // when the object had left the hand (its drift in the window beyond core::WithinDexHold): the
-  // wrench stops acting then, as a push ends once what it pushes gives way; left alone, a task's
-  // 100 N on a free 0.5 kg object would fling it at tens of m/s into the walls
+  // when the object had left the hand (no part of the hand touched it): the wrench stops acting
+  // then, as a push ends once what it pushes gives way; left alone, a task's 100 N on a free
+  // 0.5 kg object would fling it at tens of m/s into the walls. An object turned or slid in the
+  // hand but still touching it is pushed on to the window's end.
   std::optional<double> t_released;
   // worst object-to-hand drift during the window against the object's pose in the hand just
   // before it

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/hold_criterion.h"
-
 namespace wg::episode {
 
 TaskWrenchApplier::TaskWrenchApplier(sim::Simulation& sim, const core::TaskSpec& task)
@@ -67,7 +65,7 @@ void TaskWrenchApplier::Step(const agent::PlanExecutor& executor) {
       a.completed = true;
       continue;
     }
-    if (!a.t_released && !core::WithinDexHold(a.drift_m, a.drift_deg)) a.t_released = t;
+    if (!a.t_released && sim_.HandPartsTouching(task_.object).empty()) a.t_released = t;
     if (a.t_released) continue;
     total += core::WrenchProfile(t - a.window.t_start) * InWorld(a, X_WO);
     acting.push_back(&a);
