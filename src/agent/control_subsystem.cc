@@ -339,7 +339,7 @@ ControlSubsystem::Outcome ControlSubsystem::GraspVerificationBehaviour() {
   memory_.verification = VerifyGrasp(*memory_.alpha, *memory_.beta, params);
   memory_.tactile_distance = memory_.verification->distance;
   if (!memory_.verification->held) return core::Status::Fail(memory_.verification->reason);
-  return core::Status::Ok();
+  return LoadRecheckVerdict(executor_.load_recheck(), params.max_load_shift);
 }
 
 ControlSubsystem::Outcome ControlSubsystem::RunBehaviour(Behaviour b, double t_now) {

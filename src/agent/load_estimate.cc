@@ -22,6 +22,17 @@ core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::
   return w;
 }
 
+double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
+                    const Eigen::Vector3d& c1, const Eigen::Matrix3d& R_WE1) {
+  const Eigen::Vector3d g0 = R_WE0.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d g1 = R_WE1.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d n = g0.cross(g1);
+  const Eigen::Vector3d d = c1 - c0;
+  // within 3 deg the two orientations see the same plane
+  if (n.norm() < std::sin(3 * M_PI / 180)) return (d - d.dot(g0) * g0).norm();
+  return std::abs(d.dot(n.normalized()));
+}
+
 LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass,
                           const std::optional<Eigen::Vector3d>& com_prior_E) {
   LoadEstimate e;

@@ -50,6 +50,15 @@ struct LoadEstimate {
 LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass = kMinLoadMass,
                           const std::optional<Eigen::Vector3d>& com_prior_E = std::nullopt);
 
+// How far the load's centre of mass moved in E between two still phases, from the estimates
+// without a prior (c0 at hand orientation R_WE0, c1 at R_WE1), over the directions both could see:
+// across gravity in both orientations (the plane across gravity when the two agree, else the one
+// axis perpendicular to both). The centre of mass is fixed in the object, so a move of d means the
+// object moved in the hand by at least d: pads that measure only pressure miss an object turning
+// about the axis through its contacts, the wrist does not.
+double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
+                    const Eigen::Vector3d& c1, const Eigen::Matrix3d& R_WE1);
+
 // The wrench the load's weight exerts on the hand, in E about E's origin, at orientation R_WE.
 core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE);
 

@@ -29,6 +29,8 @@ void PlanExecutor::Start(const core::Plan& plan, double t_now) {
   manipulator_.SetGrasping(false);
   manipulator_.SetLoad(0, Eigen::Vector3d::Zero());
   load_.reset();
+  load_recheck_.reset();
+  rechecking_ = false;
   grasp_phase_ = GraspPhase::kCheck;
   status_ = {ExecutionState::kRunning, 0, ""};
   action_started_ = false;
@@ -69,6 +71,7 @@ ExecutionStatus PlanExecutor::Step(double t_now) {
   if (std::holds_alternative<core::MoveJointAction>(a) ||
       std::holds_alternative<core::MoveTaskAction>(a)) {
     done = man.state == EffectorState::kDone;
+    if (done && status_.action == core::CarryActionIndex(plan_)) done = RecheckStep(t_now);
   } else if (std::holds_alternative<core::MoveGripperAction>(a)) {
     done = gr.state == EffectorState::kDone;
   } else {
@@ -155,6 +158,7 @@ void PlanExecutor::FinishLoadIdentification() {
   // component along gravity that holding still cannot show
   const auto& carry = std::get<core::MoveTaskAction>(plan_.actions[core::CarryActionIndex(plan_)]);
   l.estimate = EstimateLoad(load_samples_, kMinLoadMass, carry.pivot_E);
+  l.com_seen_E = EstimateLoad(load_samples_).com_E;
   l.t_start = t_sample_start_;
   l.t_end = t_sample_end_;
   l.X_WE = manipulator_.reading().X_WE;
@@ -165,6 +169,52 @@ void PlanExecutor::FinishLoadIdentification() {
   load_ = l;
   grasp_phase_ = GraspPhase::kCheck;
   CorrectCarry();
+}
+
+core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, double max_load_shift) {
+  if (!recheck) return core::Status::Ok();
+  char msg[200];
+  if (!recheck->estimate.ok) {
+    std::snprintf(msg, sizeof(msg),
+                  "the wrist feels no load after the task (%s): the object is lost",
+                  recheck->estimate.reason.c_str());
+    return core::Status::Fail(msg);
+  }
+  if (recheck->com_shift_m > max_load_shift) {
+    std::snprintf(msg, sizeof(msg),
+                  "the wrist sees the load's centre of mass %.1f mm from where it was at the grasp "
+                  "(at most %.1f mm): the object moved in the hand",
+                  1e3 * recheck->com_shift_m, 1e3 * max_load_shift);
+    return core::Status::Fail(msg);
+  }
+  return core::Status::Ok();
+}
+
+bool PlanExecutor::RecheckStep(double t_now) {
+  if (load_recheck_ || !load_ || !load_->estimate.ok) return true;  // done, or nothing to compare
+  if (!rechecking_) {
+    rechecking_ = true;
+    t_recheck_start_ = t_now;
+    recheck_samples_.clear();
+  }
+  // the carry has settled at its last pose (the effector's settle time): sample as after the grasp,
+  // the load's modelled weight added back (the arm's torque model includes it since SetLoad)
+  const Eigen::Matrix3d R_WE = manipulator_.reading().X_WE.linear();
+  recheck_samples_.push_back(
+      {R_WE, manipulator_.EstimatedToolWrench() +
+                 LoadWrench(load_->estimate.mass, load_->estimate.com_E, R_WE)});
+  if (t_now < t_recheck_start_ + load_config_.sample) return false;
+  LoadRecheck r;
+  r.estimate = EstimateLoad(recheck_samples_);
+  r.t_start = t_recheck_start_;
+  r.t_end = t_now;
+  r.X_WE = manipulator_.reading().X_WE;
+  if (r.estimate.ok)
+    r.com_shift_m =
+        SeenComShift(load_->com_seen_E, load_->X_WE.linear(), r.estimate.com_E, r.X_WE.linear());
+  load_recheck_ = r;
+  rechecking_ = false;
+  return true;
 }
 
 void PlanExecutor::CorrectCarry() {

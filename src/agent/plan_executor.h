@@ -23,6 +23,7 @@
 #include "agent/load_estimate.h"
 #include "agent/manipulator_effector.h"
 #include "core/plan.h"
+#include "core/status.h"
 
 namespace wg::agent {
 
@@ -48,10 +49,26 @@ struct LoadIdentificationConfig {
 struct LoadIdentification {
   bool attempted = false;  // false: skipped, `reason` says why
   std::string reason;
-  LoadEstimate estimate;                     // the controller's load data when estimate.ok
+  LoadEstimate estimate;  // the controller's load data when estimate.ok
+  // the centre of mass as the wrist alone sees it (no prior: nothing along gravity), for the
+  // recheck after the carry
+  Eigen::Vector3d com_seen_E = Eigen::Vector3d::Zero();
   double t_start = 0, t_end = 0;             // the still phase's sampling [s]
   core::Pose X_WE = core::Pose::Identity();  // where the hand held still (measured at the end)
 };
+
+// The load seen again once the carry has ended, held still at the task's last pose: how far its
+// centre of mass has moved in the hand since the grasp (SeenComShift).
+struct LoadRecheck {
+  LoadEstimate estimate;  // without a prior
+  double com_shift_m = 0;
+  double t_start = 0, t_end = 0;
+  core::Pose X_WE = core::Pose::Identity();
+};
+
+// The wrist's part of B_grver: fails when the recheck (if it ran) felt no load any more, or saw
+// the centre of mass moved more than max_load_shift [m] in the hand since the grasp.
+core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, double max_load_shift);
 
 // Where the camera saw the object in the hand, and what the carry made of it.
 struct InHandLocalisation {
@@ -88,6 +105,8 @@ class PlanExecutor {
   double grasp_time() const { return grasp_time_; }
   // The load-data determination after the Grasp, once it has ended (estimated or skipped).
   const std::optional<LoadIdentification>& load() const { return load_; }
+  // The recheck after the carry, once it ran (it runs when the load was estimated).
+  const std::optional<LoadRecheck>& load_recheck() const { return load_recheck_; }
   // The in-hand localisation of the still phase, once it ran.
   const std::optional<InHandLocalisation>& in_hand() const { return in_hand_; }
 
@@ -99,6 +118,7 @@ class PlanExecutor {
   bool StartLoadIdentification(double t_now);
   void FinishLoadIdentification();
   void CorrectCarry();
+  bool RecheckStep(double t_now);  // true when the recheck after the carry is done
 
   ManipulatorEffector& manipulator_;
   GripperEffector& gripper_;
@@ -117,6 +137,10 @@ class PlanExecutor {
   std::optional<core::Pose> X_OE_planned_;
   ObjectLocator locate_;
   std::optional<InHandLocalisation> in_hand_;
+  std::optional<LoadRecheck> load_recheck_;
+  bool rechecking_ = false;
+  double t_recheck_start_ = 0;
+  std::vector<LoadSample> recheck_samples_;
 };
 
 }  // namespace wg::agent

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "agent/hardware.h"
+#include "core/hold_criterion.h"
 
 namespace wg::agent {
 
@@ -54,6 +55,11 @@ struct VerificationParams {
   // leaves their pressure pattern unchanged). At 5 mm, 16 of 371 held grasps were false alarms
   // and no loss was caught by the centroid; at 10 mm, none.
   double max_centroid_shift = 0.010;
+  // [m] how far the load's centre of mass may have moved in the hand between the grasp and the
+  // end of the task, as the wrist sees it (LoadRecheck). A move of d means the object moved by at
+  // least d in the hand, so the bound is the physics verdict's own drift bound. Checked after the
+  // pads, with either method.
+  double max_load_shift = core::kHeldMaxDrift;
 };
 
 struct PadChange {

@@ -127,6 +127,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
       r.grasp_execution = CompareWithStoredGrasp(sim, c.memory(), object);
     if (c.executor().load() && !r.load)
       r.load = CheckLoad(sim, *c.executor().load(), c.executor().in_hand(), object);
+    if (r.load && !r.load->recheck && c.executor().load_recheck())
+      r.load->recheck = c.executor().load_recheck();
     drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
     wrenches.Step(c.executor());
     if (c.finished() && t_finished < 0) t_finished = sim.time();

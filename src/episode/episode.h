@@ -85,6 +85,7 @@ struct LoadCheck {
   // the camera's in-hand localisation of the same still phase against the true X_OE
   std::optional<agent::InHandLocalisation> in_hand;
   core::Pose true_X_OE = core::Pose::Identity();
+  std::optional<agent::LoadRecheck> recheck;  // the wrist's look after the carry, once it ran
 };
 
 struct EpisodeResult {

@@ -232,6 +232,14 @@ json LoadJson(const LoadCheck& l) {
   const Eigen::Vector3d d = e.com_E - l.true_com_E;
   j["com_error_m"] = d.norm();
   j["com_error_across_gravity_m"] = (d - d.dot(g_E) * g_E).norm();
+  if (l.recheck) {
+    const agent::LoadRecheck& c = *l.recheck;
+    j["recheck"] = {{"t_start", c.t_start},
+                    {"t_end", c.t_end},
+                    {"estimated", c.estimate.ok},
+                    {"mass_kg", c.estimate.mass},
+                    {"com_shift_m", c.com_shift_m}};
+  }
   return j;
 }
 
