@@ -69,6 +69,41 @@ TEST(EstimateLoad, APriorFillsOnlyTheComponentAlongGravity) {
   EXPECT_LT((full.com_E - c_E).norm(), 1e-9);
 }
 
+TEST(SeenComShift, ComparesOnlyWhatBothOrientationsSee) {
+  const Eigen::Matrix3d down = Rot(M_PI, Eigen::Vector3d::UnitX());  // E's z points down
+  const Eigen::Vector3d c_E(0.01, -0.02, 0.20);
+  // the same orientation: the move across gravity counts, along it cannot be seen
+  const Eigen::Vector3d seen0 = EstimateLoad({{down, WeightOnE(0.6, c_E, down)}}).com_E;
+  const Eigen::Vector3d moved(0.01 + 0.015, -0.02, 0.20 + 0.05);
+  const Eigen::Vector3d seen1 = EstimateLoad({{down, WeightOnE(0.6, moved, down)}}).com_E;
+  EXPECT_NEAR(SeenComShift(seen0, down, seen1, down), 0.015, 1e-9);
+  EXPECT_NEAR(SeenComShift(seen0, down, seen0, down), 0, 1e-12);
+  // turned 90 deg about world x: only E's x axis is seen in both (gravity along E's z, then y)
+  const Eigen::Matrix3d turned = Rot(M_PI / 2, Eigen::Vector3d::UnitX()) * down;
+  const Eigen::Vector3d still = EstimateLoad({{turned, WeightOnE(0.6, c_E, turned)}}).com_E;
+  EXPECT_NEAR(SeenComShift(seen0, down, still, turned), 0, 1e-9);      // it did not move
+  const Eigen::Vector3d slid = c_E + Eigen::Vector3d(0.012, 0.03, 0);  // along x and y
+  const Eigen::Vector3d seen_slid = EstimateLoad({{turned, WeightOnE(0.6, slid, turned)}}).com_E;
+  EXPECT_NEAR(SeenComShift(seen0, down, seen_slid, turned), 0.012, 1e-9);
+}
+
+TEST(LoadRecheckVerdict, FailsForALostOrMovedLoadOnly) {
+  EXPECT_TRUE(LoadRecheckVerdict(std::nullopt, 0.01).ok);  // no recheck ran: nothing to say
+  LoadRecheck r;
+  r.estimate.ok = true;
+  r.com_shift_m = 0.004;
+  EXPECT_TRUE(LoadRecheckVerdict(r, 0.01).ok);
+  r.com_shift_m = 0.021;
+  const core::Status moved = LoadRecheckVerdict(r, 0.01);
+  EXPECT_FALSE(moved.ok);
+  EXPECT_NE(moved.reason.find("21.0 mm from where it was at the grasp (at most 10.0 mm)"),
+            std::string::npos)
+      << moved.reason;
+  r.estimate.ok = false;
+  r.estimate.reason = "the hand carries 0.0010 kg, below 0.0200 kg: no load";
+  EXPECT_NE(LoadRecheckVerdict(r, 0.01).reason.find("the object is lost"), std::string::npos);
+}
+
 TEST(EstimateLoad, TwoOrientationsGiveTheWholeCentreOfMass) {
   const Eigen::Vector3d c_E(0.02, 0.01, 0.12);
   const Eigen::Matrix3d A = Rot(M_PI, Eigen::Vector3d::UnitX());
@@ -120,6 +155,7 @@ class LoadedArm : public testing::FakeArm {
     w_W << R * on_E.head<3>(), R * on_E.tail<3>();
     reading().tau_measured = reading().tau_model - reading().J_WE.transpose() * w_W;
   }
+  void MoveLoad(const Eigen::Vector3d& c_E) { c_E_ = c_E; }  // the object slides in the hand
 
  private:
   double mass_;
@@ -208,6 +244,50 @@ TEST(PlanExecutor, EstimatesTheLoadAfterTheGraspAndCorrectsTheCarryToTheObjectSe
   const core::PoseError e = core::ComparePoses(X_WE_end * X_OE_seen.inverse(), X_WO_goal);
   EXPECT_LT(e.position, 1e-9);
   EXPECT_LT(e.rotation, 1e-9);
+
+  // after the carry the wrist looked again: the same load, where it was in the hand
+  ASSERT_TRUE(exec.load_recheck().has_value());
+  const LoadRecheck& again = *exec.load_recheck();
+  ASSERT_TRUE(again.estimate.ok) << again.estimate.reason;
+  EXPECT_NEAR(again.estimate.mass, 0.9, 1e-6);
+  EXPECT_LT(again.com_shift_m, 1e-6);
+  EXPECT_NEAR(again.t_end - again.t_start, config.sample, 2e-3);
+  EXPECT_TRUE(LoadRecheckVerdict(exec.load_recheck(), 0.01).ok);
+}
+
+TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
+  const Eigen::Vector3d c_E(0.005, -0.01, 0.12);
+  LoadedArm arm(0.7, c_E);
+  testing::FakeHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;
+  ManipulatorEffector e_man(arm);
+  GripperEffector e_gr(hand);
+  PlanExecutor exec(e_man, e_gr);
+  core::Pose X_grasp = arm.reading().X_WE;
+  X_grasp.translation() << 0.6, 0, 1.0;
+  arm.reading().X_WE = X_grasp;
+  core::Pose X_carry = X_grasp;
+  X_carry.translation().z() += 0.1;
+  core::MoveGripperAction close;
+  close.q << 0, 1.5, 1.5, 1.5;
+  core::Plan plan;
+  plan.actions = {MoveTo(X_grasp, 0.2), close, core::GraspAction{}, MoveTo(X_carry, 2.0)};
+  exec.Start(plan, 0.0);
+  ExecutedRun r;
+  for (int i = 0; i < 20000; ++i) {
+    r.status = exec.Step(r.t);
+    if (r.status.state != ExecutionState::kRunning) break;
+    // once the load is known, the object slides 15 mm along E's x and 30 mm along its z
+    if (exec.load()) arm.MoveLoad(c_E + Eigen::Vector3d(0.015, 0, 0.03));
+    arm.Step(kDt);
+    hand.Advance(kDt);
+    r.t += kDt;
+  }
+  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+  ASSERT_TRUE(exec.load_recheck().has_value());
+  // the hand points down throughout: the slide across gravity is seen, the one along it is not
+  EXPECT_NEAR(exec.load_recheck()->com_shift_m, 0.015, 1e-6);
+  EXPECT_FALSE(LoadRecheckVerdict(exec.load_recheck(), 0.01).ok);
 }
 
 TEST(PlanExecutor, SkipsTheLoadAndTheLookWhenTheCarryDoesNotLift) {
