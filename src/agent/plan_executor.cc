@@ -180,7 +180,7 @@ core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, doubl
                   recheck->estimate.reason.c_str());
     return core::Status::Fail(msg);
   }
-  if (recheck->com_shift_m > max_load_shift) {
+  if (recheck->com_shift_m > max_load_shift) {  // never when the bound is infinite (the default)
     std::snprintf(msg, sizeof(msg),
                   "the wrist sees the load's centre of mass %.1f mm from where it was at the grasp "
                   "(at most %.1f mm): the object moved in the hand",

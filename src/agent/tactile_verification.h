@@ -18,10 +18,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <string>
 
 #include "agent/hardware.h"
-#include "core/hold_criterion.h"
 
 namespace wg::agent {
 
@@ -56,10 +56,14 @@ struct VerificationParams {
   // and no loss was caught by the centroid; at 10 mm, none.
   double max_centroid_shift = 0.010;
   // [m] how far the load's centre of mass may have moved in the hand between the grasp and the
-  // end of the task, as the wrist sees it (LoadRecheck). A move of d means the object moved by at
-  // least d in the hand, so the bound is the physics verdict's own drift bound. Checked after the
-  // pads, with either method.
-  double max_load_shift = core::kHeldMaxDrift;
+  // end of the task, as the wrist sees it (LoadRecheck); a move of d means the object moved by at
+  // least d in the hand. Off (infinite) by default: measured on 466 held runs of `bench agent`,
+  // the wrench the arm estimates from its joint torques gives the same load a centre of mass 10-40
+  // mm apart (and a mass up to 50 % apart) at the grasp and at the task's end although the object
+  // moved under 1 mm, so a bound at the hold criterion's 1 cm (core::kHeldMaxDrift) failed 17 % of
+  // held grasps. The report keeps the shift (load.recheck); the check that the wrist still feels a
+  // load (at least 0.29 kg of 0.3-1 kg loads held, against kMinLoadMass) stays on.
+  double max_load_shift = std::numeric_limits<double>::infinity();
 };
 
 struct PadChange {

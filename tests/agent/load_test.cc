@@ -6,6 +6,7 @@
 
 #include "agent/load_estimate.h"
 #include "agent/plan_executor.h"
+#include "agent/tactile_verification.h"
 #include "fakes.h"
 
 namespace wg::agent {
@@ -94,6 +95,8 @@ TEST(LoadRecheckVerdict, FailsForALostOrMovedLoadOnly) {
   r.com_shift_m = 0.004;
   EXPECT_TRUE(LoadRecheckVerdict(r, 0.01).ok);
   r.com_shift_m = 0.021;
+  // the default bound is off: a moved load is only reported
+  EXPECT_TRUE(LoadRecheckVerdict(r, VerificationParams{}.max_load_shift).ok);
   const core::Status moved = LoadRecheckVerdict(r, 0.01);
   EXPECT_FALSE(moved.ok);
   EXPECT_NE(moved.reason.find("21.0 mm from where it was at the grasp (at most 10.0 mm)"),
@@ -102,6 +105,7 @@ TEST(LoadRecheckVerdict, FailsForALostOrMovedLoadOnly) {
   r.estimate.ok = false;
   r.estimate.reason = "the hand carries 0.0010 kg, below 0.0200 kg: no load";
   EXPECT_NE(LoadRecheckVerdict(r, 0.01).reason.find("the object is lost"), std::string::npos);
+  EXPECT_FALSE(LoadRecheckVerdict(r, VerificationParams{}.max_load_shift).ok);  // that stays on
 }
 
 TEST(EstimateLoad, TwoOrientationsGiveTheWholeCentreOfMass) {
