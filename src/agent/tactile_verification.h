@@ -60,9 +60,9 @@ struct VerificationParams {
   // least d in the hand. Off (infinite) by default: measured on 466 held runs of `bench agent`,
   // the wrench the arm estimates from its joint torques gives the same load a centre of mass 10-40
   // mm apart (and a mass up to 50 % apart) at the grasp and at the task's end although the object
-  // moved under 1 mm, so a bound at the hold criterion's 1 cm (core::kHeldMaxDrift) failed 17 % of
-  // held grasps. The report keeps the shift (load.recheck); the check that the wrist still feels a
-  // load (at least 0.29 kg of 0.3-1 kg loads held, against kMinLoadMass) stays on.
+  // moved under 1 mm, so a bound at the hold criterion's 1 cm (core::kHeldMaxDrift) failed 75 of
+  // the 466 held grasps. The report keeps the shift (load.recheck); the check that the wrist still
+  // feels a load (at least 0.29 kg of 0.3-1 kg loads held, against kMinLoadMass) stays on.
   double max_load_shift = std::numeric_limits<double>::infinity();
 };
 

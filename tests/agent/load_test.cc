@@ -172,6 +172,20 @@ core::MoveTaskAction MoveTo(const core::Pose& X, double t) {
   return a;
 }
 
+// The hand at (0.6, 0, 1.0) pointing down: close, Grasp, then a 10 cm lift in 2 s.
+core::Plan GraspAndLift(LoadedArm* arm) {
+  core::Pose X_grasp = arm->reading().X_WE;
+  X_grasp.translation() << 0.6, 0, 1.0;
+  arm->reading().X_WE = X_grasp;
+  core::Pose X_carry = X_grasp;
+  X_carry.translation().z() += 0.1;
+  core::MoveGripperAction close;
+  close.q << 0, 1.5, 1.5, 1.5;
+  core::Plan plan;
+  plan.actions = {MoveTo(X_grasp, 0.2), close, core::GraspAction{}, MoveTo(X_carry, 2.0)};
+  return plan;
+}
+
 struct ExecutedRun {
   ExecutionStatus status;
   double t = 0;
@@ -198,15 +212,8 @@ TEST(PlanExecutor, EstimatesTheLoadAfterTheGraspAndCorrectsTheCarryToTheObjectSe
   GripperEffector e_gr(hand);
   PlanExecutor exec(e_man, e_gr);
 
-  core::Pose X_grasp = arm.reading().X_WE;
-  X_grasp.translation() << 0.6, 0, 1.0;
-  arm.reading().X_WE = X_grasp;
-  core::Pose X_carry = X_grasp;
-  X_carry.translation().z() += 0.1;
-  core::MoveGripperAction close;
-  close.q << 0, 1.5, 1.5, 1.5;
-  core::Plan plan;
-  plan.actions = {MoveTo(X_grasp, 0.2), close, core::GraspAction{}, MoveTo(X_carry, 2.0)};
+  const core::Plan plan = GraspAndLift(&arm);
+  const core::Pose X_carry = std::get<core::MoveTaskAction>(plan.actions[3]).s_r[0].X_WE;
   // the hand sits 1 cm off and 3 degrees turned from the planned grasp in the object
   core::Pose X_OE_planned = core::Pose::Identity();
   X_OE_planned.translation() << 0, 0, 0.15;
@@ -267,15 +274,7 @@ TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
   ManipulatorEffector e_man(arm);
   GripperEffector e_gr(hand);
   PlanExecutor exec(e_man, e_gr);
-  core::Pose X_grasp = arm.reading().X_WE;
-  X_grasp.translation() << 0.6, 0, 1.0;
-  arm.reading().X_WE = X_grasp;
-  core::Pose X_carry = X_grasp;
-  X_carry.translation().z() += 0.1;
-  core::MoveGripperAction close;
-  close.q << 0, 1.5, 1.5, 1.5;
-  core::Plan plan;
-  plan.actions = {MoveTo(X_grasp, 0.2), close, core::GraspAction{}, MoveTo(X_carry, 2.0)};
+  const core::Plan plan = GraspAndLift(&arm);
   exec.Start(plan, 0.0);
   ExecutedRun r;
   for (int i = 0; i < 20000; ++i) {
