@@ -36,6 +36,9 @@ struct LoadEstimate {
   bool ok = false;
   double mass = 0;                                  // [kg]
   Eigen::Vector3d com_E = Eigen::Vector3d::Zero();  // [m] centre of mass in E
+  // what the wrench alone shows of it (the minimum-norm solution: nothing along an unseen
+  // direction); com_E without the prior's part
+  Eigen::Vector3d com_seen_E = Eigen::Vector3d::Zero();
   // what the model does not explain: RMS of the force across gravity [N] and of the moment [Nm]
   double force_residual = 0, moment_residual = 0;
   int samples = 0;

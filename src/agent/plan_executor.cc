@@ -30,7 +30,7 @@ void PlanExecutor::Start(const core::Plan& plan, double t_now) {
   manipulator_.SetLoad(0, Eigen::Vector3d::Zero());
   load_.reset();
   load_recheck_.reset();
-  rechecking_ = false;
+  load_samples_.clear();
   grasp_phase_ = GraspPhase::kCheck;
   status_ = {ExecutionState::kRunning, 0, ""};
   action_started_ = false;
@@ -106,8 +106,7 @@ bool PlanExecutor::GraspStep(double t_now) {
       grasp_phase_ = GraspPhase::kStill;
       [[fallthrough]];
     case GraspPhase::kStill:
-      load_samples_.push_back(
-          {manipulator_.reading().X_WE.linear(), manipulator_.EstimatedToolWrench()});
+      load_samples_.push_back(SampleWrist());  // the load data are zero here
       if (t_now < t_sample_end_) return false;
       FinishLoadIdentification();
       return true;
@@ -158,7 +157,7 @@ void PlanExecutor::FinishLoadIdentification() {
   // component along gravity that holding still cannot show
   const auto& carry = std::get<core::MoveTaskAction>(plan_.actions[core::CarryActionIndex(plan_)]);
   l.estimate = EstimateLoad(load_samples_, kMinLoadMass, carry.pivot_E);
-  l.com_seen_E = EstimateLoad(load_samples_).com_E;
+  load_samples_.clear();
   l.t_start = t_sample_start_;
   l.t_end = t_sample_end_;
   l.X_WE = manipulator_.reading().X_WE;
@@ -192,29 +191,27 @@ core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, doubl
 
 bool PlanExecutor::RecheckStep(double t_now) {
   if (load_recheck_ || !load_ || !load_->estimate.ok) return true;  // done, or nothing to compare
-  if (!rechecking_) {
-    rechecking_ = true;
-    t_recheck_start_ = t_now;
-    recheck_samples_.clear();
-  }
-  // the carry has settled at its last pose (the effector's settle time): sample as after the grasp,
-  // the load's modelled weight added back (the arm's torque model includes it since SetLoad)
-  const Eigen::Matrix3d R_WE = manipulator_.reading().X_WE.linear();
-  recheck_samples_.push_back(
-      {R_WE, manipulator_.EstimatedToolWrench() +
-                 LoadWrench(load_->estimate.mass, load_->estimate.com_E, R_WE)});
+  if (load_samples_.empty()) t_recheck_start_ = t_now;
+  // the carry has settled at its last pose (the effector's settle time): sample as after the grasp
+  load_samples_.push_back(SampleWrist());
   if (t_now < t_recheck_start_ + load_config_.sample) return false;
   LoadRecheck r;
-  r.estimate = EstimateLoad(recheck_samples_);
+  r.estimate = EstimateLoad(load_samples_);
+  load_samples_.clear();
   r.t_start = t_recheck_start_;
   r.t_end = t_now;
   r.X_WE = manipulator_.reading().X_WE;
   if (r.estimate.ok)
-    r.com_shift_m =
-        SeenComShift(load_->com_seen_E, load_->X_WE.linear(), r.estimate.com_E, r.X_WE.linear());
+    r.com_shift_m = SeenComShift(load_->estimate.com_seen_E, load_->X_WE.linear(),
+                                 r.estimate.com_seen_E, r.X_WE.linear());
   load_recheck_ = r;
-  rechecking_ = false;
   return true;
+}
+
+LoadSample PlanExecutor::SampleWrist() const {
+  const Eigen::Matrix3d R_WE = manipulator_.reading().X_WE.linear();
+  const ArmSetpoint& sp = manipulator_.setpoint();
+  return {R_WE, manipulator_.EstimatedToolWrench() + LoadWrench(sp.load_mass, sp.load_com_E, R_WE)};
 }
 
 void PlanExecutor::CorrectCarry() {

@@ -49,10 +49,7 @@ struct LoadIdentificationConfig {
 struct LoadIdentification {
   bool attempted = false;  // false: skipped, `reason` says why
   std::string reason;
-  LoadEstimate estimate;  // the controller's load data when estimate.ok
-  // the centre of mass as the wrist alone sees it (no prior: nothing along gravity), for the
-  // recheck after the carry
-  Eigen::Vector3d com_seen_E = Eigen::Vector3d::Zero();
+  LoadEstimate estimate;                     // the controller's load data when estimate.ok
   double t_start = 0, t_end = 0;             // the still phase's sampling [s]
   core::Pose X_WE = core::Pose::Identity();  // where the hand held still (measured at the end)
 };
@@ -119,6 +116,9 @@ class PlanExecutor {
   void FinishLoadIdentification();
   void CorrectCarry();
   bool RecheckStep(double t_now);  // true when the recheck after the carry is done
+  // The wrist wrench now, with the controller's load data added back (the arm's torque model
+  // excludes it), for either still phase.
+  LoadSample SampleWrist() const;
 
   ManipulatorEffector& manipulator_;
   GripperEffector& gripper_;
@@ -138,9 +138,7 @@ class PlanExecutor {
   ObjectLocator locate_;
   std::optional<InHandLocalisation> in_hand_;
   std::optional<LoadRecheck> load_recheck_;
-  bool rechecking_ = false;
   double t_recheck_start_ = 0;
-  std::vector<LoadSample> recheck_samples_;
 };
 
 }  // namespace wg::agent

@@ -52,12 +52,17 @@ Eigen::Matrix<double, 6, 7> ArmController::JacobianE(const mjModel* m, const mjD
 
 Vector7 ArmController::LoadGravityTorque(const mjModel* m, const mjData* d) const {
   if (command_.load_mass <= 0) return Vector7::Zero();
-  const core::Pose X_WE = SitePose(d, site_E_);
+  return LoadGravityTorque(JacobianE(m, d), SitePose(d, site_E_).linear(), m->opt.gravity[2]);
+}
+
+Vector7 ArmController::LoadGravityTorque(const Eigen::Matrix<double, 6, 7>& J_WE,
+                                         const Eigen::Matrix3d& R_WE, double gravity_z) const {
+  if (command_.load_mass <= 0) return Vector7::Zero();
   // the load's weight at its centre of mass, as a wrench on E about E's origin in the world
-  const Eigen::Vector3d f_W(0, 0, command_.load_mass * m->opt.gravity[2]);
+  const Eigen::Vector3d f_W(0, 0, command_.load_mass * gravity_z);
   Vector6 w_W;
-  w_W << f_W, (X_WE.linear() * command_.load_com_E).cross(f_W);
-  return -JacobianE(m, d).transpose() * w_W;
+  w_W << f_W, (R_WE * command_.load_com_E).cross(f_W);
+  return -J_WE.transpose() * w_W;
 }
 
 void ArmController::Update(const mjModel* m, mjData* d) {
@@ -68,16 +73,21 @@ void ArmController::Update(const mjModel* m, mjData* d) {
     bias(i) = d->qfrc_bias[dof_[i]];
     m_diag(i) = d->qM[m->dof_Madr[dof_[i]]];
   }
-  bias += LoadGravityTorque(m, d);
   const ArmCommand& c = command_;
+  // E's Jacobian and pose, once per step, for the load's gravity and the Cartesian impedance
+  Eigen::Matrix<double, 6, 7> J = Eigen::Matrix<double, 6, 7>::Zero();
+  core::Pose X = core::Pose::Identity();
+  if (c.load_mass > 0 || c.mode == ArmMode::kCartesianImpedance) {
+    J = JacobianE(m, d);
+    X = SitePose(d, site_E_);
+  }
+  bias += LoadGravityTorque(J, X.linear(), m->opt.gravity[2]);
   Vector7 tau = c.tau + bias;
   if (c.mode == ArmMode::kJointImpedance) {
     const Vector7 D =
         2.0 * c.joint_damping_ratio * (c.joint_stiffness.cwiseProduct(m_diag)).cwiseSqrt();
     tau += c.joint_stiffness.cwiseProduct(c.q_d - q) + D.cwiseProduct(c.qdot_d - qd);
   } else if (c.mode == ArmMode::kCartesianImpedance) {
-    const Eigen::Matrix<double, 6, 7> J = JacobianE(m, d);
-    const core::Pose X = SitePose(d, site_E_);
     Vector6 e;
     e.head<3>() = c.X_WE_d.translation() - X.translation();
     const Eigen::AngleAxisd aa(c.X_WE_d.linear() * X.linear().transpose());

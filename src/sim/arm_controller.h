@@ -81,6 +81,10 @@ class ArmController {
   const std::array<int, 7>& qpos() const { return qpos_; }
 
  private:
+  // The same from E's Jacobian and orientation, for a step that has them already.
+  Vector7 LoadGravityTorque(const Eigen::Matrix<double, 6, 7>& J_WE, const Eigen::Matrix3d& R_WE,
+                            double gravity_z) const;
+
   ArmCommand command_;
   std::array<int, 7> qpos_{}, dof_{}, act_{};
   int site_E_ = -1, site_F_ = -1;
