@@ -20,12 +20,16 @@ if [ ! -f "$build/Makefile" ]; then
 fi
 cmake --build "$build" -j"${WG_JOBS:-2}" --target "${unit_tests[@]}" >"$build-build.log" 2>&1 ||
   { tail -n 40 "$build-build.log"; exit 1; }
+# Tests left out under the sanitizers (they run uninstrumented in the main suite): the hundred
+# seeded planner queries take 15 s uninstrumented and 110 s instrumented, a third of this script's
+# time, and exercise the same code as the planner's other tests.
+declare -A gtest_filter=([joint_planner_test]="-Planner.HundredSeededQueries*")
 failed=()
 for t in "${unit_tests[@]}"; do
   binary="$(find "$build/tests" -type f -name "$t" -perm -u+x | head -n 1)"
   [ -n "$binary" ] || { echo "sanitize: $t was not built" >&2; failed+=("$t"); continue; }
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$binary" >"$build/$t.log" 2>&1; then
+    "$binary" --gtest_filter="${gtest_filter[$t]:-*}" >"$build/$t.log" 2>&1; then
     echo "ok: $t: $(grep -m1 'PASSED' "$build/$t.log" | sed 's/^\[ *PASSED *\] *//')"
   else
     echo "FAIL: $t"

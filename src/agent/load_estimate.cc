@@ -28,8 +28,10 @@ double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
   const Eigen::Vector3d g1 = R_WE1.transpose() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d n = g0.cross(g1);
   const Eigen::Vector3d d = c1 - c0;
-  // within 3 deg the two orientations see the same plane
-  if (n.norm() < std::sin(3 * M_PI / 180)) return (d - d.dot(g0) * g0).norm();
+  // Turned by theta, the plane across g1 holds sin(theta) of g0, where c0 is the prior's: up to
+  // kSamePlane the prior's error enters by at most sin(theta) of it, and the plane is compared.
+  if (n.norm() < std::sin(kSamePlane)) return (d - d.dot(g1) * g1).norm();
+  // farther apart, only the axis across both gravities is seen by both
   return std::abs(d.dot(n.normalized()));
 }
 

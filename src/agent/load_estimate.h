@@ -53,12 +53,16 @@ struct LoadEstimate {
 LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass = kMinLoadMass,
                           const std::optional<Eigen::Vector3d>& com_prior_E = std::nullopt);
 
-// How far the load's centre of mass moved in E between two still phases, from the estimates
-// without a prior (c0 at hand orientation R_WE0, c1 at R_WE1), over the directions both could see:
-// across gravity in both orientations (the plane across gravity when the two agree, else the one
-// axis perpendicular to both). The centre of mass is fixed in the object, so a move of d means the
+// How far the load's centre of mass moved in E between two still phases: c0 is the estimate at
+// hand orientation R_WE0, with its prior along gravity (EstimateLoad's com_E), c1 the estimate
+// without a prior at R_WE1 (com_seen_E). Compared over the directions c1 sees (the plane across
+// gravity) when the orientations are within kSamePlane, else over the one axis perpendicular to
+// both gravities. c0's prior matters: a tall box held from the top has its centre of mass 0.15 m
+// down the line of action, which shows as 0.15 sin(theta) across gravity once the hand has tilted
+// by theta, 8 mm at 3 deg. The centre of mass is fixed in the object, so a move of d means the
 // object moved in the hand by at least d: pads that measure only pressure miss an object turning
 // about the axis through its contacts, the wrist does not.
+constexpr double kSamePlane = 10 * 3.14159265358979323846 / 180;  // [rad]
 double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
                     const Eigen::Vector3d& c1, const Eigen::Matrix3d& R_WE1);
 

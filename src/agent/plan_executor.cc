@@ -1,5 +1,6 @@
 #include "agent/plan_executor.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/interpolation.h"
@@ -106,10 +107,9 @@ bool PlanExecutor::GraspStep(double t_now) {
       grasp_phase_ = GraspPhase::kStill;
       [[fallthrough]];
     case GraspPhase::kStill:
-      load_samples_.push_back(SampleWrist());  // the load data are zero here
+      load_samples_.push_back(SampleWrist());
       if (t_now < t_sample_end_) return false;
-      FinishLoadIdentification();
-      return true;
+      return FinishLoadIdentification(t_now);
   }
   return true;
 }
@@ -137,21 +137,26 @@ bool PlanExecutor::StartLoadIdentification(double t_now) {
   }
   // rise along the carry's own first segment, then hold still there
   const double u = load_config_.lift / rise;
-  core::MoveTaskAction lift;
-  const core::Pose X_lift = core::InterpolatePose(X0, first.X_WE, u);
-  lift.s_r = {{X_lift, u * first.t}, {X_lift, load_config_.settle + load_config_.sample}};
+  X_lift_ = core::InterpolatePose(X0, first.X_WE, u);
   manipulator_.SetLoad(0, Eigen::Vector3d::Zero());
-  manipulator_.StartTask(lift, t_now);
   pending_load_ = LoadIdentification{};
   pending_load_.attempted = true;
-  t_sample_start_ = t_now + u * first.t + load_config_.settle;
-  t_sample_end_ = t_sample_start_ + load_config_.sample;
-  load_samples_.clear();
-  grasp_phase_ = GraspPhase::kLift;
+  HoldStillAndSample(t_now, u * first.t);
   return true;
 }
 
-void PlanExecutor::FinishLoadIdentification() {
+void PlanExecutor::HoldStillAndSample(double t_now, double rise_time) {
+  core::MoveTaskAction hold;
+  hold.s_r = {{X_lift_, rise_time, std::nullopt},
+              {X_lift_, load_config_.settle + load_config_.sample, std::nullopt}};
+  manipulator_.StartTask(hold, t_now);
+  t_sample_start_ = t_now + rise_time + load_config_.settle;
+  t_sample_end_ = t_sample_start_ + load_config_.sample;
+  load_samples_.clear();
+  grasp_phase_ = GraspPhase::kLift;
+}
+
+bool PlanExecutor::FinishLoadIdentification(double t_now) {
   LoadIdentification& l = pending_load_;
   // the object's centre where the plan holds it: the centre of mass of a uniform cuboid, for the
   // component along gravity that holding still cannot show
@@ -161,13 +166,24 @@ void PlanExecutor::FinishLoadIdentification() {
   l.t_start = t_sample_start_;
   l.t_end = t_sample_end_;
   l.X_WE = manipulator_.reading().X_WE;
-  if (l.estimate.ok)
+  ++l.passes;
+  const double weight = l.estimate.mass * kGravity;
+  l.hanging_free =
+      l.estimate.ok && std::max(l.estimate.force_residual, l.estimate.moment_residual) <=
+                           load_config_.max_residual_per_newton * weight;
+  if (l.estimate.ok) {
     manipulator_.SetLoad(l.estimate.mass, l.estimate.com_E);
-  else
+    if (!l.hanging_free && l.passes < load_config_.passes) {
+      HoldStillAndSample(t_now, 0);  // again, now carrying the estimate
+      return false;
+    }
+  } else {
     l.reason = l.estimate.reason;
+  }
   load_ = l;
   grasp_phase_ = GraspPhase::kCheck;
   CorrectCarry();
+  return true;
 }
 
 core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, double max_load_shift) {
@@ -202,8 +218,8 @@ bool PlanExecutor::RecheckStep(double t_now) {
   r.t_end = t_now;
   r.X_WE = manipulator_.reading().X_WE;
   if (r.estimate.ok)
-    r.com_shift_m = SeenComShift(load_->estimate.com_seen_E, load_->X_WE.linear(),
-                                 r.estimate.com_seen_E, r.X_WE.linear());
+    r.com_shift_m = SeenComShift(load_->estimate.com_E, load_->X_WE.linear(), r.estimate.com_seen_E,
+                                 r.X_WE.linear());
   load_recheck_ = r;
   return true;
 }

@@ -43,6 +43,14 @@ struct LoadIdentificationConfig {
   double max_correction_m = 0.04, max_correction_deg = 15;
   double settle = 0.5;  // [s] held still before sampling (the impedance's oscillation decays)
   double sample = 0.3;  // [s] of wrench samples averaged, one per control step
+  // A load hanging free pulls with its weight only. When the wrench also holds what a weight
+  // cannot (force across gravity or moment residual of the fit, per newton of the weight, above
+  // this), something else still touches the object: the table, when the impedance, not yet
+  // carrying the load, sags under it by m g / K (15 mm for 0.8 kg at 500 N/m, most of the lift).
+  // The still phase is then repeated with the estimate as load data, which lifts the hand to the
+  // commanded pose, up to `passes` times in all.
+  double max_residual_per_newton = 0.01;  // [N/N] and [Nm/N]
+  int passes = 3;
 };
 
 // What the load-data determination did.
@@ -50,8 +58,10 @@ struct LoadIdentification {
   bool attempted = false;  // false: skipped, `reason` says why
   std::string reason;
   LoadEstimate estimate;                     // the controller's load data when estimate.ok
-  double t_start = 0, t_end = 0;             // the still phase's sampling [s]
+  double t_start = 0, t_end = 0;             // the last still phase's sampling [s]
   core::Pose X_WE = core::Pose::Identity();  // where the hand held still (measured at the end)
+  int passes = 0;                            // still phases sampled
+  bool hanging_free = false;  // the last pass's wrench was a weight only (the residual bound)
 };
 
 // The load seen again once the carry has ended, held still at the task's last pose: how far its
@@ -113,7 +123,10 @@ class PlanExecutor {
   void Fail(const std::string& why);
   bool GraspStep(double t_now);  // true when the Grasp action is done
   bool StartLoadIdentification(double t_now);
-  void FinishLoadIdentification();
+  // Estimates the load from the still phase's samples; false when the still phase is sampled
+  // again (the load did not hang free, passes are left).
+  bool FinishLoadIdentification(double t_now);
+  void HoldStillAndSample(double t_now, double rise_time);
   void CorrectCarry();
   bool RecheckStep(double t_now);  // true when the recheck after the carry is done
   // The wrist wrench now, with the controller's load data added back (the arm's torque model
@@ -133,6 +146,7 @@ class PlanExecutor {
   LoadIdentification pending_load_;  // while it runs
   GraspPhase grasp_phase_ = GraspPhase::kCheck;
   double t_sample_start_ = 0, t_sample_end_ = 0;
+  core::Pose X_lift_ = core::Pose::Identity();  // where the still phase holds the hand
   std::vector<LoadSample> load_samples_;
   std::optional<core::Pose> X_OE_planned_;
   ObjectLocator locate_;

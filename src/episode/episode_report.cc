@@ -219,6 +219,7 @@ json LoadJson(const LoadCheck& l) {
   j["t_start"] = id.t_start;
   j["t_end"] = id.t_end;
   j["samples"] = e.samples;
+  j["passes"] = id.passes;
   j["mass_kg"] = e.mass;
   if (!e.ok) return j;
   j["com_E_m"] = Vec3Json(e.com_E);
@@ -226,6 +227,7 @@ json LoadJson(const LoadCheck& l) {
   j["com_prior_used"] = e.prior_used;
   j["force_residual_N"] = e.force_residual;
   j["moment_residual_Nm"] = e.moment_residual;
+  j["hanging_free"] = id.hanging_free;
   j["mass_error_kg"] = e.mass - l.true_mass;
   // the centre of mass error across gravity, the part one still orientation can see
   const Eigen::Vector3d g_E = id.X_WE.linear().transpose() * Eigen::Vector3d::UnitZ();

@@ -131,11 +131,16 @@ void ArmController::Update(const mjModel* m, mjData* d) {
 
 ArmState ArmController::State(const mjModel* m, const mjData* d) const {
   ArmState s;
+  // the inertial torques of the last step's accelerations, M qacc (the arm's rows, hand included)
+  std::vector<mjtNum> inertial(m->nv);
+  mj_mulM(m, d, inertial.data(), d->qacc);
   for (int i = 0; i < 7; ++i) {
     s.q(i) = d->qpos[qpos_[i]];
     s.qdot(i) = d->qvel[dof_[i]];
-    s.tau_model(i) = d->qfrc_bias[dof_[i]];
-    s.tau_measured(i) = d->actuator_force[act_[i]];
+    s.tau_model(i) = d->qfrc_bias[dof_[i]] + inertial[dof_[i]];
+    // the LWR's torque sensors sit behind the gears: they measure what reaches the link, the
+    // motor's torque less the joint's friction (the model's damping, MuJoCo's passive force)
+    s.tau_measured(i) = d->actuator_force[act_[i]] + d->qfrc_passive[dof_[i]];
   }
   s.tau_model += LoadGravityTorque(m, d);
   s.tau_commanded = last_tau_;

@@ -55,10 +55,13 @@ struct ArmCommand {
 struct ArmState {
   Vector7 q, qdot;
   Vector7 tau_commanded;  // what the controller asked of the motors (after limits)
-  Vector7 tau_measured;   // joint torque sensors: the motor torque the joints transmit
-  Vector7 tau_model;      // the controller's dynamic model torque b(q, qdot)
-  core::Pose X_WF;        // flange
-  core::Pose X_WE;        // hand frame E
+  // joint torque sensors, on the link side of the gears: the motor torque less joint friction
+  Vector7 tau_measured;
+  // the controller's dynamic model torque M(q) qddot + b(q, qdot) (KUKA's external torque
+  // estimate uses the full model, so the estimate holds while the arm moves, not only at rest)
+  Vector7 tau_model;
+  core::Pose X_WF;  // flange
+  core::Pose X_WE;  // hand frame E
 };
 
 class ArmController {

@@ -88,6 +88,26 @@ TEST(SeenComShift, ComparesOnlyWhatBothOrientationsSee) {
   EXPECT_NEAR(SeenComShift(seen0, down, seen_slid, turned), 0.012, 1e-9);
 }
 
+TEST(SeenComShift, ASmallTiltTakesTheFirstEstimatesPriorAlongGravity) {
+  const Eigen::Matrix3d down = Rot(M_PI, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d c_E(0.01, -0.02, 0.20);  // 0.2 m down the line of action
+  const Eigen::Vector3d prior_E(0, 0, 0.19);     // the object model's guess along it
+  const LoadEstimate first =
+      EstimateLoad({{down, WeightOnE(0.6, c_E, down)}}, kMinLoadMass, prior_E);
+  // the carry ends with the hand tilted 5 deg: without the prior, the 0.2 m along the first
+  // gravity would show as 0.2 sin(5 deg) = 17 mm across the second
+  const Eigen::Matrix3d tilted = Rot(5 * M_PI / 180, Eigen::Vector3d::UnitY()) * down;
+  const Eigen::Vector3d still = EstimateLoad({{tilted, WeightOnE(0.6, c_E, tilted)}}).com_seen_E;
+  EXPECT_GT(SeenComShift(first.com_seen_E, down, still, tilted), 0.015);
+  // with it, only the prior's 1 cm error enters, by sin(5 deg)
+  EXPECT_NEAR(SeenComShift(first.com_E, down, still, tilted), 0.01 * std::sin(5 * M_PI / 180),
+              1e-6);
+  const Eigen::Vector3d moved = c_E + Eigen::Vector3d(0, 0.012, 0);  // across both gravities
+  const Eigen::Vector3d seen_moved =
+      EstimateLoad({{tilted, WeightOnE(0.6, moved, tilted)}}).com_seen_E;
+  EXPECT_NEAR(SeenComShift(first.com_E, down, seen_moved, tilted), 0.012, 1e-3);
+}
+
 TEST(LoadRecheckVerdict, FailsForALostOrMovedLoadOnly) {
   EXPECT_TRUE(LoadRecheckVerdict(std::nullopt, 0.01).ok);  // no recheck ran: nothing to say
   LoadRecheck r;
@@ -168,7 +188,7 @@ class LoadedArm : public testing::FakeArm {
 
 core::MoveTaskAction MoveTo(const core::Pose& X, double t) {
   core::MoveTaskAction a;
-  a.s_r = {{X, t}};
+  a.s_r = {{X, t, std::nullopt}};
   return a;
 }
 

@@ -56,7 +56,7 @@ TEST(Execution, CartesianLineIsFollowedWithTheOrientationHeld) {
   core::MoveTaskAction a;
   core::Pose X1 = X0;
   X1.translation() += Eigen::Vector3d(0, 0.2, 0);
-  a.s_r = {{X1, 2.0}};
+  a.s_r = {{X1, 2.0, std::nullopt}};
   b.e_man.StartTask(a, b.sim.time());
   double off_line = 0, rot = 0;
   while (b.e_man.Step(b.sim.time()).state == agent::EffectorState::kRunning) {
@@ -82,7 +82,7 @@ TEST(Execution, MotionBlockedByTheTableRaisesTheToleranceErrorAndStops) {
   core::MoveTaskAction a;
   core::Pose X = b.sim.arm_state().X_WE;
   X.translation().z() = 0.70;  // below the table top (0.75 m)
-  a.s_r = {{X, 3.0}};
+  a.s_r = {{X, 3.0, std::nullopt}};
   b.e_man.StartTask(a, b.sim.time());
   while (b.e_man.Step(b.sim.time()).state == agent::EffectorState::kRunning && b.sim.time() < 5)
     b.sim.Step();
