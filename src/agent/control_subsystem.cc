@@ -338,8 +338,14 @@ ControlSubsystem::Outcome ControlSubsystem::GraspVerificationBehaviour() {
   params.d_max = scenario_.verify_d_max;
   memory_.verification = VerifyGrasp(*memory_.alpha, *memory_.beta, params);
   memory_.tactile_distance = memory_.verification->distance;
-  if (!memory_.verification->held) return core::Status::Fail(memory_.verification->reason);
-  return LoadRecheckVerdict(executor_.load_recheck(), params.max_load_shift);
+  const std::optional<LoadRecheck>& recheck = executor_.load_recheck();
+  // pads that touched nothing cannot tell a slip from a hold; a wrist that feels the load hanging
+  // free can, by where its centre of mass is
+  memory_.verified_by_wrist = !memory_.verification->held && memory_.verification->blind &&
+                              WristJudgesHold(recheck, params.max_load_shift);
+  if (!memory_.verification->held && !memory_.verified_by_wrist)
+    return core::Status::Fail(memory_.verification->reason);
+  return LoadRecheckVerdict(recheck, params.max_load_shift);
 }
 
 ControlSubsystem::Outcome ControlSubsystem::RunBehaviour(Behaviour b, double t_now) {

@@ -72,6 +72,8 @@ struct Memory {
   std::optional<TactileVector> beta;               // at the end of the plan
   double tactile_distance = -1;                    // ||alpha - beta||
   std::optional<VerificationResult> verification;  // B_grver's pad-by-pad comparison
+  // no pad touched at the grasp, so the wrist's recheck alone judged the hold (WristJudgesHold)
+  bool verified_by_wrist = false;
 };
 
 struct ControlConfig {

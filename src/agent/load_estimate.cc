@@ -35,6 +35,11 @@ double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
   return std::abs(d.dot(n.normalized()));
 }
 
+bool HangsFree(const LoadEstimate& e, double max_residual_per_newton) {
+  const double bound = max_residual_per_newton * e.mass * kGravity;
+  return e.ok && e.force_residual <= bound && e.moment_residual <= bound;
+}
+
 LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mass,
                           const std::optional<Eigen::Vector3d>& com_prior_E) {
   LoadEstimate e;

@@ -66,6 +66,12 @@ constexpr double kSamePlane = 10 * 3.14159265358979323846 / 180;  // [rad]
 double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
                     const Eigen::Vector3d& c1, const Eigen::Matrix3d& R_WE1);
 
+// A load hanging free pulls with its weight only: the fit's force residual across gravity [N] and
+// moment residual [Nm] are both within max_residual_per_newton of the weight. Not so when
+// something else touches the object or the arm (the table under a box not yet lifted clear, an
+// arm link resting on the table): the wrench at E then does not come from the load alone.
+bool HangsFree(const LoadEstimate& e, double max_residual_per_newton);
+
 // The wrench the load's weight exerts on the hand, in E about E's origin, at orientation R_WE.
 core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE);
 

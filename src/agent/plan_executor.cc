@@ -1,6 +1,6 @@
 #include "agent/plan_executor.h"
 
-#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/interpolation.h"
@@ -167,10 +167,7 @@ bool PlanExecutor::FinishLoadIdentification(double t_now) {
   l.t_end = t_sample_end_;
   l.X_WE = manipulator_.reading().X_WE;
   ++l.passes;
-  const double weight = l.estimate.mass * kGravity;
-  l.hanging_free =
-      l.estimate.ok && std::max(l.estimate.force_residual, l.estimate.moment_residual) <=
-                           load_config_.max_residual_per_newton * weight;
+  l.hanging_free = HangsFree(l.estimate, load_config_.max_residual_per_newton);
   if (l.estimate.ok) {
     manipulator_.SetLoad(l.estimate.mass, l.estimate.com_E);
     if (!l.hanging_free && l.passes < load_config_.passes) {
@@ -195,7 +192,8 @@ core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, doubl
                   recheck->estimate.reason.c_str());
     return core::Status::Fail(msg);
   }
-  if (recheck->com_shift_m > max_load_shift) {  // never when the bound is infinite (the default)
+  if (!recheck->hanging_free) return core::Status::Ok();  // the pads decide alone
+  if (recheck->com_shift_m > max_load_shift) {
     std::snprintf(msg, sizeof(msg),
                   "the wrist sees the load's centre of mass %.1f mm from where it was at the grasp "
                   "(at most %.1f mm): the object moved in the hand",
@@ -203,6 +201,10 @@ core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, doubl
     return core::Status::Fail(msg);
   }
   return core::Status::Ok();
+}
+
+bool WristJudgesHold(const std::optional<LoadRecheck>& recheck, double max_load_shift) {
+  return recheck && recheck->estimate.ok && recheck->hanging_free && std::isfinite(max_load_shift);
 }
 
 bool PlanExecutor::RecheckStep(double t_now) {
@@ -217,6 +219,7 @@ bool PlanExecutor::RecheckStep(double t_now) {
   r.t_start = t_recheck_start_;
   r.t_end = t_now;
   r.X_WE = manipulator_.reading().X_WE;
+  r.hanging_free = HangsFree(r.estimate, load_config_.max_residual_per_newton);
   if (r.estimate.ok)
     r.com_shift_m = SeenComShift(load_->estimate.com_E, load_->X_WE.linear(), r.estimate.com_seen_E,
                                  r.X_WE.linear());

@@ -67,15 +67,20 @@ struct LoadIdentification {
 // The load seen again once the carry has ended, held still at the task's last pose: how far its
 // centre of mass has moved in the hand since the grasp (SeenComShift).
 struct LoadRecheck {
-  LoadEstimate estimate;  // without a prior
+  LoadEstimate estimate;      // without a prior
+  bool hanging_free = false;  // HangsFree: else the wrist cannot judge where the load is
   double com_shift_m = 0;
   double t_start = 0, t_end = 0;
   core::Pose X_WE = core::Pose::Identity();
 };
 
 // The wrist's part of B_grver: fails when the recheck (if it ran) felt no load any more, or saw
-// the centre of mass moved more than max_load_shift [m] in the hand since the grasp.
+// the centre of mass of a load hanging free moved more than max_load_shift [m] in the hand since
+// the grasp.
 core::Status LoadRecheckVerdict(const std::optional<LoadRecheck>& recheck, double max_load_shift);
+// Whether the wrist alone can tell held from lost: the recheck felt the load hanging free and
+// compares where it is (a finite max_load_shift). B_grver lets it decide when no pad touched.
+bool WristJudgesHold(const std::optional<LoadRecheck>& recheck, double max_load_shift);
 
 // Where the camera saw the object in the hand, and what the carry made of it.
 struct InHandLocalisation {

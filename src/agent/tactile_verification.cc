@@ -1,5 +1,6 @@
 #include "agent/tactile_verification.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace wg::agent {
@@ -85,6 +86,8 @@ VerificationResult VerifyGrasp(const TactileVector& alpha, const TactileVector& 
   }
   r.reason = PadTest(r, params);
   r.held = r.reason.empty();
+  r.blind = std::none_of(r.pads.begin(), r.pads.end(),
+                         [](const PadChange& c) { return c.alpha.contact; });
   return r;
 }
 

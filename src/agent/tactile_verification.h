@@ -18,10 +18,10 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <limits>
 #include <string>
 
 #include "agent/hardware.h"
+#include "core/hold_criterion.h"
 
 namespace wg::agent {
 
@@ -57,13 +57,12 @@ struct VerificationParams {
   double max_centroid_shift = 0.010;
   // [m] how far the load's centre of mass may have moved in the hand between the grasp and the
   // end of the task, as the wrist sees it (LoadRecheck); a move of d means the object moved by at
-  // least d in the hand. Off (infinite) by default: measured on 466 held runs of `bench agent`,
-  // the wrench the arm estimates from its joint torques gives the same load a centre of mass 10-40
-  // mm apart (and a mass up to 50 % apart) at the grasp and at the task's end although the object
-  // moved under 1 mm, so a bound at the hold criterion's 1 cm (core::kHeldMaxDrift) failed 75 of
-  // the 466 held grasps. The report keeps the shift (load.recheck); the check that the wrist still
-  // feels a load (at least 0.29 kg of 0.3-1 kg loads held, against kMinLoadMass) stays on.
-  double max_load_shift = std::numeric_limits<double>::infinity();
+  // least d in the hand, so the hold criterion's own bound. Measured on 374 held runs of `bench
+  // agent` (430 variants): 369 saw shifts under 2 mm (90 % under 0.3 mm); the other 5 are runs
+  // whose load did not hang free at the recheck (an arm link resting on the table), which the
+  // recheck recognises and leaves to the pads. Before the estimate modelled the joints' friction
+  // and the arm's inertia, held loads moved 10-40 mm in the estimate and this bound was off.
+  double max_load_shift = core::kHeldMaxDrift;
 };
 
 struct PadChange {
@@ -74,6 +73,7 @@ struct PadChange {
 struct VerificationResult {
   bool held = false;
   std::string reason;  // why not, naming the pad and the figure
+  bool blind = false;  // the pad test: no pad touched the object at the grasp
   std::array<PadChange, robot::tactile::kPads> pads;
   double distance = 0;  // ||alpha - beta|| [N/cm^2], for every method
 };

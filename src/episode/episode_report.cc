@@ -173,6 +173,7 @@ json VerificationJson(const agent::Memory& m, const core::Scenario& s) {
     v["distance"] = r->distance;
     v["passed"] = r->held;
     v["reason"] = r->reason;
+    v["decided_by"] = m.verified_by_wrist ? "wrist" : "pads";
     json pads = json::array();
     for (int p = 0; p < int(r->pads.size()); ++p) {
       pads.push_back({{"pad", agent::PadName(p)},
@@ -239,6 +240,9 @@ json LoadJson(const LoadCheck& l) {
     j["recheck"] = {{"t_start", c.t_start},
                     {"t_end", c.t_end},
                     {"estimated", c.estimate.ok},
+                    {"hanging_free", c.hanging_free},
+                    {"force_residual_N", c.estimate.force_residual},
+                    {"moment_residual_Nm", c.estimate.moment_residual},
                     {"mass_kg", c.estimate.mass},
                     {"com_shift_m", c.com_shift_m}};
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "agent/load_estimate.h"
 #include "agent/plan_executor.h"
@@ -112,20 +113,50 @@ TEST(LoadRecheckVerdict, FailsForALostOrMovedLoadOnly) {
   EXPECT_TRUE(LoadRecheckVerdict(std::nullopt, 0.01).ok);  // no recheck ran: nothing to say
   LoadRecheck r;
   r.estimate.ok = true;
+  r.hanging_free = true;
   r.com_shift_m = 0.004;
   EXPECT_TRUE(LoadRecheckVerdict(r, 0.01).ok);
+  EXPECT_TRUE(WristJudgesHold(r, 0.01));
   r.com_shift_m = 0.021;
-  // the default bound is off: a moved load is only reported
-  EXPECT_TRUE(LoadRecheckVerdict(r, VerificationParams{}.max_load_shift).ok);
+  // the default bound is the hold criterion's
+  EXPECT_FALSE(LoadRecheckVerdict(r, VerificationParams{}.max_load_shift).ok);
   const core::Status moved = LoadRecheckVerdict(r, 0.01);
   EXPECT_FALSE(moved.ok);
   EXPECT_NE(moved.reason.find("21.0 mm from where it was at the grasp (at most 10.0 mm)"),
             std::string::npos)
       << moved.reason;
+  // a load that does not hang free (something else touches) says nothing of where it is
+  r.hanging_free = false;
+  EXPECT_TRUE(LoadRecheckVerdict(r, 0.01).ok);
+  EXPECT_FALSE(WristJudgesHold(r, 0.01));
+  // nor does an infinite bound
+  r.hanging_free = true;
+  EXPECT_FALSE(WristJudgesHold(r, std::numeric_limits<double>::infinity()));
   r.estimate.ok = false;
   r.estimate.reason = "the hand carries 0.0010 kg, below 0.0200 kg: no load";
+  EXPECT_FALSE(WristJudgesHold(r, 0.01));
   EXPECT_NE(LoadRecheckVerdict(r, 0.01).reason.find("the object is lost"), std::string::npos);
-  EXPECT_FALSE(LoadRecheckVerdict(r, VerificationParams{}.max_load_shift).ok);  // that stays on
+  r.hanging_free = false;
+  EXPECT_FALSE(LoadRecheckVerdict(r, 0.01).ok);  // lost is lost, touching or not
+}
+
+TEST(HangsFree, AWeightAloneDoesAPushFromBelowDoesNot) {
+  const Eigen::Matrix3d down = Rot(M_PI, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d c_E(0.01, -0.02, 0.15);
+  const core::Wrench weight = WeightOnE(0.6, c_E, down);
+  EXPECT_TRUE(HangsFree(EstimateLoad({{down, weight}}), 0.01));
+  // the box's bottom corner still on the table: 2 N up and 0.5 N of friction sideways at a point
+  // of its base, which a weight cannot make
+  const Eigen::Vector3d corner_E(0.03, 0.02, 0.25);
+  const Eigen::Vector3d f_W(0.5, 0, 2.0);
+  const Eigen::Vector3d f_E = down.transpose() * f_W;
+  core::Wrench table;
+  table << f_E, corner_E.cross(f_E);
+  const LoadEstimate touched = EstimateLoad({{down, weight + table}});
+  ASSERT_TRUE(touched.ok);
+  EXPECT_FALSE(HangsFree(touched, 0.01))
+      << touched.force_residual << " " << touched.moment_residual;
+  EXPECT_FALSE(HangsFree(LoadEstimate{}, 0.01));  // no estimate, no judgement
 }
 
 TEST(EstimateLoad, TwoOrientationsGiveTheWholeCentreOfMass) {

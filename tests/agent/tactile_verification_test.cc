@@ -82,7 +82,12 @@ TEST(TactileVerification, WithoutAnyPadContactAtTheGraspNothingCanBeVerified) {
   const TactileVector none = OneCell(1, 4, 0.01);  // below the contact threshold
   const VerificationResult r = VerifyGrasp(none, none, VerificationParams{});
   EXPECT_FALSE(r.held);
+  EXPECT_TRUE(r.blind);  // B_grver then leaves the verdict to the wrist (WristJudgesHold)
   EXPECT_NE(r.reason.find("no tactile pad"), std::string::npos) << r.reason;
+  // a pad that touched and lost its contact is no blind reading
+  const VerificationResult lost = VerifyGrasp(OneCell(1, 4, 10.0), none, VerificationParams{});
+  EXPECT_FALSE(lost.held);
+  EXPECT_FALSE(lost.blind);
 }
 
 TEST(TactileVerification, ThePapersDistanceTestComparesTheNormWithDmax) {
