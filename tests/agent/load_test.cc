@@ -204,15 +204,26 @@ class LoadedArm : public testing::FakeArm {
   void Step(double dt) {
     Advance(dt);
     const Eigen::Matrix3d& R = reading().X_WE.linear();
-    const core::Wrench on_E =
+    core::Wrench on_E =
         WeightOnE(mass_, c_E_, R) - WeightOnE(setpoint().load_mass, setpoint().load_com_E, R);
+    // the table carries 40 % of the weight at the box's base, with some friction, while the
+    // impedance sags under a load it does not model (or always)
+    if (table_ == Table::kAlways || (table_ == Table::kUntilLoaded && setpoint().load_mass == 0)) {
+      const Eigen::Vector3d f_E = R.transpose() * Eigen::Vector3d(0.3, 0, 0.4 * mass_ * 9.81);
+      const Eigen::Vector3d base_E = c_E_ + Eigen::Vector3d(0.02, 0.01, 0.1);
+      on_E.head<3>() += f_E;
+      on_E.tail<3>() += base_E.cross(f_E);
+    }
     core::Wrench w_W;
     w_W << R * on_E.head<3>(), R * on_E.tail<3>();
     reading().tau_measured = reading().tau_model - reading().J_WE.transpose() * w_W;
   }
   void MoveLoad(const Eigen::Vector3d& c_E) { c_E_ = c_E; }  // the object slides in the hand
+  enum class Table { kNone, kUntilLoaded, kAlways };
+  void TouchTable(Table t) { table_ = t; }
 
  private:
+  Table table_ = Table::kNone;
   double mass_;
   Eigen::Vector3d c_E_;
 };
@@ -342,6 +353,44 @@ TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
   // the hand points down throughout: the slide across gravity is seen, the one along it is not
   EXPECT_NEAR(exec.load_recheck()->com_shift_m, 0.015, 1e-6);
   EXPECT_FALSE(LoadRecheckVerdict(exec.load_recheck(), 0.01).ok);
+}
+
+TEST(PlanExecutor, ALoadStillOnTheTableIsSampledAgainOnceTheArmCarriesTheEstimate) {
+  const Eigen::Vector3d c_E(0.005, -0.01, 0.12);
+  for (const LoadedArm::Table table : {LoadedArm::Table::kUntilLoaded, LoadedArm::Table::kAlways}) {
+    LoadedArm arm(0.8, c_E);
+    arm.TouchTable(table);
+    testing::FakeHand hand;
+    hand.obstacle_ << 1.0, 1.0, 1.0;
+    ManipulatorEffector e_man(arm);
+    GripperEffector e_gr(hand);
+    PlanExecutor exec(e_man, e_gr);
+    exec.Start(GraspAndLift(&arm), 0.0);
+    const ExecutedRun r = Execute(exec, arm, hand);
+    ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+    ASSERT_TRUE(exec.load() && exec.load()->estimate.ok);
+    const LoadIdentification& l = *exec.load();
+    const LoadIdentificationConfig config;
+    if (table == LoadedArm::Table::kUntilLoaded) {
+      // the first pass saw 60 % of the weight and a push no weight makes; the second, carrying
+      // that, hung free
+      EXPECT_EQ(l.passes, 2);
+      EXPECT_TRUE(l.hanging_free);
+      EXPECT_NEAR(l.estimate.mass, 0.8, 1e-6);
+      EXPECT_NEAR(l.estimate.com_E.x(), c_E.x(), 1e-6);
+      EXPECT_NEAR(l.estimate.com_E.y(), c_E.y(), 1e-6);
+      // each pass settles and samples again
+      EXPECT_NEAR(l.t_start - exec.grasp_time(), 0.2 * 2.0 + 2 * config.settle + config.sample,
+                  3e-3);
+    } else {
+      EXPECT_EQ(l.passes, config.passes);  // it never hung free: the last estimate is kept
+      EXPECT_FALSE(l.hanging_free);
+      ASSERT_TRUE(exec.load_recheck().has_value());
+      EXPECT_FALSE(exec.load_recheck()->hanging_free);
+      EXPECT_TRUE(LoadRecheckVerdict(exec.load_recheck(), 0.01).ok);  // the pads decide
+      EXPECT_FALSE(WristJudgesHold(exec.load_recheck(), 0.01));
+    }
+  }
 }
 
 TEST(PlanExecutor, SkipsTheLoadAndTheLookWhenTheCarryDoesNotLift) {
