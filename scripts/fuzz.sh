@@ -13,10 +13,7 @@ seconds="${1:-60}"
 build="${WG_FUZZ_BUILD:-build/fuzz}"
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is not installed (apt install clang)" >&2; exit 1; }
 if [ ! -f "$build/Makefile" ]; then
-  # -O1 with line tables only, as the sanitizer build: reports keep file:line and the tree, which
-  # CI makes from nothing, compiles in less time than at RelWithDebInfo (-O2, full -g)
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-    -DCMAKE_C_FLAGS_RELEASE="-O1 -g1" -DCMAKE_C_COMPILER=clang \
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DWG_FUZZ=ON -DWG_BUILD_TESTS=OFF -DWG_BUILD_BENCH=OFF \
     >"$build-configure.log" 2>&1 || { cat "$build-configure.log"; exit 1; }
 fi
