@@ -138,8 +138,10 @@ ArmState ArmController::State(const mjModel* m, const mjData* d) const {
     s.q(i) = d->qpos[qpos_[i]];
     s.qdot(i) = d->qvel[dof_[i]];
     s.tau_model(i) = d->qfrc_bias[dof_[i]] + inertial[dof_[i]];
-    // the LWR's torque sensors sit behind the gears: they measure what reaches the link, the
-    // motor's torque less the joint's friction (the model's damping, MuJoCo's passive force)
+    // the LWR's torque sensors sit behind the gears ("a torque sensor is integrated into each
+    // link", DLR's page on its Lightweight Robot, the LWR 4's origin): they measure what reaches
+    // the link, the motor's torque less the joint's friction (the model's damping, MuJoCo's
+    // passive force)
     s.tau_measured(i) = d->actuator_force[act_[i]] + d->qfrc_passive[dof_[i]];
   }
   s.tau_model += LoadGravityTorque(m, d);
