@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "core/hold_criterion.h"
 #include "core/scenario.h"
 #include "episode/episode.h"
 #include "episode/episode_report.h"
@@ -35,6 +36,25 @@ void ExpectMassEstimated(const EpisodeResult& r, double mass) {
   const nlohmann::json j = EpisodeReportJson(r).at("load");
   EXPECT_DOUBLE_EQ(j.at("mass_kg").get<double>(), id.estimate.mass);
   EXPECT_DOUBLE_EQ(j.at("true").at("mass_kg").get<double>(), mass);
+  // the estimate kept came from a load hanging free, after one pass or more
+  EXPECT_TRUE(id.hanging_free);
+  EXPECT_GE(id.passes, 1);
+  EXPECT_EQ(j.at("passes").get<int>(), id.passes);
+}
+
+// A grasp that held (the physics verdict) looks, to the wrist after the carry, like the same load
+// hanging free where it was: its centre of mass within the hold criterion's bound, and the pads,
+// which touched, decided the verification.
+void ExpectRecheckSeesTheHeldLoad(const EpisodeResult& r) {
+  ASSERT_TRUE(r.physics.held);
+  ASSERT_TRUE(r.load.has_value() && r.load->recheck.has_value());
+  const agent::LoadRecheck& c = *r.load->recheck;
+  EXPECT_TRUE(c.hanging_free) << c.estimate.force_residual << " N, " << c.estimate.moment_residual
+                              << " Nm";
+  EXPECT_LT(c.com_shift_m, core::kHeldMaxDrift);
+  const nlohmann::json report = EpisodeReportJson(r);
+  EXPECT_EQ(report.at("load").at("recheck").at("hanging_free").get<bool>(), c.hanging_free);
+  EXPECT_EQ(report.at("verification").at("decided_by").get<std::string>(), "pads");
 }
 
 // Without the load the 0.5 kg box sagged 9 mm under the grasping stiffness of 500 N/m; with it
@@ -48,6 +68,7 @@ TEST(LoadCompensation, LiftUpEstimatesTheMassAndEndsAtTheGoalHeight) {
   ExpectMassEstimated(r, 0.5);
   const core::Pose goal = core::TaskObjectPoses(r.X_WO_initial.at("box"), *s.task).back();
   EXPECT_NEAR(r.physics.X_WO_final.translation().z(), goal.translation().z(), 0.002);
+  ExpectRecheckSeesTheHeldLoad(r);
 }
 
 // A heavier box of the same size (0.9 kg; its grasp set is made on first use): the estimate
@@ -71,6 +92,7 @@ TEST(LoadCompensation, LiftRotateEndsWithinTwoMillimetresAndHalfADegree) {
   EXPECT_TRUE(r.load->in_hand->corrected) << r.load->in_hand->reason;
   EXPECT_LT(r.physics.final_pose_error.position, 0.002);
   EXPECT_LT(r.physics.final_pose_error.rotation * 180 / M_PI, 0.5);
+  ExpectRecheckSeesTheHeldLoad(r);
 }
 
 }  // namespace
