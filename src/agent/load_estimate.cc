@@ -76,8 +76,7 @@ LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mas
   // complete orthogonal decomposition left values of the order of 1e-317 that differ run to run)
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
   svd.setThreshold(1e-3);
-  e.com_seen_E = svd.solve(b);
-  e.com_E = e.com_seen_E;
+  e.com_E = svd.solve(b);
   e.observed_axes = int(svd.rank());
   if (com_prior_E && e.observed_axes < 3) {
     // the minimum-norm solution is zero along the null space of A: add the prior's part there

@@ -36,9 +36,6 @@ struct LoadEstimate {
   bool ok = false;
   double mass = 0;                                  // [kg]
   Eigen::Vector3d com_E = Eigen::Vector3d::Zero();  // [m] centre of mass in E
-  // what the wrench alone shows of it (the minimum-norm solution: nothing along an unseen
-  // direction); com_E without the prior's part
-  Eigen::Vector3d com_seen_E = Eigen::Vector3d::Zero();
   // what the model does not explain: RMS of the force across gravity [N] and of the moment [Nm]
   double force_residual = 0, moment_residual = 0;
   int samples = 0;
@@ -54,8 +51,8 @@ LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mas
                           const std::optional<Eigen::Vector3d>& com_prior_E = std::nullopt);
 
 // How far the load's centre of mass moved in E between two still phases: c0 is the estimate at
-// hand orientation R_WE0, with its prior along gravity (EstimateLoad's com_E), c1 the estimate
-// without a prior at R_WE1 (com_seen_E). Compared over the directions c1 sees (the plane across
+// hand orientation R_WE0, with its prior along gravity, c1 the estimate without a prior at R_WE1
+// (nothing along the gravity it cannot see). Compared over the directions c1 sees (the plane across
 // gravity) when the orientations are within kSamePlane, else over the one axis perpendicular to
 // both gravities. c0's prior matters: a tall box held from the top has its centre of mass 0.15 m
 // down the line of action, which shows as 0.15 sin(theta) across gravity once the hand has tilted

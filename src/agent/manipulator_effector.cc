@@ -97,8 +97,8 @@ void ManipulatorEffector::EstimateWrench() {
     wrench_E_.setZero();
     return;
   }
-  // balance of the model: tau_measured - tau_model = -J^T F_ext  =>  F_ext = -(J^T)^+ (tau_m -
-  // tau_model)
+  // the full dynamic model's balance: tau_measured - tau_model = -J^T F_ext, so
+  // F_ext = -(J^T)^+ (tau_measured - tau_model)
   const Vector7 tau_ext = reading_.tau_measured - reading_.tau_model;
   const Eigen::Matrix<double, 6, 7>& J = reading_.J_WE;
   const Eigen::Matrix<double, 6, 1> F_W = -(J * J.transpose()).ldlt().solve(J * tau_ext);

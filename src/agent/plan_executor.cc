@@ -221,7 +221,7 @@ bool PlanExecutor::RecheckStep(double t_now) {
   r.X_WE = manipulator_.reading().X_WE;
   r.hanging_free = HangsFree(r.estimate, load_config_.max_residual_per_newton);
   if (r.estimate.ok)
-    r.com_shift_m = SeenComShift(load_->estimate.com_E, load_->X_WE.linear(), r.estimate.com_seen_E,
+    r.com_shift_m = SeenComShift(load_->estimate.com_E, load_->X_WE.linear(), r.estimate.com_E,
                                  r.X_WE.linear());
   load_recheck_ = r;
   return true;

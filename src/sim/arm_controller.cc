@@ -36,16 +36,18 @@ ArmController::ArmController(const mjModel* m) {
   }
   site_E_ = RequireId(m, mjOBJ_SITE, "hand_palm_site");
   site_F_ = RequireId(m, mjOBJ_SITE, "flange");
+  jacp_.resize(3 * m->nv);
+  jacr_.resize(3 * m->nv);
+  inertial_.resize(m->nv);
 }
 
 Eigen::Matrix<double, 6, 7> ArmController::JacobianE(const mjModel* m, const mjData* d) const {
-  std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
-  mj_jacSite(m, d, jp.data(), jr.data(), site_E_);
+  mj_jacSite(m, d, jacp_.data(), jacr_.data(), site_E_);
   Eigen::Matrix<double, 6, 7> J;
   for (int i = 0; i < 7; ++i)
     for (int r = 0; r < 3; ++r) {
-      J(r, i) = jp[r * m->nv + dof_[i]];
-      J(r + 3, i) = jr[r * m->nv + dof_[i]];
+      J(r, i) = jacp_[r * m->nv + dof_[i]];
+      J(r + 3, i) = jacr_[r * m->nv + dof_[i]];
     }
   return J;
 }
@@ -132,12 +134,11 @@ void ArmController::Update(const mjModel* m, mjData* d) {
 ArmState ArmController::State(const mjModel* m, const mjData* d) const {
   ArmState s;
   // the inertial torques of the last step's accelerations, M qacc (the arm's rows, hand included)
-  std::vector<mjtNum> inertial(m->nv);
-  mj_mulM(m, d, inertial.data(), d->qacc);
+  mj_mulM(m, d, inertial_.data(), d->qacc);
   for (int i = 0; i < 7; ++i) {
     s.q(i) = d->qpos[qpos_[i]];
     s.qdot(i) = d->qvel[dof_[i]];
-    s.tau_model(i) = d->qfrc_bias[dof_[i]] + inertial[dof_[i]];
+    s.tau_model(i) = d->qfrc_bias[dof_[i]] + inertial_[dof_[i]];
     // the LWR's torque sensors sit behind the gears ("a torque sensor is integrated into each
     // link", DLR's page on its Lightweight Robot, the LWR 4's origin): they measure what reaches
     // the link, the motor's torque less the joint's friction (the model's damping, MuJoCo's

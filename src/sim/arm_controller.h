@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <vector>
 
 #include "core/pose.h"
 
@@ -92,6 +93,8 @@ class ArmController {
   std::array<int, 7> qpos_{}, dof_{}, act_{};
   int site_E_ = -1, site_F_ = -1;
   Vector7 last_tau_ = Vector7::Zero();
+  // scratch of nv (the Jacobian's rows, M qacc), sized once: State and JacobianE run every step
+  mutable std::vector<mjtNum> jacp_, jacr_, inertial_;
 };
 
 core::Pose SitePose(const mjData* d, int site);

@@ -98,14 +98,14 @@ TEST(SeenComShift, ASmallTiltTakesTheFirstEstimatesPriorAlongGravity) {
   // the carry ends with the hand tilted 5 deg: without the prior, the 0.2 m along the first
   // gravity would show as 0.2 sin(5 deg) = 17 mm across the second
   const Eigen::Matrix3d tilted = Rot(5 * M_PI / 180, Eigen::Vector3d::UnitY()) * down;
-  const Eigen::Vector3d still = EstimateLoad({{tilted, WeightOnE(0.6, c_E, tilted)}}).com_seen_E;
-  EXPECT_GT(SeenComShift(first.com_seen_E, down, still, tilted), 0.015);
+  const Eigen::Vector3d still = EstimateLoad({{tilted, WeightOnE(0.6, c_E, tilted)}}).com_E;
+  const Eigen::Vector3d first_seen = EstimateLoad({{down, WeightOnE(0.6, c_E, down)}}).com_E;
+  EXPECT_GT(SeenComShift(first_seen, down, still, tilted), 0.015);
   // with it, only the prior's 1 cm error enters, by sin(5 deg)
   EXPECT_NEAR(SeenComShift(first.com_E, down, still, tilted), 0.01 * std::sin(5 * M_PI / 180),
               1e-6);
   const Eigen::Vector3d moved = c_E + Eigen::Vector3d(0, 0.012, 0);  // across both gravities
-  const Eigen::Vector3d seen_moved =
-      EstimateLoad({{tilted, WeightOnE(0.6, moved, tilted)}}).com_seen_E;
+  const Eigen::Vector3d seen_moved = EstimateLoad({{tilted, WeightOnE(0.6, moved, tilted)}}).com_E;
   EXPECT_NEAR(SeenComShift(first.com_E, down, seen_moved, tilted), 0.012, 1e-3);
 }
 
