@@ -113,11 +113,7 @@ sim::TaskTrialSpec TaskTrialSpecOf(const core::Scenario& scenario, const core::O
 
 SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scenario_(scenario) {
   const planning::ManipulationOptions planner;  // the values EnvironmentTaskPlanner plans with
-  params_.close_velocity = planner.grasp_finger_velocity;
-  params_.close_current = planner.grasp_finger_current;
-  params_.squeeze = planner.finger_squeeze;
-  params_.spread_velocity = planner.preshape_velocity;
-  params_.spread_current = planner.preshape_current;
+  params_.closing = planner.closing;
   params_.max_linear_speed = planner.task.max_linear_speed;
   params_.max_angular_speed = planner.task.max_angular_speed;
   params_.close_timeout = agent::GripperConfig{}.timeout;

@@ -73,7 +73,7 @@ ManipulationPlanner::ManipulationPlanner(const CollisionWorld& world, const LwrI
                                          ManipulationOptions options)
     : world_(world), ik_(ik), options_(std::move(options)) {
   if (!(options_.pregrasp_distance > 0) || options_.max_ik_candidates <= 0 ||
-      !(options_.grasp_finger_velocity > 0) || !(options_.preshape_velocity > 0))
+      !(options_.closing.velocity > 0) || !(options_.preshape_velocity > 0))
     throw std::invalid_argument("ManipulationPlanner: options must be positive");
 }
 
@@ -162,7 +162,8 @@ class GraspSteps {
     return PlanJointPath(seed, motions);
   }
 
-  // The plan of a verified candidate: preshape, joint path, approach, closing, Grasp, carry.
+  // The plan of a verified candidate: preshape, joint path, approach, closing in two moves
+  // (core/finger_closing.h), Grasp, carry.
   void MakePlan(const IkSolution& s, const CandidateMotions& m) {
     out_.ik_cost = s.cost;
     out_.q_grasp = s.q;
@@ -176,19 +177,14 @@ class GraspSteps {
     move.s_q = m.joint_path.segments;
     core::MoveTaskAction approach;
     approach.s_r.push_back({X_WE_grasp_, m.retreat.s_r.front().t, s.q});
-    core::MoveGripperAction close;
-    close.q = grasp_.q_gr;
-    for (int f = 1; f < 4; ++f)
-      close.q(f) = std::min(kProximalMax, grasp_.q_gr(f) + options_.finger_squeeze);
-    close.qdot << options_.preshape_velocity, options_.grasp_finger_velocity,
-        options_.grasp_finger_velocity, options_.grasp_finger_velocity;
-    close.current << options_.preshape_current, options_.grasp_finger_current,
-        options_.grasp_finger_current, options_.grasp_finger_current;
+    const core::FingerClosing close =
+        core::PlanFingerClosing(grasp_.q_pre, grasp_.q_gr, options_.closing);
     core::MoveTaskAction carry;
     // the hand holds still at each task pose while the task's wrenches act (none for gravity only)
     carry.s_r = core::WithTaskPoseDwells(m.task.s_r, problem_.task_pose_dwell);
     carry.pivot_E = ObjectCentreInE();
-    out_.plan.actions = {preshape, move, approach, close, core::GraspAction{}, carry};
+    out_.plan.actions = {preshape, move, approach, close.reach, close.squeeze, core::GraspAction{},
+                         carry};
     out_.status = core::Status::Ok();
     out_.failed_step = PlanStep::kNone;
   }

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/finger_closing.h"
 #include "core/plan.h"
 #include "core/scenario.h"
 #include "core/status.h"
@@ -71,12 +72,11 @@ ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const Co
                                         std::vector<SelectedGrasp> grasps);
 
 struct ManipulationOptions {
-  double pregrasp_distance = 0.08;     // [m] retreat along -z_E for the RRT's goal
-  double finger_squeeze = 0.35;        // [rad] commanded beyond q_gr (the paper: +20 deg)
-  double grasp_finger_velocity = 0.5;  // [rad/s] closing
-  // [A] while closing: below the TorqueSwitch breakaway (1 Nm at 1 Nm/A) so the fingers squeeze
-  // with their proximal links instead of breaking away.
-  double grasp_finger_current = 0.8;
+  double pregrasp_distance = 0.08;  // [m] retreat along -z_E for the RRT's goal
+  // Closing on the object (core/finger_closing.h). Its current of 0.8 A stays below the
+  // TorqueSwitch breakaway (1 Nm at 1 Nm/A) so the fingers squeeze with their proximal links
+  // instead of breaking away.
+  core::FingerClosingParams closing;
   double preshape_velocity = 1.0;  // [rad/s]
   double preshape_current = 1.5;   // [A]
   int max_ik_candidates = 4;

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/finger_closing.h"
 #include "core/pose.h"
 #include "core/scenario.h"
 #include "core/wrench.h"
@@ -11,16 +12,12 @@
 namespace wg::sim {
 
 struct TaskTrialParams {
-  // closing, as the agent's Grasp action (the caller passes the planner's values)
-  double close_velocity = 0.5;   // [rad/s]
-  double close_current = 0.8;    // [A]
-  double spread_velocity = 1.0;  // [rad/s] the spread holds q_gr's angle
-  double spread_current = 1.5;   // [A]
-  double squeeze = 0.35;         // [rad] beyond q_gr
-  double stall_speed = 0.05;     // [rad/s]
-  double stall_time = 0.05;      // [s]
-  double close_timeout = 2.0;    // [s] after the travel at the closing speeds, as the gripper's
-  double settle_time = 0.3;      // [s] after the stall, still on the table
+  // closing, as the agent's plan closes (the caller passes the planner's values)
+  core::FingerClosingParams closing;
+  double stall_speed = 0.05;   // [rad/s]
+  double stall_time = 0.05;    // [s]
+  double close_timeout = 2.0;  // [s] after the travel at the closing speeds, as the gripper's
+  double settle_time = 0.3;    // [s] after the stall, still on the table
   // carrying, at the planner's speed limits
   double max_linear_speed = 0.05;  // [m/s]
   double max_angular_speed = 0.5;  // [rad/s]

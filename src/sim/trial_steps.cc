@@ -42,24 +42,29 @@ bool HoldTracker::Step(const core::Wrench& w_O, const core::Wrench& w_W) {
 }
 
 bool CloseHand(HandSimulation& hs, const grasp::GraspRecord& g, const TaskTrialParams& p) {
-  HandCommand close;
-  close.target(0) = g.q_gr(0);
-  for (int f = 1; f < 4; ++f) close.target(f) = std::min(g.q_gr(f) + p.squeeze, kProximalMax);
-  close.max_velocity << p.spread_velocity, p.close_velocity, p.close_velocity, p.close_velocity;
-  close.max_current << p.spread_current, p.close_current, p.close_current, p.close_current;
-  hs.hand().SetCommand(close);
+  const core::FingerClosing closing = core::PlanFingerClosing(hs.hand_state().q, g.q_gr, p.closing);
+  return MoveFingers(hs, closing.reach, p) && MoveFingers(hs, closing.squeeze, p);
+}
+
+bool MoveFingers(HandSimulation& hs, const core::MoveGripperAction& move,
+                 const TaskTrialParams& p) {
+  HandCommand command;
+  command.target = move.q;
+  command.max_velocity = move.qdot;
+  command.max_current = move.current;
+  hs.hand().SetCommand(command);
   const double dt = hs.model()->opt.timestep;
   double still = 0;
   Eigen::Vector4d q_prev = hs.hand_state().q;
   // as the gripper effector: the time the travel takes at the commanded speeds, then the timeout
   const double travel =
-      ((close.target - q_prev).cwiseAbs().array() / close.max_velocity.array()).maxCoeff();
+      ((command.target - q_prev).cwiseAbs().array() / command.max_velocity.array()).maxCoeff();
   for (double t = 0; t < travel + p.close_timeout; t += dt) {
     hs.Step();
     const Eigen::Vector4d q = hs.hand_state().q;
     still = (q - q_prev).cwiseAbs().maxCoeff() / dt < p.stall_speed ? still + dt : 0;
     q_prev = q;
-    if (still >= p.stall_time) return true;
+    if (t >= travel && still >= p.stall_time) return true;
   }
   return false;
 }

@@ -31,9 +31,13 @@ class HoldTracker {
   core::Pose X_EO0_ = core::Pose::Identity();
 };
 
-// Closes the hand from the stored preshape as the agent's Grasp action does (the spread holds
-// q_gr's angle, the fingers aim `squeeze` beyond q_gr); true once every joint has stalled.
+// Closes the hand from where it is on the grasp's q_gr as the agent's plan does, in the two moves
+// of core::PlanFingerClosing; true once every joint has stalled after each move.
 bool CloseHand(HandSimulation& hs, const grasp::GraspRecord& g, const TaskTrialParams& p);
+
+// One move of the fingers: runs until the travel at the commanded speeds has passed and every
+// joint has stalled (true), or the close timeout after the travel has passed (false).
+bool MoveFingers(HandSimulation& hs, const core::MoveGripperAction& move, const TaskTrialParams& p);
 
 // The first finger ("F1", "F2", "F3") with no contact on the object, or "".
 std::string FingerWithoutContact(const HandSimulation& hs);

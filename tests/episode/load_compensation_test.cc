@@ -58,16 +58,23 @@ void ExpectRecheckSeesTheHeldLoad(const EpisodeResult& r) {
 }
 
 // Without the load the 0.5 kg box sagged 9 mm under the grasping stiffness of 500 N/m; with it
-// the object ends at the goal's height. Its horizontal offset and tilt come from the grasp: the
-// box turned about 4 degrees in the hand while the fingers closed, and with a top grasp the
-// fingers cover the side markers, so the camera cannot see it in the hand.
-TEST(LoadCompensation, LiftUpEstimatesTheMassAndEndsAtTheGoalHeight) {
+// the object ends at the goal's height. With a top grasp the fingers cover the side markers, so
+// the camera cannot see it in the hand: the pose is right only if the box does not move in the hand
+// while the fingers close. Closed at one speed it turned 4 degrees and ended 9.3 mm from the goal
+// (the first fingers pushed the box alone, core/finger_closing.h); closed in two moves the hand
+// holds it as the database stored the grasp.
+TEST(LoadCompensation, LiftUpEstimatesTheMassAndEndsAtTheGoalPose) {
   const core::Scenario s = Scene("lift_up");
   const EpisodeResult r = RunScene(s);
   ASSERT_TRUE(r.outcome.success) << r.outcome.failed_behaviour << ": " << r.outcome.reason;
   ExpectMassEstimated(r, 0.5);
   const core::Pose goal = core::TaskObjectPoses(r.X_WO_initial.at("box"), *s.task).back();
   EXPECT_NEAR(r.physics.X_WO_final.translation().z(), goal.translation().z(), 0.002);
+  ASSERT_TRUE(r.grasp_execution.has_value());
+  EXPECT_LT(r.grasp_execution->X_OE_error.position, 0.002);
+  EXPECT_LT(r.grasp_execution->X_OE_error.rotation * 180 / M_PI, 0.5);
+  EXPECT_LT(r.physics.final_pose_error.position, 0.002);
+  EXPECT_LT(r.physics.final_pose_error.rotation * 180 / M_PI, 0.5);
   ExpectRecheckSeesTheHeldLoad(r);
 }
 

@@ -46,8 +46,8 @@ TEST_F(Manipulation, DefaultScenarioWithTopGraspYieldsThePaperPlan) {
   EXPECT_GE(o.ik_cost, 0);
 
   const std::vector<core::PlanAction>& a = r.plan.actions;
-  ASSERT_EQ(a.size(), 6u);
-  const std::vector<std::string> names = {"MoveGripper", "MoveJoint", "MoveTask",
+  ASSERT_EQ(a.size(), 7u);
+  const std::vector<std::string> names = {"MoveGripper", "MoveJoint", "MoveTask", "MoveGripper",
                                           "MoveGripper", "Grasp",     "MoveTask"};
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(core::ActionName(a[i]), names[i]) << i;
 
@@ -69,14 +69,22 @@ TEST_F(Manipulation, DefaultScenarioWithTopGraspYieldsThePaperPlan) {
   EXPECT_LT(core::ComparePoses(approach.s_r[0].X_WE, X_WE_grasp).position, 1e-9);
   EXPECT_LT(core::ComparePoses(world_.HandPose(o.q_grasp), X_WE_grasp).position, 1e-6);
   EXPECT_GE(approach.s_r[0].t, 0.08 / 0.05 - 1e-9);  // at most 5 cm/s
-  // closing with the squeeze beyond q_gr, below the breakaway current
-  const auto& close = std::get<core::MoveGripperAction>(a[3]);
+  // closing: first to 0.1 rad short of q_gr, every finger arriving at once, then the squeeze
+  // beyond q_gr at one speed, below the breakaway current
+  const auto& reach = std::get<core::MoveGripperAction>(a[3]);
+  const auto& close = std::get<core::MoveGripperAction>(a[4]);
   for (int f = 1; f < 4; ++f) {
+    EXPECT_NEAR(reach.q(f), g.q_gr(f) - 0.1, 1e-9);
+    EXPECT_NEAR((reach.q(f) - g.q_pre(f)) / reach.qdot(f),
+                (reach.q(1) - g.q_pre(1)) / reach.qdot(1), 1e-9);
+    EXPECT_LE(reach.qdot(f), 0.5 + 1e-12);
     EXPECT_NEAR(close.q(f), g.q_gr(f) + 0.35, 1e-9);
+    EXPECT_EQ(close.qdot(f), 0.5);
     EXPECT_LT(close.current(f), 1.0);
+    EXPECT_LT(reach.current(f), 1.0);
   }
   // the task: every waypoint is X_WO_k X_OE, and the IK-checked configurations' FK reaches it
-  const auto& carry = std::get<core::MoveTaskAction>(a[5]);
+  const auto& carry = std::get<core::MoveTaskAction>(a[6]);
   const std::vector<core::Pose> X_WO_task = problem.X_WO_task;
   ASSERT_EQ(carry.s_r.size(), X_WO_task.size());
   for (std::size_t k = 0; k < X_WO_task.size(); ++k) {
