@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/hold_criterion.h"
 #include "sim/hand_simulation.h"
 #include "sim/scene_composer.h"
 #include "sim/trial_steps.h"
@@ -56,6 +57,16 @@ TaskTrialResult RunTaskTrial(const TaskTrialSpec& spec, const grasp::GraspRecord
   r.drift_deg = tracker.drift_deg;
   if (!slipped.empty()) return finish(slipped);
   r.held_task = true;
+  const double max_m = core::kHeldMaxDrift / p.safety_factor;
+  const double max_deg = core::kHeldMaxDriftDeg / p.safety_factor;
+  if (!(r.drift_m < max_m && r.drift_deg < max_deg)) {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "held the task but drifted %.1f mm / %.1f deg in the hand, beyond the hold "
+                  "bounds over the safety factor %.2f (%.1f mm / %.1f deg)",
+                  1e3 * r.drift_m, r.drift_deg, p.safety_factor, 1e3 * max_m, max_deg);
+    return finish(text);
+  }
   // the margin: extra copies of the weakest wrench, rising (the drift reported is the task's)
   r.k_star = p.max_margin;
   for (double k = 1; k < p.max_margin; k += p.margin_rate * dt) {

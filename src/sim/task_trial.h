@@ -11,7 +11,12 @@
 //      column of W with the lowest WQ) rises from 0 until the object slips: the grasp held
 //      gravity, the task's wrenches and (k - 1) extra weakest wrenches; k* is the margin (capped).
 // The object must stay within the hold criterion (core/hold_criterion.h) of its place in the hand
-// through steps 2-3 (up to k*); the trial passes when it does and k* >= the safety factor.
+// through steps 2-3 (up to k*); the trial passes when it does, k* >= the safety factor, and the
+// task's drift (step 2) stays within the hold bounds divided by the safety factor: the trial
+// models the run, not exactly (the arm's compliance, the closing on a perceived pose), so a grasp
+// that used most of the bound in the trial can pass it in the run. Of 377 variants' chosen grasps
+// (lift_up's 430-variant set), the three that drifted 8.6-9.9 mm in the trial drifted 7.2-16.2 mm
+// in the run, two of them beyond the bound; every other one drifted at most 4.4 mm in the trial.
 #pragma once
 
 #include <string>
@@ -29,7 +34,7 @@ struct TaskTrialResult {
   bool closed = false;     // every finger stalled and the object is in the hand after settling
   bool held_task = false;  // within the hold criterion through the task (step 2)
   double k_star = 0;       // margin (step 3); 0 when the task was not held
-  bool passed = false;     // held_task and k_star >= safety_factor
+  bool passed = false;     // held_task, k_star >= safety_factor, drift within bound / factor
   double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift through the task
   double normal_force = 0;            // [N] total hand-object normal force after settling
   int contacts = 0;                   // hand-object contacts after settling

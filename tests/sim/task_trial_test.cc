@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/paper_cuboid.h"
+#include "core/hold_criterion.h"
 #include "sim/grasp_generator.h"
 
 namespace wg::sim {
@@ -62,6 +63,22 @@ TEST(TaskTrial, TopGraspLiftsThePapersCuboidWithMargin) {
       "%.1f s simulated\n",
       (long long)TopGrasp().id, r.k_star, r.drift_m * 1e3, r.drift_deg, r.normal_force,
       r.wall_seconds, r.simulated_seconds);
+}
+
+// The trial must leave the run room: a grasp whose drift through the task exceeds the hold bound
+// over the safety factor does not pass, though it held. Here the factor is raised until the bound
+// over it is half the drift this grasp shows.
+TEST(TaskTrial, AGraspThatDriftsBeyondTheBoundOverTheSafetyFactorDoesNotPass) {
+  const TaskTrialResult loose = RunTaskTrial(Lift(Box()), TopGrasp());
+  ASSERT_TRUE(loose.passed) << loose.reason;
+  ASSERT_GT(loose.drift_m, 0);
+  TaskTrialParams strict;
+  strict.safety_factor = 2 * core::kHeldMaxDrift / loose.drift_m;
+  const TaskTrialResult r = RunTaskTrial(Lift(Box()), TopGrasp(), strict);
+  EXPECT_TRUE(r.held_task);
+  EXPECT_FALSE(r.passed);
+  EXPECT_DOUBLE_EQ(r.drift_m, loose.drift_m);  // the same physics, judged more strictly
+  EXPECT_NE(r.reason.find("drifted"), std::string::npos) << r.reason;
 }
 
 TEST(TaskTrial, ASlipperyCuboidSlidesOutOfTheSameGrasp) {
