@@ -106,6 +106,9 @@ class ControlSubsystem {
   bool succeeded() const { return state_ == Behaviour::kSuccess; }
   Behaviour state() const { return state_; }
   const Memory& memory() const { return memory_; }
+  // Hands the memory over once the run is over (G alone is tens of MB: a copy cost a tenth of a
+  // second); the subsystem must not be stepped afterwards.
+  Memory TakeMemory() { return std::move(memory_); }
   const std::vector<BehaviourRecord>& history() const { return history_; }
   // The behaviour that failed and why (when state() == kFailure).
   const BehaviourRecord* failure() const;

@@ -156,7 +156,7 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   step_seconds.resize(r.history.size(), 0.0);
   for (size_t i = 0; i < r.history.size(); ++i)
     r.timings.behaviour_wall_seconds.push_back(r.history[i].wall_seconds + step_seconds[i]);
-  r.memory = c.memory();
+  r.memory = c.TakeMemory();
   r.grasp_database = grasps.DatabasePath(*scenario.FindObject(object));
   const core::Pose& X_WO_true0 = r.X_WO_initial.at(object);
   const core::Pose X_WO_goal = core::TaskObjectPoses(X_WO_true0, *scenario.task).back();

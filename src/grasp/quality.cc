@@ -82,7 +82,17 @@ double MinQuality(const WrenchSpace& gws, const WrenchMatrix& W) {
 }
 
 GwsBatch::GwsBatch(const std::vector<WrenchSpace>& grasps) {
+  int planes = 0;
+  for (const WrenchSpace& g : grasps) planes += g.n_planes();
+  Reserve(planes);
   for (const WrenchSpace& g : grasps) Add(g);
+}
+
+void GwsBatch::Reserve(int planes) {
+  if (planes <= pos_.rows()) return;
+  Eigen::MatrixXd grown(planes, 6);
+  if (pos_rows_ > 0) grown.topRows(pos_rows_) = pos_.topRows(pos_rows_);
+  pos_.swap(grown);
 }
 
 void GwsBatch::Append(Eigen::MatrixXd& m, int& rows, const Eigen::Matrix<double, 1, 6>& row) {

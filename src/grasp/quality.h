@@ -41,6 +41,9 @@ class GwsBatch {
 
   // Appends one grasp; its index is the number of grasps added before it.
   void Add(const WrenchSpace& gws);
+  // Makes room for this many planes in all, so that adding them copies nothing (a grasp set of
+  // 1064 grasps has 690,000 planes: growing by doubling moved and page-faulted about 100 MB).
+  void Reserve(int planes);
   int size() const { return static_cast<int>(grasps_.size()); }
 
   // WQ for every grasp (rows) and wrench (columns of W).
