@@ -92,6 +92,9 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     throw core::InputError(scenario.file, "task", "a scenario for run needs a task");
   if (!(o.hold >= 0)) throw core::InputError("--hold", "", "must not be negative");
   const auto wall_start = Clock::now();
+  DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, o.progress);
+  if (const core::ObjectSpec* object = scenario.FindObject(scenario.task->object))
+    grasps.Prefetch(*object);
   sim::Simulation sim(scenario);
   sim::SimArm arm(sim);
   sim::SimHand hand(sim);
@@ -101,7 +104,6 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   cam_config.noise_sigma = o.noise;
   cam_config.seed = std::uint64_t(scenario.seed);
   SimMarkerReceptor r_cam(sim, cam_config);
-  DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, o.progress);
   if (o.only_grasp) grasps.KeepOnly(*o.only_grasp);
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
   SimGraspTrialRunner trials(scenario);

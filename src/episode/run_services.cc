@@ -20,6 +20,14 @@ std::string DatabaseGraspSource::DatabasePath(const core::ObjectSpec& object) co
       .string();
 }
 
+void DatabaseGraspSource::Prefetch(const core::ObjectSpec& object) {
+  prefetched_path_ = DatabasePath(object);
+  // by value: the thread may outlive nothing of this object but the future itself
+  prefetched_ = std::async(std::launch::async, [path = prefetched_path_, object, params = params_] {
+    return sim::LoadCompleteGraspSet(path, object, params);
+  });
+}
+
 agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
                                           const std::function<void(int, int)>& progress) {
   agent::GraspSet set;
@@ -37,7 +45,10 @@ agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
     progress(p.done, p.total);
   };
   try {
-    set.grasps = sim::LoadOrGenerateGraspSet(path, object, params_, options);
+    std::optional<std::vector<grasp::GraspRecord>> read;
+    if (prefetched_.valid() && prefetched_path_ == path) read = prefetched_.get();
+    set.grasps =
+        read ? std::move(*read) : sim::LoadOrGenerateGraspSet(path, object, params_, options);
   } catch (const core::InputError&) {
     throw;  // a foreign, stale or corrupt database: bad input, exit 2
   } catch (const std::runtime_error& e) {

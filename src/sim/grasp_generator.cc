@@ -713,18 +713,23 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   return report;
 }
 
+std::optional<std::vector<grasp::GraspRecord>> LoadCompleteGraspSet(const std::string& db_path,
+                                                                    const core::ObjectSpec& object,
+                                                                    const GeneratorParams& params) {
+  std::error_code ec;
+  if (!std::filesystem::exists(db_path, ec)) return std::nullopt;
+  const grasp::GraspDatabase db(db_path, grasp::OpenMode::kReadOnly);
+  const std::optional<grasp::ObjectSummary> stored =
+      db.MatchObject(MakeObjectKey(object, params));  // refuses stale sets
+  if (!stored || !stored->complete) return std::nullopt;
+  return db.LoadGrasps(object.name);
+}
+
 std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(const std::string& db_path,
                                                        const core::ObjectSpec& object,
                                                        const GeneratorParams& params,
                                                        const GenerateOptions& options) {
-  const grasp::ObjectKey key = MakeObjectKey(object, params);
-  std::error_code ec;
-  if (std::filesystem::exists(db_path, ec)) {
-    // a complete set is only read: the file may sit in a shared, read-only data set
-    const grasp::GraspDatabase db(db_path, grasp::OpenMode::kReadOnly);
-    const std::optional<grasp::ObjectSummary> stored = db.MatchObject(key);  // refuses stale sets
-    if (stored && stored->complete) return db.LoadGrasps(object.name);
-  }
+  if (auto complete = LoadCompleteGraspSet(db_path, object, params)) return std::move(*complete);
   grasp::GraspDatabase db(db_path, grasp::OpenMode::kCreate);
   GenerateGrasps(db, object, params, options);
   return db.LoadGrasps(object.name);

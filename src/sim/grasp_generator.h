@@ -259,6 +259,13 @@ struct GenerateReport {
 GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& object,
                               const GeneratorParams& params, const GenerateOptions& options);
 
+// The grasp set of `object` from the database at `db_path` when it holds it complete; nothing when
+// the file or the set is missing or incomplete. Only reads (the file may sit in a shared,
+// read-only data set). Throws core::InputError for a corrupt, foreign or stale database.
+std::optional<std::vector<grasp::GraspRecord>> LoadCompleteGraspSet(const std::string& db_path,
+                                                                    const core::ObjectSpec& object,
+                                                                    const GeneratorParams& params);
+
 // The agent's B_gengr entry point: the grasp set of `object` from the database at `db_path`,
 // generating (or finishing) it first when it is missing or incomplete. Throws core::InputError for
 // a corrupt, foreign or stale database (see GraspDatabase and GenerateGrasps).

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/task_wrench_schedule.h"
 #include "episode/episode_report.h"
+#include "episode/run_services.h"
 #include "sim/simulation_error.h"
 
 namespace wg::episode {
@@ -19,6 +20,27 @@ namespace {
 
 core::Scenario LiftUp() {
   return core::LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/lift_up.yaml");
+}
+
+// The run's prefetch of the grasp set gives Load the set it reads itself, grasp for grasp.
+TEST(DatabaseGraspSource, APrefetchedSetIsTheSetLoadReads) {
+  const core::ObjectSpec box = *LiftUp().FindObject("box");
+  DatabaseGraspSource plain(WG_SCENARIO_GRASPS, sim::GeneratorParams{}, 1, nullptr);
+  const agent::GraspSet read = plain.Load(box, [](int, int) {});
+  DatabaseGraspSource early(WG_SCENARIO_GRASPS, sim::GeneratorParams{}, 1, nullptr);
+  early.Prefetch(box);
+  const agent::GraspSet prefetched = early.Load(box, [](int, int) {});
+  ASSERT_TRUE(read.status.ok) << read.status.reason;
+  ASSERT_TRUE(prefetched.status.ok) << prefetched.status.reason;
+  EXPECT_FALSE(prefetched.generated);
+  ASSERT_EQ(prefetched.grasps.size(), read.grasps.size());
+  for (size_t i = 0; i < read.grasps.size(); ++i) {
+    EXPECT_EQ(prefetched.grasps[i].id, read.grasps[i].id);
+    EXPECT_TRUE(prefetched.grasps[i].X_OE.isApprox(read.grasps[i].X_OE, 0));
+    EXPECT_EQ(prefetched.grasps[i].gws.normals, read.grasps[i].gws.normals);
+  }
+  // a second Load reads again (the prefetch is used once)
+  EXPECT_EQ(early.Load(box, [](int, int) {}).grasps.size(), read.grasps.size());
 }
 
 // One run checked as structs and as its report (ctest runs each test in its own process, and a

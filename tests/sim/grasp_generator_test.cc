@@ -264,6 +264,15 @@ TEST_F(GraspGeneration, ALimitedRunThenACancelledRunResume) {
   // the B_gengr entry point loads the complete set without simulating
   const auto loaded = LoadOrGenerateGraspSet(path, Box(), Coarse(), {});
   EXPECT_EQ(loaded.size(), ref_.size());
+  // the read-only half (the run's prefetch): the set, nothing for a missing file, and a stale set
+  // refused as Load refuses it
+  const auto complete = LoadCompleteGraspSet(path, Box(), Coarse());
+  ASSERT_TRUE(complete.has_value());
+  ExpectSameSet(*complete, ref_);
+  EXPECT_FALSE(LoadCompleteGraspSet(TempPath("none.sqlite"), Box(), Coarse()).has_value());
+  GeneratorParams other = Coarse();
+  other.standoffs = {0.06};
+  EXPECT_THROW(LoadCompleteGraspSet(path, Box(), other), core::InputError);
 }
 
 TEST_F(GraspGeneration, AStoredSetMadeWithOtherParametersIsRefused) {
