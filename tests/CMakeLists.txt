@@ -26,11 +26,14 @@ add_test(NAME build_missing_source COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/mis
                                            ${PROJECT_SOURCE_DIR})
 set_tests_properties(build_missing_source PROPERTIES LABELS build TIMEOUT 300)
 
-# Hardening: the input readers under libFuzzer (30 s a harness), the unit tests under ASan+UBSan.
-# Each builds its own instrumented tree below build/ and uses both cores.
+# Hardening: the input readers under libFuzzer (10 s a harness), the unit tests under ASan+UBSan.
+# Each builds its own instrumented tree below build/ with both cores, then runs on one (the
+# harnesses and the test programs one after the other). Declared as one processor each, so that
+# ctest runs other tests beside those single-threaded phases instead of leaving a core idle
+# (about 2.5 minutes of the suite); while they build, the cores are shared, not idle.
 add_test(NAME fuzz_readers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 10)
 add_test(NAME sanitizer_unit_tests COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh)
-set_tests_properties(fuzz_readers sanitizer_unit_tests PROPERTIES LABELS hardening PROCESSORS 2
+set_tests_properties(fuzz_readers sanitizer_unit_tests PROPERTIES LABELS hardening PROCESSORS 1
                      TIMEOUT 2400 ENVIRONMENT "WG_FUZZ_BUILD=${PROJECT_BINARY_DIR}/fuzz;WG_ASAN_BUILD=${PROJECT_BINARY_DIR}/asan")
 
 # The repository stands alone: no file points to documents outside it.
