@@ -22,7 +22,8 @@ std::string DatabaseGraspSource::DatabasePath(const core::ObjectSpec& object) co
 
 void DatabaseGraspSource::Prefetch(const core::ObjectSpec& object) {
   prefetched_path_ = DatabasePath(object);
-  // by value: the thread may outlive nothing of this object but the future itself
+  // everything by value: the future, a member, is destroyed (and waits for the thread) after the
+  // members declared after it
   prefetched_ = std::async(std::launch::async, [path = prefetched_path_, object, params = params_] {
     return sim::LoadCompleteGraspSet(path, object, params);
   });
