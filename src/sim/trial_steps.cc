@@ -16,6 +16,31 @@ core::Wrench UserWrenchAt(const core::TaskWrenchSpec& w, double scale, bool obje
   return in_object == object_frame ? core::Wrench(scale * w.wrench) : core::Wrench::Zero();
 }
 
+// One move of the fingers: runs until the travel at the commanded speeds has passed and every
+// joint has stalled (true), or the close timeout after the travel has passed (false).
+bool MoveFingers(HandSimulation& hs, const core::MoveGripperAction& move,
+                 const TaskTrialParams& p) {
+  HandCommand command;
+  command.target = move.q;
+  command.max_velocity = move.qdot;
+  command.max_current = move.current;
+  hs.hand().SetCommand(command);
+  const double dt = hs.model()->opt.timestep;
+  double still = 0;
+  Eigen::Vector4d q_prev = hs.hand_state().q;
+  // as the gripper effector: the time the travel takes at the commanded speeds, then the timeout
+  const double travel =
+      ((command.target - q_prev).cwiseAbs().array() / command.max_velocity.array()).maxCoeff();
+  for (double t = 0; t < travel + p.close_timeout; t += dt) {
+    hs.Step();
+    const Eigen::Vector4d q = hs.hand_state().q;
+    still = (q - q_prev).cwiseAbs().maxCoeff() / dt < p.stall_speed ? still + dt : 0;
+    q_prev = q;
+    if (t >= travel && still >= p.stall_time) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 double LowestCornerZ(const core::ObjectSpec& o) {
@@ -44,29 +69,6 @@ bool HoldTracker::Step(const core::Wrench& w_O, const core::Wrench& w_W) {
 bool CloseHand(HandSimulation& hs, const grasp::GraspRecord& g, const TaskTrialParams& p) {
   const core::FingerClosing closing = core::PlanFingerClosing(hs.hand_state().q, g.q_gr, p.closing);
   return MoveFingers(hs, closing.reach, p) && MoveFingers(hs, closing.squeeze, p);
-}
-
-bool MoveFingers(HandSimulation& hs, const core::MoveGripperAction& move,
-                 const TaskTrialParams& p) {
-  HandCommand command;
-  command.target = move.q;
-  command.max_velocity = move.qdot;
-  command.max_current = move.current;
-  hs.hand().SetCommand(command);
-  const double dt = hs.model()->opt.timestep;
-  double still = 0;
-  Eigen::Vector4d q_prev = hs.hand_state().q;
-  // as the gripper effector: the time the travel takes at the commanded speeds, then the timeout
-  const double travel =
-      ((command.target - q_prev).cwiseAbs().array() / command.max_velocity.array()).maxCoeff();
-  for (double t = 0; t < travel + p.close_timeout; t += dt) {
-    hs.Step();
-    const Eigen::Vector4d q = hs.hand_state().q;
-    still = (q - q_prev).cwiseAbs().maxCoeff() / dt < p.stall_speed ? still + dt : 0;
-    q_prev = q;
-    if (t >= travel && still >= p.stall_time) return true;
-  }
-  return false;
 }
 
 std::string FingerWithoutContact(const HandSimulation& hs) {

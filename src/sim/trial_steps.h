@@ -35,10 +35,6 @@ class HoldTracker {
 // of core::PlanFingerClosing; true once every joint has stalled after each move.
 bool CloseHand(HandSimulation& hs, const grasp::GraspRecord& g, const TaskTrialParams& p);
 
-// One move of the fingers: runs until the travel at the commanded speeds has passed and every
-// joint has stalled (true), or the close timeout after the travel has passed (false).
-bool MoveFingers(HandSimulation& hs, const core::MoveGripperAction& move, const TaskTrialParams& p);
-
 // The first finger ("F1", "F2", "F3") with no contact on the object, or "".
 std::string FingerWithoutContact(const HandSimulation& hs);
 
