@@ -135,6 +135,38 @@ json RunJson(const Run& r) {
 
 }  // namespace
 
+namespace {
+
+// A parenthesised detail longer than this is a list (one cause per grasp tried) that would make
+// every run its own class; the class keeps "(...)", the run's report keeps the list.
+constexpr size_t kLongestDetail = 80;
+
+// The index of the ')' that closes the '(' at `open`, or npos.
+size_t ClosingParenthesis(const std::string& text, size_t open) {
+  int depth = 0;
+  for (size_t i = open; i < text.size(); ++i) {
+    if (text[i] == '(') ++depth;
+    if (text[i] == ')' && --depth == 0) return i;
+  }
+  return std::string::npos;
+}
+
+std::string CollapseLongDetails(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const size_t close = text[i] == '(' ? ClosingParenthesis(text, i) : std::string::npos;
+    if (close != std::string::npos && close - i - 1 > kLongestDetail) {
+      out += "(...)";
+      i = close;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string NormaliseReason(const std::string& reason) {
   std::string out;
   for (size_t i = 0; i < reason.size();) {
@@ -149,7 +181,7 @@ std::string NormaliseReason(const std::string& reason) {
       out += reason[i++];
     }
   }
-  return out;
+  return CollapseLongDetails(out);
 }
 
 json Summarise(const std::vector<RunRecord>& records) {

@@ -22,7 +22,8 @@ struct RunRecord {
 };
 
 // The reason with every number replaced by '#' ("segment 0, sample 6/17" -> "segment #, sample
-// #/#"); digits inside names ("F1", "B_grver2", "box-53a1c") stay.
+// #/#"); digits inside names ("F1", "B_grver2", "box-53a1c") stay. A parenthesised detail of
+// more than 80 characters (B_plan's list of why each grasp failed) becomes "(...)".
 std::string NormaliseReason(const std::string& reason);
 
 // The summary document (summary.json). Records may come in any order.

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <new>
@@ -56,10 +57,11 @@ std::string Deflate(const std::string& raw) {
   return blob;
 }
 
-// Inflates `blob` into `raw`: first into room for the usual layout (facets only), then, when
-// the stream goes on, up to the longest one n_planes allows (every plane as doubles after a
-// marker) plus a byte, so a longer stream shows. Sizing for the longest layout up front costs a
-// zero-filled buffer ten times the data, a fifth of a load.
+// Inflates `blob` into `raw`: first into room for the usual layout (facets only), then, while
+// the stream goes on, into twice the room, up to the longest layout n_planes allows (every plane
+// as doubles after a marker) plus a byte, so a longer stream shows. Sizing for the longest layout
+// up front costs a zero-filled buffer ten times the data, a fifth of a load; a third of the
+// shipped box's grasps store a few planes as doubles and need only the first doubling.
 std::string Inflate(const std::string& blob, size_t P, std::string& raw) {
   z_stream z{};
   if (inflateInit(&z) != Z_OK) throw std::bad_alloc();
@@ -67,13 +69,15 @@ std::string Inflate(const std::string& blob, size_t P, std::string& raw) {
   z.avail_in = static_cast<uInt>(blob.size());
   int rc = Z_OK;
   size_t done = 0;
-  for (const size_t room : {1 + 6 * P, 1 + P * (1 + kPlaneBytes) + 1}) {
+  const size_t longest = 1 + P * (1 + kPlaneBytes) + 1;
+  for (size_t room = std::min(1 + 6 * P, longest);; room = std::min(2 * room, longest)) {
     raw.resize(room);
     z.next_out = reinterpret_cast<Bytef*>(raw.data() + done);
     z.avail_out = static_cast<uInt>(room - done);
     rc = inflate(&z, Z_FINISH);
     done = room - z.avail_out;
-    if (rc != Z_BUF_ERROR || z.avail_in == 0) break;  // finished, failed or out of input
+    // finished, failed, out of input, or no room left to grow into
+    if (rc != Z_BUF_ERROR || z.avail_in == 0 || room == longest) break;
   }
   inflateEnd(&z);
   raw.resize(done);
@@ -91,22 +95,23 @@ std::string DecodeFacets(const std::string& raw, size_t P, const ContactSet& con
            std::to_string(planes.torque_scale());
   gws.facets.assign(P, FacetVertices{});
   size_t pos = 1;
+  // the error's prefix, made only on an error (a string per plane was a tenth of a load)
+  const auto at = [](size_t i) { return "plane " + std::to_string(i) + ": "; };
   for (size_t i = 0; i < P; ++i) {
-    const std::string at = "plane " + std::to_string(i) + ": ";
     if (pos < raw.size() && static_cast<unsigned char>(raw[pos]) == kPlaneFollows) {
-      if (raw.size() < pos + 1 + kPlaneBytes) return at + "truncated";
-      if (!ReadPlane(raw, pos + 1, gws, static_cast<int>(i))) return at + "not a finite number";
+      if (raw.size() < pos + 1 + kPlaneBytes) return at(i) + "truncated";
+      if (!ReadPlane(raw, pos + 1, gws, static_cast<int>(i))) return at(i) + "not a finite number";
       pos += 1 + kPlaneBytes;
       continue;
     }
-    if (raw.size() < pos + 6) return at + "truncated";
+    if (raw.size() < pos + 6) return at(i) + "truncated";
     FacetVertices& f = gws.facets[i];
     for (int k = 0; k < 6; ++k) f[k] = static_cast<unsigned char>(raw[pos + k]);
     pos += 6;
     Vector6 n;
     double d = 0;
     if (!planes.Plane(f, n, d))
-      return at + "its facet's points (of " + std::to_string(planes.n_points()) +
+      return at(i) + "its facet's points (of " + std::to_string(planes.n_points()) +
              ") span no hyperplane";
     gws.normals.row(i) = n.transpose();
     gws.offsets(i) = d;

@@ -70,6 +70,24 @@ TEST(Reasons, NumbersBecomeHashesNamesStay) {
             "no contact on F1 and F2 of box-53a1c, # m, -#");
 }
 
+TEST(Reasons, ALongListInParenthesesCollapsesShortDetailsStay) {
+  std::string list;
+  for (int g = 0; g < 4; ++g)
+    list += "grasp " + std::to_string(100 + g) + ": task_path: segment " + std::to_string(g) +
+            " (last: arm_6_link vs table_top); ";
+  const std::string reason = "no plan for any of the 12 grasps of G_best (" + list +
+                             ") nor for the 20 next grasps of G (the fallback budget)";
+  EXPECT_EQ(NormaliseReason(reason),
+            "no plan for any of the # grasps of G_best (...) nor for the # next grasps of G (the "
+            "fallback budget)");
+  // two runs whose grasps failed on different links fall into one class
+  std::string other = reason;
+  other.replace(other.find("arm_6_link"), 10, "arm_5_link");
+  EXPECT_EQ(NormaliseReason(other), NormaliseReason(reason));
+  // an unclosed parenthesis is left as it is
+  EXPECT_EQ(NormaliseReason("first (" + list), "first (" + NormaliseReason(list));
+}
+
 TEST(Families, ComeFromTheTaskWithoutAnIndex) {
   const auto list = ListScenarios({kScenes});  // plan files are left out
   std::map<std::string, std::string> family, expected;
