@@ -209,6 +209,16 @@ std::optional<TrialVerdict> ControlSubsystem::TrialOf(int grasp) {
   const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
   const core::Pose X_WO = memory_.environment.Find(object.name)->X_WO;
   TrialVerdict v = trials_->Trial(object, X_WO, memory_.G[grasp], WeakestWrench(grasp));
+  // a grasp the pads cannot see would end in B_grver unverified whenever the wrist cannot judge
+  // either (a load that does not hang free): set it aside while others may pass
+  const VerificationParams verification = ScenarioVerification();
+  if (v.passed && verification.method == VerificationMethod::kPads && v.psi_closed &&
+      !AnyPadTouches(*v.psi_closed, verification.contact_force)) {
+    v.passed = false;
+    v.reason =
+        "no tactile pad touches the object after closing: B_grver could not tell a slip from a "
+        "hold";
+  }
   memory_.trials.push_back({grasp, v});
   return v;
 }
@@ -327,15 +337,20 @@ ControlSubsystem::Outcome ControlSubsystem::TaskExecutionBehaviour(double t_now)
   return std::nullopt;
 }
 
+VerificationParams ControlSubsystem::ScenarioVerification() const {
+  VerificationParams params = config_.verification;
+  params.method = scenario_.verify_method == "distance" ? VerificationMethod::kPaperDistance
+                                                        : VerificationMethod::kPads;
+  params.d_max = scenario_.verify_d_max;
+  return params;
+}
+
 ControlSubsystem::Outcome ControlSubsystem::GraspVerificationBehaviour() {
   // B_grver: alpha (at the grasp) against beta (at the end of the plan), by the scenario's method
   if (!memory_.alpha)
     return core::Status::Fail("the plan had no Grasp action: no tactile snapshot alpha to compare");
   memory_.beta = e_gr_.reading().tactile;
-  VerificationParams params = config_.verification;
-  params.method = scenario_.verify_method == "distance" ? VerificationMethod::kPaperDistance
-                                                        : VerificationMethod::kPads;
-  params.d_max = scenario_.verify_d_max;
+  const VerificationParams params = ScenarioVerification();
   memory_.verification = VerifyGrasp(*memory_.alpha, *memory_.beta, params);
   memory_.tactile_distance = memory_.verification->distance;
   const std::optional<LoadRecheck>& recheck = executor_.load_recheck();

@@ -127,6 +127,8 @@ class ControlSubsystem {
   std::vector<int> NextCandidates(const std::vector<int>& order, std::size_t* next);
   core::Wrench WeakestWrench(int grasp) const;
   std::optional<TrialVerdict> TrialOf(int grasp);
+  // the pad thresholds of config_.verification with the scenario's method and D_max
+  VerificationParams ScenarioVerification() const;
   Outcome TaskExecutionBehaviour(double t_now);
   Outcome GraspVerificationBehaviour();
   Outcome RunBehaviour(Behaviour b, double t_now);

@@ -5,7 +5,9 @@
 // - the manipulation task planner (paper IV-C steps 1-5) over G_best in the environment model.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "perception/environment_model.h"
 #include "perception/marker_pose.h"
 #include "planning/manipulation_planner.h"
+#include "robot/tactile_pads.h"
 
 namespace wg::agent {
 
@@ -73,6 +76,9 @@ struct TrialVerdict {
   double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift through the task
   double normal_force = 0;            // [N] squeeze after closing
   int contacts = 0;
+  // the tactile cells after closing, when the runner reads them: a grasp that leaves every pad
+  // untouched cannot be verified by the pads (B_grver)
+  std::optional<Eigen::Matrix<double, robot::tactile::kTactileCells, 1>> psi_closed;
   double closed_offset_m = 0, closed_offset_deg = 0;  // hand in O after closing vs the stored X_OE
   double simulated_seconds = 0, wall_seconds = 0;
   std::string reason;  // why it did not pass

@@ -32,6 +32,11 @@ std::array<PadSummary, tac::kPads> SummarisePads(const TactileVector& psi, doubl
   return pads;
 }
 
+bool AnyPadTouches(const TactileVector& psi, double contact_force) {
+  const auto pads = SummarisePads(psi, contact_force);
+  return std::any_of(pads.begin(), pads.end(), [](const PadSummary& p) { return p.contact; });
+}
+
 namespace {
 
 std::string Describe(const char* format, int pad, double a, double b) {
@@ -86,8 +91,7 @@ VerificationResult VerifyGrasp(const TactileVector& alpha, const TactileVector& 
   }
   r.reason = PadTest(r, params);
   r.held = r.reason.empty();
-  r.blind = std::none_of(r.pads.begin(), r.pads.end(),
-                         [](const PadChange& c) { return c.alpha.contact; });
+  r.blind = !AnyPadTouches(alpha, params.contact_force);
   return r;
 }
 

@@ -35,6 +35,10 @@ struct PadSummary {
 std::array<PadSummary, robot::tactile::kPads> SummarisePads(const TactileVector& psi,
                                                             double contact_force);
 
+// Whether any pad of psi carries at least contact_force: without one, the pad test cannot tell a
+// slip from a hold (VerificationResult::blind).
+bool AnyPadTouches(const TactileVector& psi, double contact_force);
+
 enum class VerificationMethod {
   kPads,          // contact presence, pad force ratio and centroid shift (the default)
   kPaperDistance  // the paper's ||alpha - beta|| < D_max

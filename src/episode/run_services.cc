@@ -146,6 +146,7 @@ agent::TrialVerdict SimGraspTrialRunner::Trial(const core::ObjectSpec& object,
   v.drift_deg = r.drift_deg;
   v.normal_force = r.normal_force;
   v.contacts = r.contacts;
+  v.psi_closed = r.pressure_closed;
   v.closed_offset_m = r.closed_vs_stored.position;
   v.closed_offset_deg = r.closed_vs_stored.rotation * 180 / M_PI;
   v.simulated_seconds = r.simulated_seconds;

@@ -38,6 +38,7 @@ TaskTrialResult RunTaskTrial(const TaskTrialSpec& spec, const grasp::GraspRecord
   for (double t = 0; t < p.settle_time; t += dt) hs.Step();
   r.normal_force = hs.TotalContactForce();
   r.contacts = int(hs.Contacts().size());
+  r.pressure_closed = hs.tactile().pressure;
   r.closed_vs_stored = core::ComparePoses(hs.ObjectPose().inverse() * hs.HandPose(), g.X_OE);
   r.closed = stalled && r.normal_force > 0.05;
   if (!r.closed)

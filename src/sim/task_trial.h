@@ -25,6 +25,7 @@
 #include "core/pose.h"
 #include "core/scenario.h"
 #include "grasp/grasp.h"
+#include "robot/tactile_pads.h"
 #include "sim/barrett_hand.h"
 #include "sim/trial_params.h"
 
@@ -38,6 +39,9 @@ struct TaskTrialResult {
   double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift through the task
   double normal_force = 0;            // [N] total hand-object normal force after settling
   int contacts = 0;                   // hand-object contacts after settling
+  // the tactile cells after settling, as the agent's Grasp action reads them (alpha)
+  Eigen::Matrix<double, robot::tactile::kTactileCells, 1> pressure_closed =
+      Eigen::Matrix<double, robot::tactile::kTactileCells, 1>::Zero();
   // the hand in the object frame after settling against the stored X_OE: closing on an object
   // that stands free on the table moves it where the generator's fixed object stayed put
   core::PoseError closed_vs_stored;

@@ -249,7 +249,8 @@ TEST(Fsm, NoPlanForAnyGraspOfGSaysTheTaskIsBeyondTheSet) {
   EXPECT_EQ(rig.c->memory().fallback_tried.size(), 3u);
 }
 
-// A trial runner that fails the grasps it is told to, with a margin below the safety factor.
+// A trial runner that fails the grasps it is told to, with a margin below the safety factor, and
+// leaves every pad untouched after closing on the `blind` ones (F1's pad pressed on the others).
 class FakeTrials : public GraspTrialRunner {
  public:
   TrialVerdict Trial(const core::ObjectSpec&, const core::Pose&, const grasp::GraspRecord& g,
@@ -262,9 +263,13 @@ class FakeTrials : public GraspTrialRunner {
     v.k_star = v.passed ? 3.0 : 1.1;
     v.safety_factor = 1.5;
     if (!v.passed) v.reason = "held the task but slipped at k = 1.10 < safety factor 1.50";
+    v.psi_closed = TactileVector::Zero();
+    if (!std::count(blind.begin(), blind.end(), int(g.id)))
+      v.psi_closed->segment<robot::tactile::kCellsPerPad>(robot::tactile::kCellsPerPad)
+          .setConstant(2.0);
     return v;
   }
-  std::vector<int> failing, tried;
+  std::vector<int> failing, tried, blind;
   std::vector<core::Wrench> weakest;
 };
 
@@ -283,6 +288,36 @@ TEST(Fsm, APlannedGraspThatFailsItsTrialIsSetAsideAndThePlannerChoosesAgain) {
   EXPECT_FALSE(m.trials[0].second.passed);
   // the weakest wrench of a lift is gravity: -m g along world z, in O (the box is not rotated)
   EXPECT_NEAR(trials.weakest[0](2), -0.5 * 9.81, 1e-9);
+}
+
+TEST(Fsm, AGraspThatLeavesEveryPadUntouchedIsSetAsideUnderThePadTest) {
+  Rig rig;
+  rig.grasps.weaker = 2;
+  FakeTrials trials;
+  trials.blind = {2};
+  rig.trials = &trials;
+  rig.Run();
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  const Memory& m = rig.c->memory();
+  EXPECT_EQ(trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(m.G[m.chosen].id, 3);
+  ASSERT_EQ(m.trials.size(), 2u);
+  EXPECT_FALSE(m.trials[0].second.passed);
+  EXPECT_TRUE(m.trials[0].second.held_task);  // still a candidate when no other grasp passes
+  EXPECT_NE(m.trials[0].second.reason.find("no tactile pad touches the object"), std::string::npos);
+}
+
+TEST(Fsm, ThePaperDistanceTestKeepsAGraspThePadsCannotSee) {
+  Rig rig;
+  rig.scenario.verify_method = "distance";
+  rig.grasps.weaker = 2;
+  FakeTrials trials;
+  trials.blind = {2};
+  rig.trials = &trials;
+  rig.Run();
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  EXPECT_EQ(trials.tried, (std::vector<int>{2}));
+  EXPECT_EQ(rig.c->memory().G[rig.c->memory().chosen].id, 2);
 }
 
 TEST(Fsm, WhenEveryTrialFailsTheGraspWithTheLargestMarginIsTaken) {

@@ -8,6 +8,7 @@
 #include "common/paper_cuboid.h"
 #include "core/hold_criterion.h"
 #include "sim/grasp_generator.h"
+#include "sim/tactile.h"
 
 namespace wg::sim {
 namespace {
@@ -56,6 +57,17 @@ TEST(TaskTrial, TopGraspLiftsThePapersCuboidWithMargin) {
   EXPECT_LT(r.drift_m, 0.01);
   EXPECT_GT(r.normal_force, 5.0);
   EXPECT_GE(r.contacts, 2);
+  // the pads after closing, as the agent's Grasp reads them: cells within the sensor's range, and
+  // the force they feel (pressure x cell area) part of the hand's normal force on the object
+  EXPECT_GE(r.pressure_closed.minCoeff(), 0.0);
+  EXPECT_LE(r.pressure_closed.maxCoeff(), kPressureMaxCount * kPressureLsb);
+  double pad_force = 0;
+  for (int p = 0; p < robot::tactile::kPads; ++p)
+    for (int k = 0; k < kCellsPerPad; ++k)
+      pad_force +=
+          r.pressure_closed(p * kCellsPerPad + k) * robot::tactile::PadCells(p)[k].area_cm2;
+  EXPECT_GT(pad_force, 0.25) << "the fingertips of a top grasp press their pads";
+  EXPECT_LE(pad_force, 1.05 * r.normal_force);
   // closing (<= 3 s), settling, 2 s of lift at 5 cm/s, the margin ramp
   EXPECT_GT(r.simulated_seconds, 2.0);
   std::printf(
