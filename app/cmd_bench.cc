@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -21,10 +22,14 @@ struct BenchAgentCli {
 };
 
 void PrintResult(const benchmark::BenchAgentOptions& o, const benchmark::BenchAgentResult& r) {
-  std::cout << "bench agent: " << r.scenarios << " scenarios, " << r.selected << " in this shard, "
-            << r.already_done << " already had a report, " << r.ran << " run (" << r.errors
-            << " ended in an error), " << r.grasp_sets << " grasp sets (" << r.grasp_sets_generated
-            << " generated)\n";
+  if (o.summarise_only)
+    std::cout << "bench agent: " << r.scenarios << " scenarios, summarised from their reports in "
+              << o.out << "/reports\n";
+  else
+    std::cout << "bench agent: " << r.scenarios << " scenarios, " << r.selected
+              << " in this shard, " << r.already_done << " already had a report, " << r.ran
+              << " run (" << r.errors << " ended in an error), " << r.grasp_sets << " grasp sets ("
+              << r.grasp_sets_generated << " generated)\n";
   if (o.generate_only) return;
   if (!r.summary_written) {
     std::cout << "  " << r.missing_reports.size()
@@ -32,9 +37,13 @@ void PrintResult(const benchmark::BenchAgentOptions& o, const benchmark::BenchAg
                  "then --summarise-only)\n";
     return;
   }
-  for (const auto& [family, f] : r.summary["families"].items())
-    std::cout << "  " << family << ": " << f["successes"] << "/" << f["runs"] << " success, 95 % "
-              << "Wilson [" << f["wilson95"][0] << ", " << f["wilson95"][1] << "]\n";
+  for (const auto& [family, f] : r.summary["families"].items()) {
+    char interval[64];
+    std::snprintf(interval, sizeof(interval), "[%.2f, %.2f]", f["wilson95"][0].get<double>(),
+                  f["wilson95"][1].get<double>());
+    std::cout << "  " << family << ": " << f["successes"] << "/" << f["runs"]
+              << " success, 95 % Wilson " << interval << "\n";
+  }
   const auto& c = r.summary["all"]["confusion"];
   std::cout << "  agent vs physics: success_held " << c["success_held"] << ", success_not_held "
             << c["success_not_held"] << ", failure_held " << c["failure_held"]

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "common/run_command.h"
@@ -60,6 +61,9 @@ TEST(BenchAgent, RunsResumesShardsAndSummarises) {
   r = Wg(bench + " --jobs 2");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("(0 generated)"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::regex_search(
+      r.output, std::regex(R"(lift: \d/2 success, 95 % Wilson \[0\.\d\d, [01]\.\d\d\])")))
+      << r.output;
   for (const char* name : {"lift_0000", "lift_0001"}) {
     const json report = json::parse(Read(out + "/reports/" + name + ".json"));
     EXPECT_TRUE(report.contains("physics")) << name;
@@ -96,6 +100,8 @@ TEST(BenchAgent, RunsResumesShardsAndSummarises) {
   EXPECT_EQ(WithoutTimings(sharded), WithoutTimings(summary)) << "jobs and shards change nothing";
   r = Wg(bench + " --summarise-only");
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 scenarios, summarised from their reports"), std::string::npos)
+      << r.output;
   EXPECT_EQ(json::parse(Read(out + "/summary.json")), sharded);
   fs::remove_all(dir);
 }
