@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The fixture of the `variants` tests: fixed-seed variants of scenes/lift_up.yaml (12 across the
 # four task families that must succeed and hold, 3 deliberate losses that must fail with
-# held: false, and one regression case), and their grasp sets, made once so the variant tests only
+# held: false, and two regression cases), and their grasp sets, made once so the variant tests only
 # read them.
 # Usage: variants_setup.sh WRENCHGRASP SOURCE_DIR OUT_DIR GRASP_DB_DIR
 set -euo pipefail
@@ -18,5 +18,17 @@ mkdir -p "$out" "$db"
 "$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 188 --objects 20 --seed 500 --out "$out/seed500"
 mkdir -p "$out/regress"
 cp "$out/seed500/push_0187.yaml" "$out/seed500/workcell.xml" "$out/regress/"
+# The second, variant 9 of seed 4243 turned 21.1 deg about x instead of 63.4 (scenarios vary turns
+# 45-90 deg): its best grasp closes all three fingers outside the pads, and when the wrist could
+# not judge the load either, B_grver failed a grasp that held. The trial now sets such a grasp
+# aside under the pad test.
+"$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 10 --objects 8 --seed 4243 --out "$out/seed4243"
+sed -e 's/angle: -63.4}/angle: -21.1}/' -e 's/^name: "rotate_x_0009"$/name: "rotate_x_0009_small"/' \
+  "$out/seed4243/rotate_x_0009.yaml" >"$out/regress/rotate_x_0009_small.yaml"
+if ! grep -q 'angle: -21.1}' "$out/regress/rotate_x_0009_small.yaml" ||
+  ! grep -q '^name: "rotate_x_0009_small"$' "$out/regress/rotate_x_0009_small.yaml"; then
+  echo "variants_setup: seed 4243's rotate_x_0009 is no longer the variant this case was made from" >&2
+  exit 1
+fi
 "$bin" bench agent "$out/succeed" "$out/fail" "$out/regress" --out "$out/bench" --grasp-db-dir "$db" \
   --jobs 2 --generate-only
