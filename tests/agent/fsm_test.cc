@@ -273,63 +273,60 @@ class FakeTrials : public GraspTrialRunner {
   std::vector<core::Wrench> weakest;
 };
 
-TEST(Fsm, APlannedGraspThatFailsItsTrialIsSetAsideAndThePlannerChoosesAgain) {
+// A rig with a FakeTrials runner; G holds `weaker` grasps after the best.
+struct TrialRig {
   Rig rig;
-  rig.grasps.weaker = 2;
   FakeTrials trials;
-  trials.failing = {2};
-  rig.trials = &trials;
-  rig.Run();
-  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
-  const Memory& m = rig.c->memory();
-  EXPECT_EQ(trials.tried, (std::vector<int>{2, 3}));
-  EXPECT_EQ(m.G[m.chosen].id, 3);
-  ASSERT_EQ(m.trials.size(), 2u);
-  EXPECT_FALSE(m.trials[0].second.passed);
+  void RunToSuccess(int weaker) {
+    rig.grasps.weaker = weaker;
+    rig.trials = &trials;
+    rig.Run();
+    ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  }
+  const Memory& memory() const { return rig.c->memory(); }
+  int64_t chosen_id() const { return memory().G[memory().chosen].id; }
+};
+
+TEST(Fsm, APlannedGraspThatFailsItsTrialIsSetAsideAndThePlannerChoosesAgain) {
+  TrialRig t;
+  t.trials.failing = {2};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(2));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(t.chosen_id(), 3);
+  ASSERT_EQ(t.memory().trials.size(), 2u);
+  EXPECT_FALSE(t.memory().trials[0].second.passed);
   // the weakest wrench of a lift is gravity: -m g along world z, in O (the box is not rotated)
-  EXPECT_NEAR(trials.weakest[0](2), -0.5 * 9.81, 1e-9);
+  EXPECT_NEAR(t.trials.weakest[0](2), -0.5 * 9.81, 1e-9);
 }
 
 TEST(Fsm, AGraspThatLeavesEveryPadUntouchedIsSetAsideUnderThePadTest) {
-  Rig rig;
-  rig.grasps.weaker = 2;
-  FakeTrials trials;
-  trials.blind = {2};
-  rig.trials = &trials;
-  rig.Run();
-  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
-  const Memory& m = rig.c->memory();
-  EXPECT_EQ(trials.tried, (std::vector<int>{2, 3}));
-  EXPECT_EQ(m.G[m.chosen].id, 3);
-  ASSERT_EQ(m.trials.size(), 2u);
-  EXPECT_FALSE(m.trials[0].second.passed);
-  EXPECT_TRUE(m.trials[0].second.held_task);  // still a candidate when no other grasp passes
-  EXPECT_NE(m.trials[0].second.reason.find("no tactile pad touches the object"), std::string::npos);
+  TrialRig t;
+  t.trials.blind = {2};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(2));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(t.chosen_id(), 3);
+  ASSERT_EQ(t.memory().trials.size(), 2u);
+  const TrialVerdict& blind = t.memory().trials[0].second;
+  EXPECT_FALSE(blind.passed);
+  EXPECT_TRUE(blind.held_task);  // still a candidate when no other grasp passes
+  EXPECT_NE(blind.reason.find("no tactile pad touches the object"), std::string::npos);
 }
 
 TEST(Fsm, ThePaperDistanceTestKeepsAGraspThePadsCannotSee) {
-  Rig rig;
-  rig.scenario.verify_method = "distance";
-  rig.grasps.weaker = 2;
-  FakeTrials trials;
-  trials.blind = {2};
-  rig.trials = &trials;
-  rig.Run();
-  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
-  EXPECT_EQ(trials.tried, (std::vector<int>{2}));
-  EXPECT_EQ(rig.c->memory().G[rig.c->memory().chosen].id, 2);
+  TrialRig t;
+  t.rig.scenario.verify_method = "distance";
+  t.trials.blind = {2};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(2));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2}));
+  EXPECT_EQ(t.chosen_id(), 2);
 }
 
 TEST(Fsm, WhenEveryTrialFailsTheGraspWithTheLargestMarginIsTaken) {
-  Rig rig;
-  rig.grasps.weaker = 1;
-  FakeTrials trials;
-  trials.failing = {2, 3};
-  rig.trials = &trials;
-  rig.Run();
-  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
-  EXPECT_EQ(trials.tried, (std::vector<int>{2, 3}));
-  EXPECT_EQ(rig.c->memory().G[rig.c->memory().chosen].id, 2);  // both k* 1.1: the first kept
+  TrialRig t;
+  t.trials.failing = {2, 3};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(1));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(t.chosen_id(), 2);  // both k* 1.1: the first kept
 }
 
 TEST(Fsm, NoMarkerSeenFailsInBenv) {
