@@ -133,10 +133,6 @@ json RunJson(const Run& r) {
   return j;
 }
 
-}  // namespace
-
-namespace {
-
 // A parenthesised detail longer than this is a list (one cause per grasp tried) that would make
 // every run its own class; the class keeps "(...)", the run's report keeps the list.
 constexpr size_t kLongestDetail = 80;
