@@ -56,6 +56,12 @@ core::Wrench Scaled(const core::Wrench& w, double lambda) {
   s.tail<3>() *= lambda;
   return s;
 }
+std::vector<const WrenchSpace*> Pointers(const std::vector<WrenchSpace>& grasps) {
+  std::vector<const WrenchSpace*> out;
+  for (const WrenchSpace& g : grasps) out.push_back(&g);
+  return out;
+}
+
 }  // namespace
 
 double WrenchQuality(const WrenchSpace& gws, const core::Wrench& w_ext) {
@@ -81,11 +87,13 @@ double MinQuality(const WrenchSpace& gws, const WrenchMatrix& W) {
   return m;
 }
 
-GwsBatch::GwsBatch(const std::vector<WrenchSpace>& grasps) {
+GwsBatch::GwsBatch(const std::vector<WrenchSpace>& grasps) : GwsBatch(Pointers(grasps)) {}
+
+GwsBatch::GwsBatch(const std::vector<const WrenchSpace*>& grasps) {
   int planes = 0;
-  for (const WrenchSpace& g : grasps) planes += g.n_planes();
+  for (const WrenchSpace* g : grasps) planes += g->n_planes();
   Reserve(planes);
-  for (const WrenchSpace& g : grasps) Add(g);
+  for (const WrenchSpace* g : grasps) Add(*g);
 }
 
 void GwsBatch::Reserve(int planes) {

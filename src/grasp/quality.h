@@ -38,12 +38,13 @@ class GwsBatch {
  public:
   GwsBatch() = default;
   explicit GwsBatch(const std::vector<WrenchSpace>& grasps);
+  // The grasps in this order, without copying their planes twice: room for all of them is made
+  // first (a grasp set of 1064 grasps has 690,000 planes; growing by doubling moved and
+  // page-faulted about 100 MB).
+  explicit GwsBatch(const std::vector<const WrenchSpace*>& grasps);
 
   // Appends one grasp; its index is the number of grasps added before it.
   void Add(const WrenchSpace& gws);
-  // Makes room for this many planes in all, so that adding them copies nothing (a grasp set of
-  // 1064 grasps has 690,000 planes: growing by doubling moved and page-faulted about 100 MB).
-  void Reserve(int planes);
   int size() const { return static_cast<int>(grasps_.size()); }
 
   // WQ for every grasp (rows) and wrench (columns of W).
@@ -58,6 +59,8 @@ class GwsBatch {
     double torque_scale = 1;
   };
   void Append(Eigen::MatrixXd& m, int& rows, const Eigen::Matrix<double, 1, 6>& row);
+  // Makes room for this many planes in all, so that adding them copies nothing.
+  void Reserve(int planes);
 
   std::vector<Range> grasps_;
   Eigen::MatrixXd pos_;   // rows: n^T S / d, storage grows geometrically (pos_rows_ used)

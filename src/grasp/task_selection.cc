@@ -12,12 +12,9 @@ namespace {
 
 std::vector<double> TaskQualities(const std::vector<GraspRecord>& G, const WrenchMatrix& W) {
   if (G.empty()) return {};
-  GwsBatch batch;
-  int planes = 0;
-  for (const GraspRecord& g : G) planes += g.gws.n_planes();
-  batch.Reserve(planes);
-  for (const GraspRecord& g : G) batch.Add(g.gws);
-  const Eigen::VectorXd M = batch.MinQuality(W);
+  std::vector<const WrenchSpace*> spaces;
+  for (const GraspRecord& g : G) spaces.push_back(&g.gws);
+  const Eigen::VectorXd M = GwsBatch(spaces).MinQuality(W);
   return std::vector<double>(M.data(), M.data() + M.size());
 }
 
