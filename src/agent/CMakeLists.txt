@@ -6,5 +6,5 @@ target_link_libraries(wg_agent_hardware INTERFACE wg_core)
 wg_module(agent
   SOURCES manipulator_effector.cc gripper_effector.cc plan_executor.cc load_estimate.cc
           tactile_verification.cc
-          control_subsystem.cc
+          regrasp.cc control_subsystem.cc
   DEPS wg_agent_hardware wg_grasp wg_perception wg_planning wg_core)

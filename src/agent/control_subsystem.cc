@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "grasp/quality.h"
@@ -29,26 +30,6 @@ const char* BehaviourName(Behaviour b) {
       return "failure";
   }
 }
-
-namespace {
-
-// The FSM's order: B_env -> B_gengr -> B_plan -> B_tkex -> B_grver -> success.
-Behaviour NextBehaviour(Behaviour b) {
-  switch (b) {
-    case Behaviour::kEnv:
-      return Behaviour::kGenGrasps;
-    case Behaviour::kGenGrasps:
-      return Behaviour::kPlan;
-    case Behaviour::kPlan:
-      return Behaviour::kTaskExecution;
-    case Behaviour::kTaskExecution:
-      return Behaviour::kGraspVerification;
-    default:
-      return Behaviour::kSuccess;
-  }
-}
-
-}  // namespace
 
 ControlSubsystem::ControlSubsystem(const core::Scenario& scenario, MarkerReceptor& r_cam,
                                    GraspSource& grasps, TaskPlanner& planner,
@@ -90,6 +71,30 @@ void ControlSubsystem::Enter(Behaviour b, double t_now) {
     history_.push_back({b, t_now, -1, 0, std::nullopt});
 }
 
+// The FSM's order: B_env -> B_gengr -> B_plan -> B_tkex -> B_grver -> success; a regrasp's
+// placement goes from B_tkex back to B_env, to perceive the object where it was set down.
+Behaviour ControlSubsystem::NextBehaviour(Behaviour b) {
+  switch (b) {
+    case Behaviour::kEnv:
+      return Behaviour::kGenGrasps;
+    case Behaviour::kGenGrasps:
+      return Behaviour::kPlan;
+    case Behaviour::kPlan:
+      return Behaviour::kTaskExecution;
+    case Behaviour::kTaskExecution:
+      if (placing()) {
+        memory_.regrasp->placed = true;
+        memory_.alpha.reset();  // the task's grasp takes its own snapshot
+        memory_.alpha_time = -1;
+        plan_started_ = false;
+        return Behaviour::kEnv;
+      }
+      return Behaviour::kGraspVerification;
+    default:
+      return Behaviour::kSuccess;
+  }
+}
+
 void ControlSubsystem::End(const core::Status& status, double t_now) {
   if (status.ok) {
     Enter(NextBehaviour(state_), t_now);
@@ -114,7 +119,9 @@ ControlSubsystem::Outcome ControlSubsystem::EnvironmentModelBehaviour() {
 }
 
 ControlSubsystem::Outcome ControlSubsystem::GraspGenerationBehaviour() {
-  // B_gengr: the grasp set G of the task object from the database (generated when missing)
+  // B_gengr: the grasp set G of the task object from the database (generated when missing); after
+  // a regrasp's placement G is the object's already
+  if (!memory_.G.empty()) return core::Status::Ok();
   const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
   GraspSet set = grasps_.Load(object, [](int, int) {});
   if (!set.status.ok)
@@ -131,7 +138,7 @@ core::Status ControlSubsystem::SelectGraspsForTask(const core::ObjectSpec& objec
   // is clear of the static workcell (a palm under the object, in the table, cannot be executed
   // whatever the arm does)
   const core::Pose X_WO = memory_.environment.Find(object.name)->X_WO;
-  memory_.W = grasp::ScenarioTaskWrenches(*scenario_.task, object.mass, X_WO);
+  memory_.W = grasp::ScenarioTaskWrenches(*memory_.task, object.mass, X_WO);
   const grasp::FeasibilityCheck feasibility = [&](const std::vector<grasp::GraspRecord>& G) {
     std::vector<planning::SelectedGrasp> hands;
     for (const grasp::GraspRecord& g : G) hands.push_back(PlannerGrasp(g, 0));
@@ -182,11 +189,13 @@ std::vector<int> FallbackOrder(const Memory& m) {
 
 }  // namespace
 
-planning::ManipulationResult ControlSubsystem::PlanGrasps(const std::vector<int>& indices) {
+planning::ManipulationResult ControlSubsystem::PlanGrasps(const std::vector<int>& indices,
+                                                          bool release) {
   std::vector<planning::SelectedGrasp> candidates;
   for (int i : indices) candidates.push_back(PlannerGrasp(memory_.G[i], memory_.M[i]));
   planning::ManipulationResult result =
-      planner_.Plan(memory_.environment, candidates, e_man_.reading().q, e_gr_.reading().q);
+      planner_.Plan(memory_.environment, *memory_.task, release, candidates, e_man_.reading().q,
+                    e_gr_.reading().q);
   memory_.planning_outcomes.insert(memory_.planning_outcomes.end(), result.outcomes.begin(),
                                    result.outcomes.end());
   return result;
@@ -208,7 +217,8 @@ std::optional<TrialVerdict> ControlSubsystem::TrialOf(int grasp) {
   if (!trials_ || int(memory_.trials.size()) >= config_.max_trials) return std::nullopt;
   const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
   const core::Pose X_WO = memory_.environment.Find(object.name)->X_WO;
-  TrialVerdict v = trials_->Trial(object, X_WO, memory_.G[grasp], WeakestWrench(grasp));
+  TrialVerdict v =
+      trials_->Trial(object, X_WO, *memory_.task, memory_.G[grasp], WeakestWrench(grasp));
   // a grasp the pads cannot see would end in B_grver unverified whenever the wrist cannot judge
   // either (a load that does not hang free): set it aside while others may pass
   const VerificationParams verification = ScenarioVerification();
@@ -236,12 +246,13 @@ std::vector<int> ControlSubsystem::NextCandidates(const std::vector<int>& order,
   return batch;
 }
 
-core::Status ControlSubsystem::PlanBestGrasps() {
+core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
   // The paper: plan every grasp of G_best, the lowest IK cost wins. Beyond it: the winner is
   // re-simulated in the hand-only task trial first; a grasp that fails there is set aside and the
   // planner chooses again among the others. When no grasp of a batch yields a plan (or every
   // planned one failed its trial), the next grasps of G in order of M, within the fallback budget.
   const std::vector<int> order = FallbackOrder(memory_);
+  memory_.fallback_tried.clear();  // each task planned has the whole budget
   std::size_t next = 0;
   std::vector<bool> set_aside(memory_.G.size(), false);
   std::string first_failure;
@@ -257,13 +268,14 @@ core::Status ControlSubsystem::PlanBestGrasps() {
       for (int i : batch)
         if (!set_aside[i]) candidates.push_back(i);
       if (candidates.empty()) break;
-      planning::ManipulationResult result = PlanGrasps(candidates);
+      planning::ManipulationResult result = PlanGrasps(candidates, release);
       if (!result.status.ok || result.best < 0) {
         if (first_failure.empty()) first_failure = result.status.reason;
         break;
       }
       const int chosen = candidates[result.best];
-      const std::optional<TrialVerdict> trial = TrialOf(chosen);
+      const std::optional<TrialVerdict> trial =
+          with_trials ? TrialOf(chosen) : std::optional<TrialVerdict>();
       if (!trial || trial->passed) {
         memory_.planning = std::move(result);
         memory_.P = memory_.planning.plan;
@@ -275,7 +287,7 @@ core::Status ControlSubsystem::PlanBestGrasps() {
       if (trial->held_task && k > best_k) best_k = k, best_failed_trial.emplace(chosen, result);
       if (int(memory_.trials.size()) >= config_.max_trials) break;
     }
-    if (trials_ && int(memory_.trials.size()) >= config_.max_trials) break;
+    if (with_trials && trials_ && int(memory_.trials.size()) >= config_.max_trials) break;
   }
   if (best_failed_trial) {
     // no grasp passed with the safety factor: the planned one that held the task with the
@@ -301,12 +313,112 @@ core::Status ControlSubsystem::PlanBestGrasps() {
                        " next grasps of G in order of M (the fallback budget)"));
 }
 
+core::Status ControlSubsystem::PlanTask(const core::ObjectSpec& object, const core::TaskSpec& task,
+                                        bool with_trials, bool release) {
+  memory_.task = task;
+  const core::Status selected = SelectGraspsForTask(object);
+  if (!selected.ok) return selected;
+  return PlanBestGrasps(with_trials, release);
+}
+
+namespace {
+
+// What B_plan leaves in the memory for the report, kept across a regrasp that finds nothing.
+struct PlanningRecord {
+  grasp::WrenchMatrix W;
+  std::vector<double> M;
+  std::vector<core::Status> feasible;
+  std::vector<int> G_best, fallback_tried;
+  double M_best = 0;
+  planning::ManipulationResult planning;
+  std::optional<core::TaskSpec> task;
+};
+
+PlanningRecord KeepPlanning(const Memory& m) {
+  return {m.W, m.M, m.feasible, m.G_best, m.fallback_tried, m.M_best, m.planning, m.task};
+}
+
+void RestorePlanning(PlanningRecord r, Memory& m) {
+  m.W = std::move(r.W);
+  m.M = std::move(r.M);
+  m.feasible = std::move(r.feasible);
+  m.G_best = std::move(r.G_best);
+  m.fallback_tried = std::move(r.fallback_tried);
+  m.M_best = r.M_best;
+  m.planning = std::move(r.planning);
+  m.task = std::move(r.task);
+}
+
+std::string TurnName(double turn_deg) {
+  char text[40];
+  std::snprintf(text, sizeof(text), "turned %.1f deg", turn_deg);
+  return text;
+}
+
+}  // namespace
+
+core::Status ControlSubsystem::PlanRegrasp(const core::ObjectSpec& object,
+                                           const core::Status& failure) {
+  RegraspRecord r;
+  r.why = failure.reason;
+  perception::ObjectEstimate* seen = nullptr;
+  for (perception::ObjectEstimate& e : memory_.environment.objects)
+    if (e.name == object.name) seen = &e;
+  r.X_WO_start = seen->X_WO;
+  std::vector<double> turns = PlacementTurns(r.X_WO_start, config_.regrasp.min_turn_deg);
+  if (int(turns.size()) > config_.regrasp_turns) turns.resize(std::size_t(config_.regrasp_turns));
+  PlanningRecord before = KeepPlanning(memory_);
+  std::string why_not;
+  for (const double turn : turns) {
+    r.turns_tried.push_back(turn);
+    why_not += (why_not.empty() ? "" : ", ") + TurnName(turn);
+    // the task from the turned pose, the arm starting where it stands now; the trial comes once
+    // the object is there
+    const core::Pose X_target = TurnedAboutZ(r.X_WO_start, turn);
+    seen->X_WO = X_target;
+    const core::Status from_there =
+        PlanTask(object, TaskFromPlacedPose(*scenario_.task, r.X_WO_start, X_target), false, false);
+    seen->X_WO = r.X_WO_start;
+    if (!from_there.ok) {
+      why_not += ": no plan for the task from there";
+      continue;
+    }
+    const core::Status placement =
+        PlanTask(object, PlacementTask(object.name, turn, config_.regrasp), false, true);
+    if (!placement.ok) {
+      why_not += ": no plan for the placement";
+      continue;
+    }
+    r.turn_deg = turn;
+    r.X_WO_target = X_target;
+    r.grasp = memory_.chosen;
+    r.plan = memory_.P;
+    memory_.regrasp = r;
+    return core::Status::Ok();
+  }
+  RestorePlanning(std::move(before), memory_);
+  memory_.chosen = -1;
+  memory_.P = core::Plan{};
+  return core::Status::Fail(failure.reason + "; nor after a regrasp (" +
+                            (turns.empty() ? std::string("no turn to try") : why_not) + ")");
+}
+
 ControlSubsystem::Outcome ControlSubsystem::PlanningBehaviour() {
   // B_plan: stage 1 the task-oriented selection, stage 2 manipulation planning over G_best
   const core::ObjectSpec& object = *scenario_.FindObject(scenario_.task->object);
-  const core::Status selected = SelectGraspsForTask(object);
-  if (!selected.ok) return selected;
-  return PlanBestGrasps();
+  if (memory_.regrasp) {
+    // after the placement: the task from where the object now stands, its goal where it was
+    RegraspRecord& r = *memory_.regrasp;
+    r.X_WO_placed = memory_.environment.Find(object.name)->X_WO;
+    const core::Status s = PlanTask(
+        object, TaskFromPlacedPose(*scenario_.task, r.X_WO_start, *r.X_WO_placed), true, false);
+    if (s.ok) return s;
+    return core::Status::Fail("after a regrasp (" + TurnName(r.turn_deg) + "): " + s.reason);
+  }
+  const core::Status s = PlanTask(object, *scenario_.task, true, false);
+  // a regrasp helps when no grasp can be planned, not when planned grasps fail their trials
+  if (s.ok || !config_.regrasp.enabled || !memory_.trials.empty()) return s;
+  return PlanRegrasp(object, s);
 }
 
 ControlSubsystem::Outcome ControlSubsystem::TaskExecutionBehaviour(double t_now) {

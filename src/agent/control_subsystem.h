@@ -2,6 +2,10 @@
 // to the virtual effectors e_man, e_gr and the virtual receptor r_cam, and the FSM of behaviours
 //   B_env -> B_gengr -> B_plan -> B_tkex -> B_grver -> success,
 // any error status -> failure (recording the behaviour, the reason and the simulated time).
+// Beyond the paper, when no grasp of G can carry out the task from where the object stands, B_plan
+// plans a regrasp (agent/regrasp.h): B_tkex sets the object down turned about world z, and the FSM
+// goes round once more, B_env -> B_gengr (G kept) -> B_plan (the task from the placed pose, its
+// goal unchanged) -> B_tkex -> B_grver.
 // A behaviour is a transition function plus a terminal condition tested after each step (the
 // paper's "+" subscript). Time runs in lockstep with the physics: Step() is called once per 1 ms
 // control step; computation inside a behaviour (perception, grasp evaluation, planning) takes no
@@ -16,6 +20,7 @@
 #include "agent/gripper_effector.h"
 #include "agent/manipulator_effector.h"
 #include "agent/plan_executor.h"
+#include "agent/regrasp.h"
 #include "agent/services.h"
 #include "agent/tactile_verification.h"
 #include "core/scenario.h"
@@ -47,6 +52,20 @@ struct BehaviourRecord {
   const std::string& reason() const;
 };
 
+// A regrasp (agent/regrasp.h): the placement B_plan chose when no grasp could carry out the task
+// from where the object stood, and what came of it.
+struct RegraspRecord {
+  std::string why;                                  // B_plan's failure that called for it
+  double turn_deg = 0;                              // the placement's turn about world z
+  std::vector<double> turns_tried;                  // in order; the last is turn_deg
+  core::Pose X_WO_start = core::Pose::Identity();   // perceived before the placement
+  core::Pose X_WO_target = core::Pose::Identity();  // where the placement sets it down
+  std::optional<core::Pose> X_WO_placed;            // perceived after it
+  int grasp = -1;                                   // index into G of the placement's grasp
+  core::Plan plan;                                  // the placement's plan
+  bool placed = false;                              // the placement's B_tkex has ended
+};
+
 // The internal memory c_c_V.
 struct Memory {
   perception::EnvironmentModel environment;
@@ -74,6 +93,10 @@ struct Memory {
   std::optional<VerificationResult> verification;  // B_grver's pad-by-pad comparison
   // no pad touched at the grasp, so the wrist's recheck alone judged the hold (WristJudgesHold)
   bool verified_by_wrist = false;
+  // the task B_plan planned last, relative to the object's perceived pose: the scenario's, a
+  // regrasp's placement, or the scenario's from the placed pose
+  std::optional<core::TaskSpec> task;
+  std::optional<RegraspRecord> regrasp;
 };
 
 struct ControlConfig {
@@ -91,6 +114,12 @@ struct ControlConfig {
   int fallback_batch = 10;
   // At most this many hand-only task trials (each ~0.2 s of wall time) before the agent commits.
   int max_trials = 6;
+  // When no grasp of G yields a plan (no trial ran), set the object down turned and plan again.
+  RegraspParams regrasp;
+  // The turns a regrasp considers, smallest first (PlacementTurns): each costs a full B_plan
+  // from the turned pose when it fails (up to a minute for a set whose grasps all fail), and on
+  // rotate-y variants the smallest turn was plannable whenever any was.
+  int regrasp_turns = 2;
 };
 
 class ControlSubsystem {
@@ -106,6 +135,10 @@ class ControlSubsystem {
   bool succeeded() const { return state_ == Behaviour::kSuccess; }
   Behaviour state() const { return state_; }
   const Memory& memory() const { return memory_; }
+  // B_tkex runs (or ran) the task's own plan, not a regrasp's placement: what the physics judges.
+  bool executing_task() const { return plan_started_ && !placing(); }
+  // A regrasp's placement is planned or under way.
+  bool placing() const { return memory_.regrasp && !memory_.regrasp->placed; }
   // Hands the memory over once the run is over (G alone is tens of MB: a copy cost a tenth of a
   // second); the subsystem must not be stepped afterwards.
   Memory TakeMemory() { return std::move(memory_); }
@@ -122,8 +155,15 @@ class ControlSubsystem {
   Outcome GraspGenerationBehaviour();
   Outcome PlanningBehaviour();
   core::Status SelectGraspsForTask(const core::ObjectSpec& object);
-  core::Status PlanBestGrasps();
-  planning::ManipulationResult PlanGrasps(const std::vector<int>& indices);
+  // Plans memory_.task over G_best, then the fallback; with_trials: the hand-only trial checks
+  // the planner's choice; release: the plan lets go at the end (a placement).
+  core::Status PlanBestGrasps(bool with_trials, bool release);
+  core::Status PlanTask(const core::ObjectSpec& object, const core::TaskSpec& task,
+                        bool with_trials, bool release);
+  // B_plan's regrasp after `failure` (no grasp of G yields a plan): the first turn from which the
+  // task can be planned and whose placement can be planned too.
+  core::Status PlanRegrasp(const core::ObjectSpec& object, const core::Status& failure);
+  planning::ManipulationResult PlanGrasps(const std::vector<int>& indices, bool release);
   std::vector<int> NextCandidates(const std::vector<int>& order, std::size_t* next);
   core::Wrench WeakestWrench(int grasp) const;
   std::optional<TrialVerdict> TrialOf(int grasp);
@@ -132,6 +172,7 @@ class ControlSubsystem {
   Outcome TaskExecutionBehaviour(double t_now);
   Outcome GraspVerificationBehaviour();
   Outcome RunBehaviour(Behaviour b, double t_now);
+  Behaviour NextBehaviour(Behaviour b);
   void Enter(Behaviour b, double t_now);
   void End(const core::Status& status, double t_now);
 

@@ -55,8 +55,14 @@ void PlanExecutor::StartAction(double t_now) {
     manipulator_.StartJoint(*mj, t_now);
   else if (const auto* mt = std::get_if<core::MoveTaskAction>(&a))
     manipulator_.StartTask(*mt, t_now);
-  else if (const auto* mg = std::get_if<core::MoveGripperAction>(&a))
+  else if (const auto* mg = std::get_if<core::MoveGripperAction>(&a)) {
+    if (grasp_) {
+      // after the Grasp a gripper motion lets go (a placement): the arm no longer carries a load
+      manipulator_.SetGrasping(false);
+      manipulator_.SetLoad(0, Eigen::Vector3d::Zero());
+    }
     gripper_.StartMove(*mg, t_now);
+  }
 }
 
 ExecutionStatus PlanExecutor::Step(double t_now) {
@@ -258,9 +264,13 @@ void PlanExecutor::CorrectCarry() {
   }
   // X_WE_k' X_EO_seen = X_WO_k = X_WE_k X_EO_planned
   const core::Pose C = X_OE_planned_->inverse() * h.X_OE_seen;
-  auto& carry = std::get<core::MoveTaskAction>(plan_.actions[core::CarryActionIndex(plan_)]);
-  for (core::TaskWaypoint& w : carry.s_r) w.X_WE = w.X_WE * C;
+  const int carry_index = core::CarryActionIndex(plan_);
+  auto& carry = std::get<core::MoveTaskAction>(plan_.actions[carry_index]);
   carry.pivot_E = h.X_OE_seen.inverse().translation();  // the object turns about its centre
+  // the carry and what follows it in the hand (a placement's back-off) move with the object
+  for (size_t i = size_t(carry_index); i < plan_.actions.size(); ++i)
+    if (auto* move = std::get_if<core::MoveTaskAction>(&plan_.actions[i]))
+      for (core::TaskWaypoint& w : move->s_r) w.X_WE = w.X_WE * C;
   h.corrected = true;
   in_hand_ = h;
 }

@@ -11,7 +11,8 @@
 // closing on a free object moves it, so it sits in the hand other than the planned X_OE, and the
 // carry's waypoints are moved by that difference (X_WE_k' = X_WE_k X_OE_planned^-1 X_OE_seen) so
 // that the object, not the hand, reaches the task's poses. The carry then starts from there with
-// its planned timing.
+// its planned timing. A MoveGripper after the Grasp lets go (a regrasp's placement): the arm's
+// load data are cleared, and the back-off after it moves with the carry's correction.
 #pragma once
 
 #include <functional>

@@ -47,11 +47,15 @@ class GraspSource {
 };
 
 // The manipulation planner: `grasps` are G_best in order of M, with the object pose and the other
-// objects taken from the environment model; q_now and hand_now from the effectors' buffers.
+// objects taken from the environment model; `task`'s poses are relative to the task object's pose
+// there (the scenario's task, or a regrasp's placement or task from the placed pose); with
+// `release` the hand lets go at the task's last pose and backs away (the placement); q_now and
+// hand_now from the effectors' buffers.
 class TaskPlanner {
  public:
   virtual ~TaskPlanner() = default;
   virtual planning::ManipulationResult Plan(const perception::EnvironmentModel& environment,
+                                            const core::TaskSpec& task, bool release,
                                             const std::vector<planning::SelectedGrasp>& grasps,
                                             const core::Vector7& q_now,
                                             const Eigen::Vector4d& hand_now) = 0;
@@ -66,7 +70,7 @@ class TaskPlanner {
 };
 
 // The physics check of a grasp before the agent commits to it: the hand-only task trial
-// (sim/task_trial.h) of grasp `g` on `object` resting at the perceived X_WO, through the task's
+// (sim/task_trial.h) of grasp `g` on `object` resting at the perceived X_WO, through `task`'s
 // poses and wrenches; `weakest_O` is the wrench of W (object frame) with the grasp's lowest WQ.
 struct TrialVerdict {
   bool passed = false;     // held the task, with the safety factor as margin
@@ -88,7 +92,8 @@ class GraspTrialRunner {
  public:
   virtual ~GraspTrialRunner() = default;
   virtual TrialVerdict Trial(const core::ObjectSpec& object, const core::Pose& X_WO,
-                             const grasp::GraspRecord& g, const core::Wrench& weakest_O) = 0;
+                             const core::TaskSpec& task, const grasp::GraspRecord& g,
+                             const core::Wrench& weakest_O) = 0;
 };
 
 }  // namespace wg::agent

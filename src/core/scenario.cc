@@ -356,7 +356,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   if (f.Has("expect")) {
     const Fields e = f.Sub("expect");
     e.Known({"outcome", "failed_behaviour", "held", "grasp_face", "grasp_face_not",
-             "max_grasp_com_distance"});
+             "max_grasp_com_distance", "regrasp"});
     ExpectSpec x;
     x.outcome = e.Get<std::string>("outcome");
     if (x.outcome != "success" && x.outcome != "failure")
@@ -367,6 +367,7 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     x.grasp_face_not = e.Get<std::string>("grasp_face_not", "");
     if (e.Has("max_grasp_com_distance"))
       x.max_grasp_com_distance = e.Positive("max_grasp_com_distance");
+    if (e.Has("regrasp")) x.regrasp = e.Get<bool>("regrasp");
     s.expect = x;
   }
   return s;

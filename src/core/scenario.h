@@ -79,6 +79,7 @@ struct ExpectSpec {
   std::string grasp_face;        // the chosen grasp approaches this face ("+z": a top grasp)
   std::string grasp_face_not;    // ... or any face but this one
   std::optional<double> max_grasp_com_distance;  // [m] contact centre to the centre of mass
+  std::optional<bool> regrasp;  // the agent set the object down turned and grasped it again
 };
 
 struct Scenario {

@@ -87,6 +87,7 @@ void WriteExpect(const ExpectSpec& e, std::ostream& out) {
   if (!e.grasp_face_not.empty()) out << ", grasp_face_not: " << Quoted(e.grasp_face_not);
   if (e.max_grasp_com_distance)
     out << ", max_grasp_com_distance: " << ShortestNumber(*e.max_grasp_com_distance);
+  if (e.regrasp) out << ", regrasp: " << (*e.regrasp ? "true" : "false");
   out << "}\n";
 }
 

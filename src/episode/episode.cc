@@ -38,7 +38,8 @@ void RecordFrame(render::VideoRecorder* video, const sim::Simulation& sim,
                  const agent::ControlSubsystem& c) {
   if (!video || !video->Due(sim.time())) return;
   char text[160];
-  std::snprintf(text, sizeof(text), "%s   t = %.2f s", agent::BehaviourName(c.state()), sim.time());
+  std::snprintf(text, sizeof(text), "%s%s   t = %.2f s", agent::BehaviourName(c.state()),
+                c.placing() ? " (regrasp: placing)" : "", sim.time());
   const render::TactilePressures pressure = sim.tactile().pressure;
   video->Record(sim.data(), sim.time(), text, &pressure);
 }
@@ -106,7 +107,7 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   SimMarkerReceptor r_cam(sim, cam_config);
   if (o.only_grasp) grasps.KeepOnly(*o.only_grasp);
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
-  SimGraspTrialRunner trials(scenario);
+  SimGraspTrialRunner trials;
   agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr, {},
                             o.grasp_trials ? &trials : nullptr);
   std::unique_ptr<render::VideoRecorder> video = MakeVideo(sim, o);
@@ -125,14 +126,17 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     const auto t_step = Clock::now();
     const size_t active = c.history().empty() ? 0 : c.history().size() - 1;
     if (step_seconds.size() <= active) step_seconds.resize(active + 1, 0.0);
-    if (c.memory().alpha && !r.grasp_execution)
+    // the physics judges the task's own grasp and carry, not a regrasp's placement before them
+    const bool task = c.executing_task();
+    if (task && c.memory().alpha && !r.grasp_execution)
       r.grasp_execution = CompareWithStoredGrasp(sim, c.memory(), object);
-    if (c.executor().load() && !r.load)
+    if (task && c.executor().load() && !r.load)
       r.load = CheckLoad(sim, *c.executor().load(), c.executor().in_hand(), object);
-    if (r.load && !r.load->recheck && c.executor().load_recheck())
+    if (task && r.load && !r.load->recheck && c.executor().load_recheck())
       r.load->recheck = c.executor().load_recheck();
-    drift.Update(c.memory().alpha.has_value(), sim.arm_state().X_WE, sim.ObjectPose(object));
-    wrenches.Step(c.executor());
+    drift.Update(task && c.memory().alpha.has_value(), sim.arm_state().X_WE,
+                 sim.ObjectPose(object));
+    if (task) wrenches.Step(c.executor());
     if (c.finished() && t_finished < 0) t_finished = sim.time();
     // a wrench window that has begun is judged to its end, even past the hold
     if (t_finished >= 0 && sim.time() >= t_finished + o.hold - 1e-9 && !wrenches.active()) break;

@@ -271,6 +271,23 @@ json PhysicsJson(const PhysicsVerdict& p) {
           {"applied_wrenches", AppliedWrenchesJson(p.wrenches)}};
 }
 
+// the regrasp's placement: why, which turn, where the object was to go and where it was seen
+json RegraspJson(const agent::RegraspRecord& g, const agent::Memory& m) {
+  json j = {{"why", g.why},
+            {"turn_deg", g.turn_deg},
+            {"turns_tried_deg", g.turns_tried},
+            {"placement_grasp_id", g.grasp >= 0 ? json(m.G[g.grasp].id) : json()},
+            {"placed", g.placed},
+            {"X_WO_start", PoseJson(g.X_WO_start)},
+            {"X_WO_target", PoseJson(g.X_WO_target)},
+            {"placement_plan", PlanJson(g.plan)}};
+  if (g.X_WO_placed) {
+    j["X_WO_placed"] = PoseJson(*g.X_WO_placed);
+    j["placed_vs_target"] = ErrorJson(core::ComparePoses(*g.X_WO_placed, g.X_WO_target));
+  }
+  return j;
+}
+
 }  // namespace
 
 json EpisodeReportJson(const EpisodeResult& e) {
@@ -301,6 +318,7 @@ json EpisodeReportJson(const EpisodeResult& e) {
   if (e.load && e.load->in_hand) r["in_hand"] = InHandJson(*e.load);
   r["planning"] = PlanningJson(m);
   r["plan"] = PlanJson(m.P);
+  if (m.regrasp) r["regrasp"] = RegraspJson(*m.regrasp, m);
   if (m.alpha) r["verification"] = VerificationJson(m, e.scenario);
   r["physics"] = PhysicsJson(e.physics);
   if (e.video) r["video"] = {{"path", e.video->path}, {"frames", e.video->frames}};

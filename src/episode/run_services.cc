@@ -99,11 +99,13 @@ std::vector<core::Status> EnvironmentTaskPlanner::CheckGrasps(
 }
 
 planning::ManipulationResult EnvironmentTaskPlanner::Plan(
-    const perception::EnvironmentModel& environment,
+    const perception::EnvironmentModel& environment, const core::TaskSpec& task, bool release,
     const std::vector<planning::SelectedGrasp>& grasps, const core::Vector7& q_now,
     const Eigen::Vector4d& hand_now) {
   UpdateWorld(environment);
-  planning::ManipulationProblem problem = planning::ProblemFromScenario(scenario_, world_, grasps);
+  planning::ManipulationProblem problem =
+      planning::ProblemFromTask(scenario_.file, task, world_, grasps);
+  problem.release = release;
   problem.q_start = q_now;
   problem.hand_start = hand_now;
   planning::ManipulationOptions options;
@@ -112,18 +114,18 @@ planning::ManipulationResult EnvironmentTaskPlanner::Plan(
   return planner.Plan(problem);
 }
 
-sim::TaskTrialSpec TaskTrialSpecOf(const core::Scenario& scenario, const core::ObjectSpec& object,
+sim::TaskTrialSpec TaskTrialSpecOf(const core::TaskSpec& task, const core::ObjectSpec& object,
                                    const core::Pose& X_WO) {
   sim::TaskTrialSpec spec;
   spec.object = object;
   spec.object.X_WO = X_WO;
-  spec.X_WO_task = core::TaskObjectPoses(X_WO, *scenario.task);
-  for (const core::TaskWrenchSpec& w : scenario.task->wrenches)
+  spec.X_WO_task = core::TaskObjectPoses(X_WO, task);
+  for (const core::TaskWrenchSpec& w : task.wrenches)
     if (!w.gravity) spec.user_wrenches.push_back(w);
   return spec;
 }
 
-SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scenario_(scenario) {
+SimGraspTrialRunner::SimGraspTrialRunner() {
   const planning::ManipulationOptions planner;  // the values EnvironmentTaskPlanner plans with
   params_.closing = planner.closing;
   params_.max_linear_speed = planner.task.max_linear_speed;
@@ -132,9 +134,10 @@ SimGraspTrialRunner::SimGraspTrialRunner(const core::Scenario& scenario) : scena
 }
 
 agent::TrialVerdict SimGraspTrialRunner::Trial(const core::ObjectSpec& object,
-                                               const core::Pose& X_WO, const grasp::GraspRecord& g,
+                                               const core::Pose& X_WO, const core::TaskSpec& task,
+                                               const grasp::GraspRecord& g,
                                                const core::Wrench& weakest_O) {
-  sim::TaskTrialSpec spec = TaskTrialSpecOf(scenario_, object, X_WO);
+  sim::TaskTrialSpec spec = TaskTrialSpecOf(task, object, X_WO);
   spec.weakest_O = weakest_O;
   const sim::TaskTrialResult r = sim::RunTaskTrial(spec, g, params_);
   agent::TrialVerdict v;

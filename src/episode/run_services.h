@@ -74,6 +74,7 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
  public:
   EnvironmentTaskPlanner(const core::Scenario& scenario, unsigned seed);
   planning::ManipulationResult Plan(const perception::EnvironmentModel& environment,
+                                    const core::TaskSpec& task, bool release,
                                     const std::vector<planning::SelectedGrasp>& grasps,
                                     const core::Vector7& q_now,
                                     const Eigen::Vector4d& hand_now) override;
@@ -90,23 +91,23 @@ class EnvironmentTaskPlanner : public agent::TaskPlanner {
   unsigned seed_;
 };
 
-// The task of a hand-only trial: `object` resting at X_WO, the scenario's task poses from there,
-// and its user wrenches (gravity acts in the trial's physics). One construction for the agent's
-// trial and the physics benchmark's.
-sim::TaskTrialSpec TaskTrialSpecOf(const core::Scenario& scenario, const core::ObjectSpec& object,
+// The task of a hand-only trial: `object` resting at X_WO, `task`'s poses from there, and its
+// user wrenches (gravity acts in the trial's physics). One construction for the agent's trial and
+// the physics benchmark's.
+sim::TaskTrialSpec TaskTrialSpecOf(const core::TaskSpec& task, const core::ObjectSpec& object,
                                    const core::Pose& X_WO);
 
-// The hand-only task trial (sim/task_trial.h) with the scenario's task and the planner's closing
-// and carrying constants, so that the trial grasps and moves as the executed plan will.
+// The hand-only task trial (sim/task_trial.h) with the planner's closing and carrying constants,
+// so that the trial grasps and moves as the executed plan will.
 class SimGraspTrialRunner : public agent::GraspTrialRunner {
  public:
-  explicit SimGraspTrialRunner(const core::Scenario& scenario);
+  SimGraspTrialRunner();
   agent::TrialVerdict Trial(const core::ObjectSpec& object, const core::Pose& X_WO,
-                            const grasp::GraspRecord& g, const core::Wrench& weakest_O) override;
+                            const core::TaskSpec& task, const grasp::GraspRecord& g,
+                            const core::Wrench& weakest_O) override;
   const sim::TaskTrialParams& params() const { return params_; }
 
  private:
-  const core::Scenario& scenario_;
   sim::TaskTrialParams params_;
 };
 

@@ -67,7 +67,7 @@ std::vector<core::Wrench> MarginWrenches(const grasp::GraspRecord& g,
 
 sim::TaskTrialSpec TaskOf(const Case& c) {
   const core::ObjectSpec& object = *c.scenario.FindObject(c.scenario.task->object);
-  return episode::TaskTrialSpecOf(c.scenario, object, object.X_WO);
+  return episode::TaskTrialSpecOf(*c.scenario.task, object, object.X_WO);
 }
 
 json ClosedJson(const sim::ClosedGrasp& c) {
@@ -125,15 +125,16 @@ json ObjectJson(const core::ObjectSpec& o) {
 int VerifyTask(const Case& c, const sim::TaskTrialSpec& task, const std::vector<int>& order,
                const std::vector<const grasp::GraspRecord*>& feasible, const grasp::WrenchMatrix& W,
                int max_trials, json& cost) {
-  episode::SimGraspTrialRunner runner(c.scenario);
+  episode::SimGraspTrialRunner runner;
   int best = order.empty() ? 0 : order.front(), tried = 0;
   double best_k = -1, wall = 0, simulated = 0;
   for (const int i : order) {
     if (tried == max_trials) break;
     const grasp::GraspRecord& g = *feasible[i];
     const std::vector<core::Wrench> margin = MarginWrenches(g, W);
-    const agent::TrialVerdict v = runner.Trial(
-        task.object, task.object.X_WO, g, margin.empty() ? core::Wrench::Zero() : margin.front());
+    const agent::TrialVerdict v =
+        runner.Trial(task.object, task.object.X_WO, *c.scenario.task, g,
+                     margin.empty() ? core::Wrench::Zero() : margin.front());
     ++tried;
     wall += v.wall_seconds;
     simulated += v.simulated_seconds;
@@ -160,7 +161,7 @@ sim::BenchTrialSpec BenchSpecOf(const Case& c, const grasp::GraspRecord& g) {
 
 sim::BenchTrialParams BenchParamsOf(const Case& c) {
   sim::BenchTrialParams params;
-  params.task = episode::SimGraspTrialRunner(c.scenario).params();
+  params.task = episode::SimGraspTrialRunner().params();
   return params;
 }
 

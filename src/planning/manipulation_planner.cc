@@ -55,16 +55,23 @@ void StepTimes::Add(const StepTimes& o) {
 ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const CollisionWorld& world,
                                         std::vector<SelectedGrasp> grasps) {
   if (!scenario.task) throw core::InputError(scenario.file, "task", "the scenario has no task");
-  ManipulationProblem p;
-  p.object = world.FindObject(scenario.task->object);
-  if (p.object < 0)
-    throw core::InputError(scenario.file, "task.object",
-                           "'" + scenario.task->object + "' is not an object of the scenario");
-  p.X_WO_task = core::TaskObjectPoses(world.objects()[p.object].X_WO, *scenario.task);
-  for (const core::TaskPoseSpec& t : scenario.task->poses) p.task_durations.push_back(t.duration);
-  p.task_pose_dwell = core::TaskPoseDwell(*scenario.task);
+  ManipulationProblem p = ProblemFromTask(scenario.file, *scenario.task, world, std::move(grasps));
   p.q_start = scenario.robot.q0;
   p.hand_start = scenario.robot.hand_q0;
+  return p;
+}
+
+ManipulationProblem ProblemFromTask(const std::string& source, const core::TaskSpec& task,
+                                    const CollisionWorld& world,
+                                    std::vector<SelectedGrasp> grasps) {
+  ManipulationProblem p;
+  p.object = world.FindObject(task.object);
+  if (p.object < 0)
+    throw core::InputError(source, "task.object",
+                           "'" + task.object + "' is not an object of the scenario");
+  p.X_WO_task = core::TaskObjectPoses(world.objects()[p.object].X_WO, task);
+  for (const core::TaskPoseSpec& t : task.poses) p.task_durations.push_back(t.duration);
+  p.task_pose_dwell = core::TaskPoseDwell(task);
   p.grasps = std::move(grasps);
   return p;
 }
@@ -91,7 +98,9 @@ struct CandidateMotions {
   TaskPathResult retreat;  // grasp -> pre-grasp; its sample time is the approach's duration
   core::Vector7 q_pregrasp = core::Vector7::Zero();
   TaskPathResult task;        // along T with the object attached
+  TaskPathResult release;     // the back-off from T's last pose once the hand let go (placement)
   TimedJointPath joint_path;  // start -> pre-grasp
+  TimedJointPath home;        // after the back-off, back to the start (placement)
 };
 
 bool NearAny(const std::vector<core::Vector7>& tried, const core::Vector7& q, double separation) {
@@ -159,7 +168,9 @@ class GraspSteps {
                                              CandidateMotions* motions) {
     if (auto f = Retreat(q_grasp, motions)) return f;
     if (auto f = CarryAlongTask(q_grasp, motions)) return f;
-    return PlanJointPath(seed, motions);
+    if (auto f = Release(motions)) return f;
+    if (auto f = PlanJointPath(seed, motions)) return f;
+    return ReturnHome(seed, motions);
   }
 
   // The plan of a verified candidate: preshape, joint path, approach, closing in two moves
@@ -185,6 +196,16 @@ class GraspSteps {
     carry.pivot_E = ObjectCentreInE();
     out_.plan.actions = {preshape, move, approach, close.reach, close.squeeze, core::GraspAction{},
                          carry};
+    if (problem_.release) {
+      core::MoveGripperAction open = preshape;  // back to the preshape, at its speed
+      core::MoveTaskAction back_off;
+      back_off.s_r = m.release.s_r;
+      core::MoveJointAction home;
+      home.s_q = m.home.segments;
+      out_.plan.actions.push_back(open);
+      out_.plan.actions.push_back(back_off);
+      out_.plan.actions.push_back(home);
+    }
     out_.status = core::Status::Ok();
     out_.failed_step = PlanStep::kNone;
   }
@@ -248,8 +269,51 @@ class GraspSteps {
                        m->task.no_solution_at_a_sample};
   }
 
+  // With problem_.release: the hand, open, backs away from T's last pose along -z_E. The object
+  // stays in the world model where it stood, not where T leaves it, so the check carries it with
+  // the hand as during the carry (the hand is then clear of whatever the object occupies).
+  std::optional<StepFailure> Release(CandidateMotions* m) {
+    if (!problem_.release) return std::nullopt;
+    const core::Pose X_WE_end = problem_.X_WO_task.back() * grasp_.X_OE;
+    const core::Pose X_WE_off =
+        X_WE_end * core::Pose(Eigen::Translation3d(0, 0, -options_.pregrasp_distance));
+    m->release = CheckTaskPath(
+        ik_, X_WB_, v_max_, m->task.q_end, X_WE_end, {X_WE_off}, {},
+        [&](const core::Vector7& q) {
+          const CollisionVerdict c = world_.Check(q, grasp_.q_pre, holding_);
+          return c.collision ? c.Describe() : std::string();
+        },
+        options_.task);
+    out_.time.ik += m->release.ik_seconds;
+    out_.time.checks += m->release.check_seconds;
+    if (m->release.status.ok) return std::nullopt;
+    return StepFailure{PlanStep::kTaskPath, "release: " + m->release.status.reason,
+                       m->release.no_solution_at_a_sample};
+  }
+
   // step 3: BiRRT from the start to the pre-grasp configuration, then its timing
   std::optional<StepFailure> PlanJointPath(unsigned seed, CandidateMotions* m) {
+    m->joint_path = JointMotion(problem_.q_start, m->q_pregrasp, seed);
+    if (!m->joint_path.status.ok)
+      return StepFailure{PlanStep::kJointPath, m->joint_path.status.reason};
+    return std::nullopt;
+  }
+
+  // With problem_.release: from the back-off to the start configuration, where the camera saw
+  // the object before (a hand left near it hides its markers from the next look). The object is
+  // checked where it stood, inflated: turned about its own vertical axis it stays within that
+  // but for its corners' last few millimetres, and the hand has backed away from it.
+  std::optional<StepFailure> ReturnHome(unsigned seed, CandidateMotions* m) {
+    if (!problem_.release) return std::nullopt;
+    m->home = JointMotion(m->release.q_end, problem_.q_start, seed);
+    if (!m->home.status.ok)
+      return StepFailure{PlanStep::kJointPath,
+                         "return after the release: " + m->home.status.reason};
+    return std::nullopt;
+  }
+
+  // BiRRT from `from` to `to` with the hand in preshape and inflated objects, then its timing.
+  TimedJointPath JointMotion(const core::Vector7& from, const core::Vector7& to, unsigned seed) {
     double rrt_check_seconds = 0;
     const JointPlanner::ValidityFn valid = [&](const core::Vector7& q) {
       const auto t0 = Clock::now();
@@ -262,20 +326,23 @@ class GraspSteps {
                                  return world_.Check(q, grasp_.q_pre, kInflated).Describe();
                                });
     const auto t_rrt = Clock::now();
-    const JointPath path = planner.Plan(problem_.q_start, m->q_pregrasp, seed);
+    const planning::JointPath path = planner.Plan(from, to, seed);
     out_.time.rrt += Seconds(t_rrt);
     out_.time.rrt_checks += rrt_check_seconds;
-    if (!path.status.ok)
-      return StepFailure{PlanStep::kJointPath, "joint path: " + path.status.reason};
+    TimedJointPath timed;
+    if (!path.status.ok) {
+      timed.status = core::Status::Fail("joint path: " + path.status.reason);
+      return timed;
+    }
     const auto t_time = Clock::now();
-    m->joint_path = TimeAndCheck(
+    timed = TimeAndCheck(
         path.waypoints, v_max_,
         [&](const core::Vector7& q) { return world_.IsFree(q, grasp_.q_pre, kInflated); },
         options_.joint.resolution, options_.timing);
     out_.time.checks += Seconds(t_time);
-    if (!m->joint_path.status.ok)
-      return StepFailure{PlanStep::kJointPath, "joint path timing: " + m->joint_path.status.reason};
-    return std::nullopt;
+    if (!timed.status.ok)
+      timed.status = core::Status::Fail("joint path timing: " + timed.status.reason);
+    return timed;
   }
 
   static inline const CheckOptions kExact{ObjectModel::kExact, std::nullopt};

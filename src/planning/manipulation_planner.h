@@ -63,6 +63,9 @@ struct ManipulationProblem {
   core::Vector7 q_start = core::Vector7::Zero();
   HandConfig hand_start = HandConfig::Zero();
   std::vector<SelectedGrasp> grasps;
+  // At T's last pose the hand opens to its preshape and backs away along -z_E by
+  // pregrasp_distance, leaving the object there (a regrasp's placement, agent/regrasp.h).
+  bool release = false;
 };
 
 // The problem of a scenario (task object, T relative to the object's pose in `world`, q0, hand_q0).
@@ -70,6 +73,10 @@ struct ManipulationProblem {
 // in the world.
 ManipulationProblem ProblemFromScenario(const core::Scenario& scenario, const CollisionWorld& world,
                                         std::vector<SelectedGrasp> grasps);
+// The same for `task` (T relative to its object's pose in `world`); q_start and hand_start are left
+// at zero for the caller. `source` names the file in errors.
+ManipulationProblem ProblemFromTask(const std::string& source, const core::TaskSpec& task,
+                                    const CollisionWorld& world, std::vector<SelectedGrasp> grasps);
 
 struct ManipulationOptions {
   double pregrasp_distance = 0.08;  // [m] retreat along -z_E for the RRT's goal

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "agent/control_subsystem.h"
 #include "core/plan.h"
@@ -46,7 +47,7 @@ class FakeReceptor : public MarkerReceptor {
     perception::MarkerObservation o{};
     o.id = 7;
     o.size = 0.045;
-    o.X_WM = s_.objects[0].X_WO * s_.objects[0].markers[0].X_OM;
+    o.X_WM = (pose ? pose() : s_.objects[0].X_WO) * s_.objects[0].markers[0].X_OM;
     o.decision_margin = 80;
     o.viewing_angle = 0.3;
     o.reprojection_error = 0.2;
@@ -54,6 +55,7 @@ class FakeReceptor : public MarkerReceptor {
   }
   bool visible = true;
   int calls = 0;
+  std::function<core::Pose()> pose;  // where the box is seen; the scenario's pose when unset
 
  private:
   const core::Scenario& s_;
@@ -78,6 +80,7 @@ grasp::GraspRecord Record(int id, std::vector<std::pair<Eigen::Vector3d, Eigen::
 class FakeGrasps : public GraspSource {
  public:
   GraspSet Load(const core::ObjectSpec&, const std::function<void(int, int)>& progress) override {
+    ++calls;
     if (fail) return {core::Status::Fail("database refused"), {}, false};
     progress(1, 1);
     GraspSet set;
@@ -96,6 +99,7 @@ class FakeGrasps : public GraspSource {
                                   0.5 - 0.1 * k));
     return set;
   }
+  int calls = 0;
   bool fail = false;
   bool only_useless = false;
   int weaker = 0;  // further force-closure grasps, ids 3, 4, ... in decreasing M
@@ -104,12 +108,19 @@ class FakeGrasps : public GraspSource {
 class FakePlanner : public TaskPlanner {
  public:
   planning::ManipulationResult Plan(const perception::EnvironmentModel& env,
+                                    const core::TaskSpec& task, bool release,
                                     const std::vector<planning::SelectedGrasp>& grasps,
                                     const core::Vector7&, const Eigen::Vector4d&) override {
     seen_grasps = grasps;
     seen_pose = env.Find("box")->X_WO;
+    seen_tasks.push_back(task);
+    seen_release.push_back(release);
     ++calls;
     planning::ManipulationResult r;
+    if (can_plan && !can_plan(seen_pose, task, release)) {
+      r.status = core::Status::Fail("grasp 2: task_path: beyond reach");
+      return r;
+    }
     r.best = -1;
     for (std::size_t k = 0; k < grasps.size() && r.best < 0; ++k)
       if (plannable.empty() || std::count(plannable.begin(), plannable.end(), grasps[k].id))
@@ -141,6 +152,10 @@ class FakePlanner : public TaskPlanner {
   std::vector<int> in_the_table;  // ids of the grasps whose hand CheckGrasps puts in the table
   std::vector<planning::SelectedGrasp> seen_grasps;
   core::Pose seen_pose;
+  std::vector<core::TaskSpec> seen_tasks;
+  std::vector<bool> seen_release;
+  // whether the box at X_WO can be moved through the task (every grasp alike); unset: it can
+  std::function<bool(const core::Pose& X_WO, const core::TaskSpec& task, bool release)> can_plan;
 };
 
 struct Rig {
@@ -253,8 +268,8 @@ TEST(Fsm, NoPlanForAnyGraspOfGSaysTheTaskIsBeyondTheSet) {
 // leaves every pad untouched after closing on the `blind` ones (F1's pad pressed on the others).
 class FakeTrials : public GraspTrialRunner {
  public:
-  TrialVerdict Trial(const core::ObjectSpec&, const core::Pose&, const grasp::GraspRecord& g,
-                     const core::Wrench& weakest_O) override {
+  TrialVerdict Trial(const core::ObjectSpec&, const core::Pose&, const core::TaskSpec&,
+                     const grasp::GraspRecord& g, const core::Wrench& weakest_O) override {
     tried.push_back(int(g.id));
     weakest.push_back(weakest_O);
     TrialVerdict v;
@@ -396,9 +411,76 @@ TEST(Fsm, NoExecutableGraspFailsInBplanWithAReason) {
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
   EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  // the box stands square to the world: the regrasp's turns are a quarter each way, and from
+  // neither can the hands leave the table
   EXPECT_EQ(rig.c->failure()->reason(),
             "none of the 2 grasps can be executed here (e.g. hand in the workcell at the grasp: "
-            "palm vs table)");
+            "palm vs table); nor after a regrasp (turned 90.0 deg: no plan for the task from "
+            "there, turned -90.0 deg: no plan for the task from there)");
+  EXPECT_FALSE(rig.c->memory().regrasp.has_value());
+}
+
+// A box whose task no grasp can carry out from where it stands, but can once the box stands a
+// quarter turn about world z further: B_plan plans the placement, B_tkex sets the box down, and
+// the FSM perceives it again and plans the task from there, its goal where it was.
+TEST(Fsm, ATaskBeyondEveryGraspIsPlannedAgainAfterARegrasp) {
+  Rig rig;
+  const core::Pose X_WO0 = rig.scenario.objects[0].X_WO;
+  const auto turned = [](const core::Pose& X) { return std::abs(X.linear()(1, 0)) > 0.9; };
+  rig.planner.can_plan = [&](const core::Pose& X, const core::TaskSpec&, bool release) {
+    return release || turned(X);
+  };
+  // the fake world puts the box where the placement meant it to go
+  rig.r_cam.pose = [&]() {
+    const std::optional<RegraspRecord>& r = rig.c->memory().regrasp;
+    return r && r->placed ? r->X_WO_target : X_WO0;
+  };
+  rig.Run(20);
+  ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
+  EXPECT_EQ(rig.Sequence(),
+            (std::vector<std::string>{"B_env", "B_gengr", "B_plan", "B_tkex", "B_env", "B_gengr",
+                                      "B_plan", "B_tkex", "B_grver"}));
+  const Memory& m = rig.c->memory();
+  ASSERT_TRUE(m.regrasp.has_value());
+  EXPECT_TRUE(m.regrasp->placed);
+  EXPECT_DOUBLE_EQ(m.regrasp->turn_deg, 90.0);  // the smaller of the two quarter turns first
+  EXPECT_EQ(m.regrasp->turns_tried, std::vector<double>{90.0});
+  EXPECT_NE(m.regrasp->why.find("beyond reach"), std::string::npos) << m.regrasp->why;
+  ASSERT_TRUE(m.regrasp->X_WO_placed.has_value());
+  EXPECT_LT(core::ComparePoses(*m.regrasp->X_WO_placed, m.regrasp->X_WO_target).position, 1e-6);
+  EXPECT_EQ(rig.grasps.calls, 1);  // G is loaded once
+  // the placement was the one plan that lets go; the last plan is the task's from the turned
+  // pose, which ends at the task's goal in the world
+  ASSERT_EQ(std::count(rig.planner.seen_release.begin(), rig.planner.seen_release.end(), true), 1);
+  EXPECT_FALSE(rig.planner.seen_release.back());
+  ASSERT_TRUE(m.task.has_value());
+  const core::Pose goal = core::TaskObjectPoses(X_WO0, *rig.scenario.task).back();
+  const core::Pose reached = core::TaskObjectPoses(*m.regrasp->X_WO_placed, *m.task).back();
+  EXPECT_LT(core::ComparePoses(reached, goal).position, 1e-9);
+  EXPECT_LT(core::ComparePoses(reached, goal).rotation, 1e-9);
+  // the task's own grasp took its own snapshot, after the placement
+  ASSERT_TRUE(m.alpha.has_value());
+  EXPECT_GT(m.alpha_time, rig.c->history()[3].t_end);
+}
+
+TEST(Fsm, ARegraspWhoseTaskCannotBePlannedFromAnyTurnFailsNamingTheTurns) {
+  Rig rig;
+  rig.planner.can_plan = [](const core::Pose&, const core::TaskSpec&, bool release) {
+    return release;  // the placement could be done, but from nowhere the task
+  };
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_NE(rig.c->failure()->reason().find("nor after a regrasp (turned 90.0 deg: no plan for "
+                                            "the task from there, turned -90.0 deg: no plan for "
+                                            "the task from there)"),
+            std::string::npos)
+      << rig.c->failure()->reason();
+  EXPECT_FALSE(rig.c->memory().regrasp.has_value());
+  EXPECT_EQ(std::count(rig.planner.seen_release.begin(), rig.planner.seen_release.end(), true), 0);
+  // the report keeps the selection of the task itself, not of a turn tried
+  EXPECT_EQ(rig.c->memory().task->poses.size(), rig.scenario.task->poses.size());
+  EXPECT_EQ(rig.c->memory().chosen, -1);
 }
 
 TEST(Fsm, FingerWithoutContactFailsInBtkex) {

@@ -76,6 +76,7 @@ inline void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b,
   EXPECT_EQ(a.expect->grasp_face, b.expect->grasp_face);
   EXPECT_EQ(a.expect->grasp_face_not, b.expect->grasp_face_not);
   EXPECT_EQ(a.expect->max_grasp_com_distance, b.expect->max_grasp_com_distance);
+  EXPECT_EQ(a.expect->regrasp, b.expect->regrasp);
 }
 
 }  // namespace wg::testing

@@ -62,6 +62,12 @@ int main(int argc, char** argv) {
     const bool held = r.at("physics").at("held");
     check(held == *x.held, std::string("physics verdict held = ") + (held ? "true" : "false"));
   }
+  if (x.regrasp) {
+    const bool regrasped = r.contains("regrasp") && r["regrasp"].value("placed", false);
+    check(regrasped == *x.regrasp, std::string("regrasp ") +
+                                       (regrasped ? "placed the object" : "none") + " (expected " +
+                                       (*x.regrasp ? "one" : "none") + ")");
+  }
   const bool chosen = r.contains("chosen_grasp");
   if (!x.grasp_face.empty() || !x.grasp_face_not.empty() || x.max_grasp_com_distance) {
     check(chosen, "a grasp was chosen");
