@@ -42,7 +42,11 @@ void PrintResult(const benchmark::BenchAgentOptions& o, const benchmark::BenchAg
     std::snprintf(interval, sizeof(interval), "[%.2f, %.2f]", f["wilson95"][0].get<double>(),
                   f["wilson95"][1].get<double>());
     std::cout << "  " << family << ": " << f["successes"] << "/" << f["runs"]
-              << " success, 95 % Wilson " << interval << "\n";
+              << " success, 95 % Wilson " << interval;
+    if (f["regrasps"]["runs"].get<int>() > 0)
+      std::cout << "; " << f["regrasps"]["successes"] << " of " << f["regrasps"]["runs"]
+                << " regrasps succeeded";
+    std::cout << "\n";
   }
   const auto& c = r.summary["all"]["confusion"];
   std::cout << "  agent vs physics: success_held " << c["success_held"] << ", success_not_held "

@@ -55,6 +55,7 @@ int RunAgent(RunOptions o) {
   if (o.grasp_id > 0) {
     o.episode.only_grasp = o.grasp_id;
     o.episode.grasp_trials = false;
+    o.episode.regrasp = false;
   }
   o.episode.progress = ProgressPrinter("B_gengr: generating grasps");
   // a sim::SimulationError escapes to main (exit 3): no verdict, so no report, and the video is
@@ -120,9 +121,14 @@ void RegisterRun(CLI::App& root, Registry& registry) {
       "--no-grasp-trials", [o](std::int64_t) { o->episode.grasp_trials = false; },
       "B_plan commits to the planner's choice without the hand-only task trial (the "
       "paper's agent)");
+  sub->add_flag(
+      "--no-regrasp", [o](std::int64_t) { o->episode.regrasp = false; },
+      "When no grasp of G yields a plan, fail in B_plan instead of setting the object down "
+      "turned about world z and planning the task again from there");
   sub->add_option("--grasp-id", o->grasp_id,
                   "Use only this grasp of the object's database (e.g. one a `bench grasps` trial "
-                  "tested, to compare the whole agent with it); implies --no-grasp-trials")
+                  "tested, to compare the whole agent with it); implies --no-grasp-trials and "
+                  "--no-regrasp (the trial tested the grasp where the object stands)")
       ->check(CLI::PositiveNumber);
   registry.emplace_back(sub, [o] { return RunAgent(*o); });
 }

@@ -38,6 +38,7 @@ struct Run {
   std::optional<double> wall_seconds;
   int exit_code = 0;
   bool matched = false;
+  bool regrasped = false;  // the agent set the object down turned and grasped it again
 };
 
 bool Matches(const BenchScenario& s, const Run& r) {
@@ -45,6 +46,7 @@ bool Matches(const BenchScenario& s, const Run& r) {
     const core::ExpectSpec& e = *s.scenario.expect;
     if (r.outcome != e.outcome) return false;
     if (e.held && r.held != e.held) return false;
+    if (e.regrasp && r.regrasped != *e.regrasp) return false;
     return e.failed_behaviour.empty() || e.failed_behaviour == r.behaviour;
   }
   return r.outcome == s.expected;
@@ -71,12 +73,13 @@ Run ToRun(const RunRecord& rec) {
     r.held = j["physics"]["held"].get<bool>();
   if (j.contains("timings") && j["timings"].contains("total_wall_seconds"))
     r.wall_seconds = j["timings"]["total_wall_seconds"].get<double>();
+  r.regrasped = j.contains("regrasp") && j["regrasp"].value("placed", false);
   r.matched = !r.expected.empty() && Matches(rec.scenario, r);
   return r;
 }
 
 json FamilySummary(const std::vector<const Run*>& runs) {
-  int successes = 0;
+  int successes = 0, regrasps = 0, regrasp_successes = 0;
   std::map<std::string, int> exit_codes, by_behaviour, by_reason;
   std::map<std::string, int> confusion = {{"success_held", 0},
                                           {"success_not_held", 0},
@@ -89,6 +92,8 @@ json FamilySummary(const std::vector<const Run*>& runs) {
   for (const Run* r : runs) {
     const bool ok = r->outcome == "success";
     successes += ok;
+    regrasps += r->regrasped;
+    regrasp_successes += r->regrasped && ok;
     ++exit_codes[std::to_string(r->exit_code)];
     if (!ok) ++by_behaviour[r->behaviour], ++by_reason[r->reason_class];
     if (!r->held)
@@ -115,6 +120,7 @@ json FamilySummary(const std::vector<const Run*>& runs) {
           {"exit_codes", exit_codes},
           {"failures", {{"by_behaviour", by_behaviour}, {"by_reason", by_reason}}},
           {"confusion", confusion},
+          {"regrasps", {{"runs", regrasps}, {"successes", regrasp_successes}}},
           {"expected", exp},
           {"mismatched", mismatched},
           {"wall_seconds",
@@ -130,6 +136,7 @@ json RunJson(const Run& r) {
   if (!r.reason_class.empty()) j["reason_class"] = r.reason_class;
   j["held"] = r.held ? json(*r.held) : json(nullptr);
   j["wall_seconds"] = r.wall_seconds ? json(*r.wall_seconds) : json(nullptr);
+  j["regrasp"] = r.regrasped;
   return j;
 }
 

@@ -108,7 +108,9 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   if (o.only_grasp) grasps.KeepOnly(*o.only_grasp);
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
   SimGraspTrialRunner trials;
-  agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr, {},
+  agent::ControlConfig config;
+  config.regrasp.enabled = o.regrasp;
+  agent::ControlSubsystem c(scenario, r_cam, grasps, planner, e_man, e_gr, config,
                             o.grasp_trials ? &trials : nullptr);
   std::unique_ptr<render::VideoRecorder> video = MakeVideo(sim, o);
 

@@ -28,6 +28,9 @@ struct EpisodeOptions {
   // B_plan re-simulates the planner's choice in the hand-only task trial before committing
   // (false: the paper's choice, unchecked).
   bool grasp_trials = true;
+  // When no grasp of G yields a plan, B_plan may set the object down turned and plan again
+  // (agent/regrasp.h).
+  bool regrasp = true;
   // G is only this grasp of the object's database (see DatabaseGraspSource::KeepOnly).
   std::optional<int64_t> only_grasp;
   // The video: none when `video` is empty; the scenario's camera when `video_camera` is empty.

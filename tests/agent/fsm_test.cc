@@ -483,6 +483,22 @@ TEST(Fsm, ARegraspWhoseTaskCannotBePlannedFromAnyTurnFailsNamingTheTurns) {
   EXPECT_EQ(rig.c->memory().chosen, -1);
 }
 
+TEST(Fsm, WithTheRegraspOffABoxBeyondEveryGraspFailsInBplan) {
+  Rig rig;
+  rig.config.regrasp.enabled = false;
+  rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release) {
+    return release || std::abs(X.linear()(1, 0)) > 0.9;  // as above: only from a quarter turn
+  };
+  rig.Run();
+  ASSERT_NE(rig.c->failure(), nullptr);
+  EXPECT_EQ(rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_EQ(rig.c->failure()->reason().find("regrasp"), std::string::npos)
+      << rig.c->failure()->reason();
+  EXPECT_FALSE(rig.c->memory().regrasp.has_value());
+  for (const core::TaskSpec& t : rig.planner.seen_tasks)
+    EXPECT_EQ(t.poses.size(), rig.scenario.task->poses.size());  // the scenario's task alone
+}
+
 TEST(Fsm, FingerWithoutContactFailsInBtkex) {
   Rig rig;
   rig.hand.obstacle_ << 1.0, 10.0, 1.0;  // F2 closes in the air

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The fixture of the `variants` tests: fixed-seed variants of scenes/lift_up.yaml (12 across the
 # four task families that must succeed and hold, 3 deliberate losses that must fail with
-# held: false, and two regression cases), and their grasp sets, made once so the variant tests only
-# read them.
+# held: false, and three regression cases), and their grasp sets, made once so the variant tests
+# only read them.
 # Usage: variants_setup.sh WRENCHGRASP SOURCE_DIR OUT_DIR GRASP_DB_DIR
 set -euo pipefail
 bin=$1 src=$2 out=$3 db=$4
@@ -28,6 +28,21 @@ sed -e 's/angle: -63.4}/angle: -21.1}/' -e 's/^name: "rotate_x_0009"$/name: "rot
 if ! grep -q 'angle: -21.1}' "$out/regress/rotate_x_0009_small.yaml" ||
   ! grep -q '^name: "rotate_x_0009_small"$' "$out/regress/rotate_x_0009_small.yaml"; then
   echo "variants_setup: seed 4243's rotate_x_0009 is no longer the variant this case was made from" >&2
+  exit 1
+fi
+# The third, variant 8 of seed 6060's rotate-y set: a box yawed -38.8 deg, to be turned -73 deg
+# about world y, its top towards the arm. No grasp of its set can do that from where the box
+# stands (the reach class of src/variants/README.md); the agent must set it down turned 38.7 deg
+# and grasp it again (agent/regrasp.h), and the physics must find it held at the goal.
+"$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 9 --objects 5 --seed 6060 --families rotate_y \
+  --out "$out/seed6060"
+sed -e 's/^expect: {outcome: "success", held: true}$/expect: {outcome: "success", held: true, regrasp: true}/' \
+  -e 's/^name: "rotate_y_0008"$/name: "rotate_y_0008_regrasp"/' \
+  "$out/seed6060/rotate_y_0008.yaml" >"$out/regress/rotate_y_0008_regrasp.yaml"
+if ! grep -q 'regrasp: true}$' "$out/regress/rotate_y_0008_regrasp.yaml" ||
+  ! grep -q 'angle: -73}' "$out/regress/rotate_y_0008_regrasp.yaml" ||
+  ! grep -q '^name: "rotate_y_0008_regrasp"$' "$out/regress/rotate_y_0008_regrasp.yaml"; then
+  echo "variants_setup: seed 6060's rotate_y_0008 is no longer the variant this case was made from" >&2
   exit 1
 fi
 "$bin" bench agent "$out/succeed" "$out/fail" "$out/regress" --out "$out/bench" --grasp-db-dir "$db" \

@@ -138,10 +138,20 @@ TEST(Summary, CountsFamiliesConfusionAndExpectations) {
       {"rotate_y_0004", {{"outcome", "error"}, {"exit_code", 3}, {"signal", 0}, {"reason", "x"}}},
       {"slippery_0002", Report("failure", false, "B_tkex", "slipped 3 cm", 2)},
       {"slippery_0005", Report("success", true, "", "", 10)}};
+  // two runs set the box down turned and grasped it again; one planned a regrasp it never placed
+  reports["lift_0000"]["regrasp"] = {{"placed", true}, {"turn_deg", 30}};
+  reports["slippery_0005"]["regrasp"] = {{"placed", true}, {"turn_deg", -45}};
+  reports["slippery_0002"]["regrasp"] = {{"placed", false}, {"turn_deg", 10}};
   std::vector<RunRecord> records;
   for (const BenchScenario& s : list) records.push_back({s, reports.at(s.scenario.name)});
   const json sum = Summarise(records);
   EXPECT_EQ(sum["scenarios"], 6);
+  EXPECT_EQ(sum["families"]["lift"]["regrasps"], json({{"runs", 1}, {"successes", 1}}));
+  EXPECT_EQ(sum["families"]["rotate_y"]["regrasps"], json({{"runs", 0}, {"successes", 0}}));
+  EXPECT_EQ(sum["all"]["regrasps"], json({{"runs", 2}, {"successes", 2}}));
+  for (const json& run : sum["runs"])
+    EXPECT_EQ(run["regrasp"], run["name"] == "lift_0000" || run["name"] == "slippery_0005")
+        << run["name"];
   const json& lift = sum["families"]["lift"];
   EXPECT_EQ(lift["runs"], 2);
   EXPECT_EQ(lift["successes"], 1);
