@@ -220,19 +220,27 @@ class GraspSteps {
     return v;
   }
 
-  // the pre-grasp configuration: the straight retreat from the grasp, sampled
-  std::optional<StepFailure> Retreat(const core::Vector7& q_grasp, CandidateMotions* m) {
-    const core::Pose X_WE_pre =
-        X_WE_grasp_ * core::Pose(Eigen::Translation3d(0, 0, -options_.pregrasp_distance));
-    m->retreat = CheckTaskPath(
-        ik_, X_WB_, v_max_, q_grasp, X_WE_grasp_, {X_WE_pre}, {},
-        [&](const core::Vector7& q) {
-          const CollisionVerdict c = world_.Check(q, grasp_.q_pre, kExact);
+  // The straight move of the hand in preshape from X_WE back along -z_E by pregrasp_distance,
+  // sampled from q and checked against `objects`.
+  TaskPathResult BackOff(const core::Vector7& q, const core::Pose& X_WE,
+                         const CheckOptions& objects) {
+    const core::Pose X_WE_off =
+        X_WE * core::Pose(Eigen::Translation3d(0, 0, -options_.pregrasp_distance));
+    TaskPathResult path = CheckTaskPath(
+        ik_, X_WB_, v_max_, q, X_WE, {X_WE_off}, {},
+        [&](const core::Vector7& q_sample) {
+          const CollisionVerdict c = world_.Check(q_sample, grasp_.q_pre, objects);
           return c.collision ? c.Describe() : std::string();
         },
         options_.task);
-    out_.time.ik += m->retreat.ik_seconds;
-    out_.time.checks += m->retreat.check_seconds;
+    out_.time.ik += path.ik_seconds;
+    out_.time.checks += path.check_seconds;
+    return path;
+  }
+
+  // the pre-grasp configuration: the straight retreat from the grasp, sampled
+  std::optional<StepFailure> Retreat(const core::Vector7& q_grasp, CandidateMotions* m) {
+    m->retreat = BackOff(q_grasp, X_WE_grasp_, kExact);
     if (!m->retreat.status.ok)
       return StepFailure{PlanStep::kRetreat, "approach: " + m->retreat.status.reason,
                          m->retreat.no_solution_at_a_sample};
@@ -274,18 +282,7 @@ class GraspSteps {
   // the hand as during the carry (the hand is then clear of whatever the object occupies).
   std::optional<StepFailure> Release(CandidateMotions* m) {
     if (!problem_.release) return std::nullopt;
-    const core::Pose X_WE_end = problem_.X_WO_task.back() * grasp_.X_OE;
-    const core::Pose X_WE_off =
-        X_WE_end * core::Pose(Eigen::Translation3d(0, 0, -options_.pregrasp_distance));
-    m->release = CheckTaskPath(
-        ik_, X_WB_, v_max_, m->task.q_end, X_WE_end, {X_WE_off}, {},
-        [&](const core::Vector7& q) {
-          const CollisionVerdict c = world_.Check(q, grasp_.q_pre, holding_);
-          return c.collision ? c.Describe() : std::string();
-        },
-        options_.task);
-    out_.time.ik += m->release.ik_seconds;
-    out_.time.checks += m->release.check_seconds;
+    m->release = BackOff(m->task.q_end, problem_.X_WO_task.back() * grasp_.X_OE, holding_);
     if (m->release.status.ok) return std::nullopt;
     return StepFailure{PlanStep::kTaskPath, "release: " + m->release.status.reason,
                        m->release.no_solution_at_a_sample};

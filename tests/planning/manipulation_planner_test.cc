@@ -220,6 +220,57 @@ TEST_F(Manipulation, UserWrenchesAddADwellAtEachTaskPoseAndNothingElse) {
   EXPECT_DOUBLE_EQ(carry_pushed.s_r[1].t, 2.0);  // ramp on 0.5 s, hold 1 s, ramp off 0.5 s
 }
 
+// A regrasp's placement (agent/regrasp.h): up, turned a quarter about world z, set down. With
+// `release` the plan goes on where the carry ends: the hand opens to its preshape, backs away along
+// -z_E and the arm returns to where it started; without it, the plan is the same up to the carry.
+TEST_F(Manipulation, AReleasingPlanOpensBacksAwayAndReturnsToTheStart) {
+  core::TaskSpec place;
+  place.object = scenario_.task->object;
+  place.poses = {{Eigen::Vector3d(0, 0, 0.03), Eigen::Vector3d::UnitZ(), 0, 0},
+                 {Eigen::Vector3d(0, 0, 0.03), Eigen::Vector3d::UnitZ(), 90, 0},
+                 {Eigen::Vector3d(0, 0, 0.002), Eigen::Vector3d::UnitZ(), 90, 0}};
+  place.wrenches = scenario_.task->wrenches;
+  const SelectedGrasp g = TopGrasp(world_, 0);
+  ManipulationProblem problem = ProblemFromTask(scenario_.file, place, world_, {g});
+  problem.q_start = scenario_.robot.q0;
+  problem.hand_start = scenario_.robot.hand_q0;
+  const ManipulationResult kept = planner_.Plan(problem);
+  problem.release = true;
+  const ManipulationResult released = planner_.Plan(problem);
+  ASSERT_TRUE(kept.status.ok) << kept.status.reason;
+  ASSERT_TRUE(released.status.ok) << released.status.reason;
+  const auto& a = kept.plan.actions;
+  const auto& b = released.plan.actions;
+  ASSERT_EQ(b.size(), a.size() + 3);
+  for (size_t i = 0; i < a.size(); ++i) {
+    core::Plan pa, pb;
+    pa.actions = {a[i]};
+    pb.actions = {b[i]};
+    EXPECT_EQ(core::PlanToJson(pa), core::PlanToJson(pb)) << i;
+  }
+  const auto& open = std::get<core::MoveGripperAction>(b[a.size()]);
+  EXPECT_TRUE(open.q.isApprox(g.q_pre));
+  const auto& carry = std::get<core::MoveTaskAction>(a.back());
+  const auto& back_off = std::get<core::MoveTaskAction>(b[a.size() + 1]);
+  ASSERT_EQ(back_off.s_r.size(), 1u);
+  const core::Pose X_end_E = carry.s_r.back().X_WE.inverse() * back_off.s_r[0].X_WE;
+  EXPECT_TRUE(X_end_E.translation().isApprox(Eigen::Vector3d(0, 0, -0.08), 1e-9))
+      << X_end_E.translation().transpose();
+  EXPECT_TRUE(X_end_E.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-9));
+  // the arm reaches the back-off pose, then goes home at rest
+  ASSERT_TRUE(back_off.s_r[0].q.has_value());
+  const core::Pose X_WE_reached = world_.X_WB() * arm_.HandPose(*back_off.s_r[0].q);
+  EXPECT_LT(core::ComparePoses(X_WE_reached, back_off.s_r[0].X_WE).position, 1e-6);
+  const auto& home = std::get<core::MoveJointAction>(b.back());
+  ASSERT_FALSE(home.s_q.empty());
+  EXPECT_TRUE(home.s_q.back().q.isApprox(scenario_.robot.q0, 1e-9));
+  EXPECT_TRUE(home.s_q.back().qdot.isZero());
+  // the carry's end turned the box a quarter about z, 2 mm above where it stood
+  const core::Pose X_WO_end = carry.s_r.back().X_WE * g.X_OE.inverse();
+  const core::Pose& X_WO0 = scenario_.objects[0].X_WO;
+  EXPECT_NEAR(X_WO_end.translation().z() - X_WO0.translation().z(), 0.002, 1e-9);
+}
+
 TEST_F(Manipulation, TaskPathThroughTheTableFailsAtStepFive) {
   core::Scenario s = scenario_;
   s.task->poses = {core::TaskPoseSpec{}};
