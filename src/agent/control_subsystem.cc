@@ -255,6 +255,7 @@ core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
   memory_.fallback_tried.clear();  // each task planned has the whole budget
   std::size_t next = 0;
   std::vector<bool> set_aside(memory_.G.size(), false);
+  for (int i : memory_.refused) set_aside[i] = true;
   std::string first_failure;
   bool g_best_done = false;
   std::optional<std::pair<int, planning::ManipulationResult>> best_failed_trial;
@@ -368,6 +369,8 @@ core::Status ControlSubsystem::PlanRegrasp(const core::ObjectSpec& object,
   std::vector<double> turns = PlacementTurns(r.X_WO_start, config_.regrasp.min_turn_deg);
   if (int(turns.size()) > config_.regrasp_turns) turns.resize(std::size_t(config_.regrasp_turns));
   PlanningRecord before = KeepPlanning(memory_);
+  // the grasps that slipped in their trial would slip from the turned pose too
+  for (const auto& [grasp, verdict] : memory_.trials) memory_.refused.push_back(grasp);
   std::string why_not;
   for (const double turn : turns) {
     r.turns_tried.push_back(turn);
@@ -397,6 +400,7 @@ core::Status ControlSubsystem::PlanRegrasp(const core::ObjectSpec& object,
     return core::Status::Ok();
   }
   RestorePlanning(std::move(before), memory_);
+  memory_.refused.clear();
   memory_.chosen = -1;
   memory_.P = core::Plan{};
   return core::Status::Fail(failure.reason + "; nor after a regrasp (" +
@@ -416,8 +420,10 @@ ControlSubsystem::Outcome ControlSubsystem::PlanningBehaviour() {
     return core::Status::Fail("after a regrasp (" + TurnName(r.turn_deg) + "): " + s.reason);
   }
   const core::Status s = PlanTask(object, *scenario_.task, true, false);
-  // a regrasp helps when no grasp can be planned, not when planned grasps fail their trials
-  if (s.ok || !config_.regrasp.enabled || !memory_.trials.empty()) return s;
+  // a regrasp helps when the plannable grasps ran out, not when the trial budget did (grasps
+  // that slip whichever is tried: too heavy, too slippery)
+  const bool trials_spent = trials_ && int(memory_.trials.size()) >= config_.max_trials;
+  if (s.ok || !config_.regrasp.enabled || trials_spent) return s;
   return PlanRegrasp(object, s);
 }
 

@@ -82,6 +82,8 @@ struct Memory {
   std::vector<int> fallback_tried;  // indices into G planned after G_best had no plan, in order
   // hand-only task trials of the grasps the planner chose, in order (index into G, verdict)
   std::vector<std::pair<int, TrialVerdict>> trials;
+  // indices into G that failed their trial before a regrasp: not planned again after it
+  std::vector<int> refused;
   // every grasp outcome of every batch planned, in the order planned
   std::vector<planning::GraspOutcome> planning_outcomes;
   core::Plan P;
@@ -114,7 +116,8 @@ struct ControlConfig {
   int fallback_batch = 10;
   // At most this many hand-only task trials (each ~0.2 s of wall time) before the agent commits.
   int max_trials = 6;
-  // When no grasp of G yields a plan (no trial ran), set the object down turned and plan again.
+  // When no grasp of G yields a plan that passes its trial, and the trial budget is not spent
+  // (the grasps ran out, not the trials), set the object down turned and plan again.
   RegraspParams regrasp;
   // The turns a regrasp considers, smallest first (PlacementTurns): each costs a full B_plan
   // from the turned pose when it fails (up to a minute for a set whose grasps all fail), and on
@@ -160,8 +163,9 @@ class ControlSubsystem {
   core::Status PlanBestGrasps(bool with_trials, bool release);
   core::Status PlanTask(const core::ObjectSpec& object, const core::TaskSpec& task,
                         bool with_trials, bool release);
-  // B_plan's regrasp after `failure` (no grasp of G yields a plan): the first turn from which the
-  // task can be planned and whose placement can be planned too.
+  // B_plan's regrasp after `failure` (no grasp of G yields a plan that passes its trial): the first
+  // turn from which the task can be planned, without the grasps that slipped in their trial, and
+  // whose placement can be planned too.
   core::Status PlanRegrasp(const core::ObjectSpec& object, const core::Status& failure);
   planning::ManipulationResult PlanGrasps(const std::vector<int>& indices, bool release);
   std::vector<int> NextCandidates(const std::vector<int>& order, std::size_t* next);

@@ -117,14 +117,15 @@ class FakePlanner : public TaskPlanner {
     seen_release.push_back(release);
     ++calls;
     planning::ManipulationResult r;
-    if (can_plan && !can_plan(seen_pose, task, release)) {
+    r.best = -1;
+    for (std::size_t k = 0; k < grasps.size() && r.best < 0; ++k)
+      if ((plannable.empty() || std::count(plannable.begin(), plannable.end(), grasps[k].id)) &&
+          (!can_plan || can_plan(seen_pose, task, release, grasps[k].id)))
+        r.best = int(k);
+    if (can_plan && r.best < 0) {
       r.status = core::Status::Fail("grasp 2: task_path: beyond reach");
       return r;
     }
-    r.best = -1;
-    for (std::size_t k = 0; k < grasps.size() && r.best < 0; ++k)
-      if (plannable.empty() || std::count(plannable.begin(), plannable.end(), grasps[k].id))
-        r.best = int(k);
     if (fail || r.best < 0) {
       r.status = core::Status::Fail("grasp 2: grasp_ik: no IK solution");
       r.best = -1;
@@ -154,8 +155,9 @@ class FakePlanner : public TaskPlanner {
   core::Pose seen_pose;
   std::vector<core::TaskSpec> seen_tasks;
   std::vector<bool> seen_release;
-  // whether the box at X_WO can be moved through the task (every grasp alike); unset: it can
-  std::function<bool(const core::Pose& X_WO, const core::TaskSpec& task, bool release)> can_plan;
+  // whether grasp `id` can move the box at X_WO through the task; unset: it can
+  std::function<bool(const core::Pose& X_WO, const core::TaskSpec& task, bool release, int64_t id)>
+      can_plan;
 };
 
 struct Rig {
@@ -273,8 +275,9 @@ class FakeTrials : public GraspTrialRunner {
     tried.push_back(int(g.id));
     weakest.push_back(weakest_O);
     TrialVerdict v;
-    v.passed = !std::count(failing.begin(), failing.end(), int(g.id));
-    v.held_task = true;
+    v.passed = !std::count(failing.begin(), failing.end(), int(g.id)) &&
+               !std::count(slipping.begin(), slipping.end(), int(g.id));
+    v.held_task = !std::count(slipping.begin(), slipping.end(), int(g.id));
     v.k_star = v.passed ? 3.0 : 1.1;
     v.safety_factor = 1.5;
     if (!v.passed) v.reason = "held the task but slipped at k = 1.10 < safety factor 1.50";
@@ -285,6 +288,7 @@ class FakeTrials : public GraspTrialRunner {
     return v;
   }
   std::vector<int> failing, tried, blind;
+  std::vector<int> slipping;  // lose the object in the task itself
   std::vector<core::Wrench> weakest;
 };
 
@@ -334,6 +338,52 @@ TEST(Fsm, ThePaperDistanceTestKeepsAGraspThePadsCannotSee) {
   ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(2));
   EXPECT_EQ(t.trials.tried, (std::vector<int>{2}));
   EXPECT_EQ(t.chosen_id(), 2);
+}
+
+// The one grasp plannable from where the box stands slips in its trial; from a quarter turn
+// another can be planned: the agent regrasps, and never plans the grasp that slipped again.
+TEST(Fsm, WhenThePlannableGraspsSlipInTheirTrialTheAgentRegrasps) {
+  TrialRig t;
+  t.trials.slipping = {2};
+  t.rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release,
+                              int64_t id) {
+    const bool turned = std::abs(X.linear()(1, 0)) > 0.9;
+    return release || (turned ? id == 3 : id == 2);
+  };
+  const std::function<core::Pose()> seen = [&t]() {
+    const std::optional<RegraspRecord>& r = t.rig.c->memory().regrasp;
+    return r && r->placed ? r->X_WO_target : t.rig.scenario.objects[0].X_WO;
+  };
+  t.rig.r_cam.pose = seen;
+  t.rig.grasps.weaker = 2;
+  t.rig.trials = &t.trials;
+  t.rig.Run(20);
+  ASSERT_TRUE(t.rig.c->succeeded()) << (t.rig.c->failure() ? t.rig.c->failure()->reason() : "");
+  ASSERT_TRUE(t.memory().regrasp.has_value());
+  EXPECT_NE(t.memory().regrasp->why.find("held the task"), std::string::npos)
+      << t.memory().regrasp->why;
+  EXPECT_EQ(t.chosen_id(), 3);
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 3}));
+  EXPECT_EQ(t.memory().refused, std::vector<int>{1});  // grasp id 2
+  for (size_t k = 0; k < t.rig.planner.seen_tasks.size(); ++k)
+    if (t.rig.planner.seen_tasks[k].poses.size() == 3) EXPECT_TRUE(t.rig.planner.seen_release[k]);
+}
+
+// Grasps that slip whichever is tried (too heavy, too slippery) spend the trial budget: no
+// regrasp, which could not help.
+TEST(Fsm, WhenTheTrialBudgetIsSpentThereIsNoRegrasp) {
+  TrialRig t;
+  t.trials.slipping = {2, 3, 4};
+  t.rig.config.max_trials = 3;
+  t.rig.grasps.weaker = 3;
+  t.rig.trials = &t.trials;
+  t.rig.Run();
+  ASSERT_NE(t.rig.c->failure(), nullptr);
+  EXPECT_EQ(t.rig.c->failure()->behaviour, Behaviour::kPlan);
+  EXPECT_EQ(t.rig.c->failure()->reason().find("regrasp"), std::string::npos)
+      << t.rig.c->failure()->reason();
+  EXPECT_EQ(t.trials.tried.size(), 3u);
+  EXPECT_FALSE(t.memory().regrasp.has_value());
 }
 
 TEST(Fsm, WhenEveryTrialFailsTheGraspWithTheLargestMarginIsTaken) {
@@ -427,7 +477,7 @@ TEST(Fsm, ATaskBeyondEveryGraspIsPlannedAgainAfterARegrasp) {
   Rig rig;
   const core::Pose X_WO0 = rig.scenario.objects[0].X_WO;
   const auto turned = [](const core::Pose& X) { return std::abs(X.linear()(1, 0)) > 0.9; };
-  rig.planner.can_plan = [&](const core::Pose& X, const core::TaskSpec&, bool release) {
+  rig.planner.can_plan = [&](const core::Pose& X, const core::TaskSpec&, bool release, int64_t) {
     return release || turned(X);
   };
   // the fake world puts the box where the placement meant it to go
@@ -465,7 +515,7 @@ TEST(Fsm, ATaskBeyondEveryGraspIsPlannedAgainAfterARegrasp) {
 
 TEST(Fsm, ARegraspWhoseTaskCannotBePlannedFromAnyTurnFailsNamingTheTurns) {
   Rig rig;
-  rig.planner.can_plan = [](const core::Pose&, const core::TaskSpec&, bool release) {
+  rig.planner.can_plan = [](const core::Pose&, const core::TaskSpec&, bool release, int64_t) {
     return release;  // the placement could be done, but from nowhere the task
   };
   rig.Run();
@@ -486,7 +536,7 @@ TEST(Fsm, ARegraspWhoseTaskCannotBePlannedFromAnyTurnFailsNamingTheTurns) {
 TEST(Fsm, WithTheRegraspOffABoxBeyondEveryGraspFailsInBplan) {
   Rig rig;
   rig.config.regrasp.enabled = false;
-  rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release) {
+  rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release, int64_t) {
     return release || std::abs(X.linear()(1, 0)) > 0.9;  // as above: only from a quarter turn
   };
   rig.Run();
