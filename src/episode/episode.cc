@@ -118,6 +118,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   r.scenario = scenario;
   const std::string object = scenario.task->object;
   for (const auto& ob : scenario.objects) r.X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
+  r.X_WO_perceived = r.X_WO_initial;
+  std::size_t perceptions = 0;  // B_env records seen so far
   HandDriftMonitor drift;
   TaskWrenchApplier wrenches(sim, *scenario.task);
   double t_finished = -1, physics_seconds = 0;
@@ -126,6 +128,14 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   while (sim.time() < o.max_time) {
     c.Step(sim.time());
     const auto t_step = Clock::now();
+    // B_env ran in this step (again after a regrasp's placement): the truth it is judged against
+    const std::size_t seen = std::size_t(std::count_if(
+        c.history().begin(), c.history().end(),
+        [](const agent::BehaviourRecord& b) { return b.behaviour == agent::Behaviour::kEnv; }));
+    if (seen > perceptions) {
+      perceptions = seen;
+      for (const auto& ob : scenario.objects) r.X_WO_perceived[ob.name] = sim.ObjectPose(ob.name);
+    }
     const size_t active = c.history().empty() ? 0 : c.history().size() - 1;
     if (step_seconds.size() <= active) step_seconds.resize(active + 1, 0.0);
     // the physics judges the task's own grasp and carry, not a regrasp's placement before them

@@ -28,8 +28,8 @@ struct EpisodeOptions {
   // B_plan re-simulates the planner's choice in the hand-only task trial before committing
   // (false: the paper's choice, unchecked).
   bool grasp_trials = true;
-  // When no grasp of G yields a plan, B_plan may set the object down turned and plan again
-  // (agent/regrasp.h).
+  // When no grasp of G yields a plan that passes its trial, B_plan may set the object down turned
+  // and plan again (agent/regrasp.h).
   bool regrasp = true;
   // G is only this grasp of the object's database (see DatabaseGraspSource::KeepOnly).
   std::optional<int64_t> only_grasp;
@@ -98,6 +98,8 @@ struct EpisodeResult {
   agent::Memory memory;                            // the agent's internal memory at the end
   std::string grasp_database;                      // the database file of the task's object
   std::map<std::string, core::Pose> X_WO_initial;  // every object's true pose at t = 0
+  // every object's true pose when B_env last perceived it (t = 0, or after a regrasp's placement)
+  std::map<std::string, core::Pose> X_WO_perceived;
   PhysicsVerdict physics;
   std::optional<GraspExecution> grasp_execution;  // when the Grasp action ran
   std::optional<LoadCheck> load;                  // when the load-data determination ended

@@ -51,15 +51,15 @@ void AddBehaviours(const EpisodeResult& e, json& r) {
                   {"physics_real_time_factor", e.timings.physics_real_time_factor}};
 }
 
-// perception: estimated vs true
+// perception: estimated vs true, at the last B_env
 json PerceptionJson(const EpisodeResult& e) {
   json perception = json::array();
   for (const auto& ob : e.memory.environment.objects) {
     json j = {{"object", ob.name}, {"localised", ob.localised()}, {"markers_used", ob.UsedIds()}};
     if (ob.localised()) {
       j["estimated"] = PoseJson(ob.X_WO);
-      j["true"] = PoseJson(e.X_WO_initial.at(ob.name));
-      j["error"] = ErrorJson(ob.X_WO, e.X_WO_initial.at(ob.name));
+      j["true"] = PoseJson(e.X_WO_perceived.at(ob.name));
+      j["error"] = ErrorJson(ob.X_WO, e.X_WO_perceived.at(ob.name));
     } else {
       j["reason"] = ob.status.reason;
     }
