@@ -377,7 +377,7 @@ core::Status ControlSubsystem::PlanRegrasp(const core::ObjectSpec& object,
     why_not += (why_not.empty() ? "" : ", ") + TurnName(turn);
     // the task from the turned pose, the arm starting where it stands now; the trial comes once
     // the object is there
-    const core::Pose X_target = TurnedAboutZ(r.X_WO_start, turn);
+    const core::Pose X_target = r.X_WO_target();
     seen->X_WO = X_target;
     const core::Status from_there =
         PlanTask(object, TaskFromPlacedPose(*scenario_.task, r.X_WO_start, X_target), false, false);
@@ -392,8 +392,6 @@ core::Status ControlSubsystem::PlanRegrasp(const core::ObjectSpec& object,
       why_not += ": no plan for the placement";
       continue;
     }
-    r.turn_deg = turn;
-    r.X_WO_target = X_target;
     r.grasp = memory_.chosen;
     r.plan = memory_.P;
     memory_.regrasp = r;
@@ -417,7 +415,7 @@ ControlSubsystem::Outcome ControlSubsystem::PlanningBehaviour() {
     const core::Status s = PlanTask(
         object, TaskFromPlacedPose(*scenario_.task, r.X_WO_start, *r.X_WO_placed), true, false);
     if (s.ok) return s;
-    return core::Status::Fail("after a regrasp (" + TurnName(r.turn_deg) + "): " + s.reason);
+    return core::Status::Fail("after a regrasp (" + TurnName(r.turn_deg()) + "): " + s.reason);
   }
   const core::Status s = PlanTask(object, *scenario_.task, true, false);
   // a regrasp helps when the plannable grasps ran out, not when the trial budget did (grasps

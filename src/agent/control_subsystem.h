@@ -55,15 +55,18 @@ struct BehaviourRecord {
 // A regrasp (agent/regrasp.h): the placement B_plan chose when no grasp could carry out the task
 // from where the object stood, and what came of it.
 struct RegraspRecord {
-  std::string why;                                  // B_plan's failure that called for it
-  double turn_deg = 0;                              // the placement's turn about world z
-  std::vector<double> turns_tried;                  // in order; the last is turn_deg
-  core::Pose X_WO_start = core::Pose::Identity();   // perceived before the placement
-  core::Pose X_WO_target = core::Pose::Identity();  // where the placement sets it down
-  std::optional<core::Pose> X_WO_placed;            // perceived after it
-  int grasp = -1;                                   // index into G of the placement's grasp
-  core::Plan plan;                                  // the placement's plan
-  bool placed = false;                              // the placement's B_tkex has ended
+  std::string why;                                 // B_plan's failure that called for it
+  std::vector<double> turns_tried;                 // in order; the last is the placement's
+  core::Pose X_WO_start = core::Pose::Identity();  // perceived before the placement
+  std::optional<core::Pose> X_WO_placed;           // perceived after it
+  int grasp = -1;                                  // index into G of the placement's grasp
+  core::Plan plan;                                 // the placement's plan
+  bool placed = false;                             // the placement's B_tkex has ended
+
+  // the placement's turn about world z [deg]
+  double turn_deg() const { return turns_tried.back(); }
+  // where the placement sets the object down
+  core::Pose X_WO_target() const { return TurnedAboutZ(X_WO_start, turn_deg()); }
 };
 
 // The internal memory c_c_V.

@@ -274,16 +274,16 @@ json PhysicsJson(const PhysicsVerdict& p) {
 // the regrasp's placement: why, which turn, where the object was to go and where it was seen
 json RegraspJson(const agent::RegraspRecord& g, const agent::Memory& m) {
   json j = {{"why", g.why},
-            {"turn_deg", g.turn_deg},
+            {"turn_deg", g.turn_deg()},
             {"turns_tried_deg", g.turns_tried},
             {"placement_grasp_id", g.grasp >= 0 ? json(m.G[g.grasp].id) : json()},
             {"placed", g.placed},
             {"X_WO_start", PoseJson(g.X_WO_start)},
-            {"X_WO_target", PoseJson(g.X_WO_target)},
+            {"X_WO_target", PoseJson(g.X_WO_target())},
             {"placement_plan", PlanJson(g.plan)}};
   if (g.X_WO_placed) {
     j["X_WO_placed"] = PoseJson(*g.X_WO_placed);
-    j["placed_vs_target"] = ErrorJson(core::ComparePoses(*g.X_WO_placed, g.X_WO_target));
+    j["placed_vs_target"] = ErrorJson(core::ComparePoses(*g.X_WO_placed, g.X_WO_target()));
   }
   return j;
 }

@@ -38,6 +38,9 @@ core::Scenario MakeScenario() {
   return s;
 }
 
+// The rig's box (square to the world) turned a quarter about world z: x_O along world y.
+bool QuarterTurned(const core::Pose& X_WO) { return std::abs(X_WO.linear()(1, 0)) > 0.9; }
+
 class FakeReceptor : public MarkerReceptor {
  public:
   explicit FakeReceptor(const core::Scenario& s) : s_(s) {}
@@ -183,6 +186,14 @@ struct Rig {
       hand.Advance(kDt);
       t += kDt;
     }
+  }
+  // The fake world puts the box where a regrasp's placement meant it to go, once it is placed.
+  void SeeTheBoxWhereItIsPlaced() {
+    const core::Pose X_WO0 = scenario.objects[0].X_WO;
+    r_cam.pose = [this, X_WO0]() {
+      const std::optional<RegraspRecord>& r = c->memory().regrasp;
+      return r && r->placed ? r->X_WO_target() : X_WO0;
+    };
   }
   std::vector<std::string> Sequence() const {
     std::vector<std::string> seq;
@@ -347,14 +358,9 @@ TEST(Fsm, WhenThePlannableGraspsSlipInTheirTrialTheAgentRegrasps) {
   t.trials.slipping = {2};
   t.rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release,
                               int64_t id) {
-    const bool turned = std::abs(X.linear()(1, 0)) > 0.9;
-    return release || (turned ? id == 3 : id == 2);
+    return release || (QuarterTurned(X) ? id == 3 : id == 2);
   };
-  const std::function<core::Pose()> seen = [&t]() {
-    const std::optional<RegraspRecord>& r = t.rig.c->memory().regrasp;
-    return r && r->placed ? r->X_WO_target : t.rig.scenario.objects[0].X_WO;
-  };
-  t.rig.r_cam.pose = seen;
+  t.rig.SeeTheBoxWhereItIsPlaced();
   t.rig.grasps.weaker = 2;
   t.rig.trials = &t.trials;
   t.rig.Run(20);
@@ -366,7 +372,9 @@ TEST(Fsm, WhenThePlannableGraspsSlipInTheirTrialTheAgentRegrasps) {
   EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 3}));
   EXPECT_EQ(t.memory().refused, std::vector<int>{1});  // grasp id 2
   for (size_t k = 0; k < t.rig.planner.seen_tasks.size(); ++k)
-    if (t.rig.planner.seen_tasks[k].poses.size() == 3) EXPECT_TRUE(t.rig.planner.seen_release[k]);
+    if (t.rig.planner.seen_tasks[k].poses.size() == 3) {
+      EXPECT_TRUE(t.rig.planner.seen_release[k]);  // the placement's three poses
+    }
 }
 
 // Grasps that slip whichever is tried (too heavy, too slippery) spend the trial budget: no
@@ -476,15 +484,10 @@ TEST(Fsm, NoExecutableGraspFailsInBplanWithAReason) {
 TEST(Fsm, ATaskBeyondEveryGraspIsPlannedAgainAfterARegrasp) {
   Rig rig;
   const core::Pose X_WO0 = rig.scenario.objects[0].X_WO;
-  const auto turned = [](const core::Pose& X) { return std::abs(X.linear()(1, 0)) > 0.9; };
-  rig.planner.can_plan = [&](const core::Pose& X, const core::TaskSpec&, bool release, int64_t) {
-    return release || turned(X);
+  rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release, int64_t) {
+    return release || QuarterTurned(X);
   };
-  // the fake world puts the box where the placement meant it to go
-  rig.r_cam.pose = [&]() {
-    const std::optional<RegraspRecord>& r = rig.c->memory().regrasp;
-    return r && r->placed ? r->X_WO_target : X_WO0;
-  };
+  rig.SeeTheBoxWhereItIsPlaced();
   rig.Run(20);
   ASSERT_TRUE(rig.c->succeeded()) << (rig.c->failure() ? rig.c->failure()->reason() : "");
   EXPECT_EQ(rig.Sequence(),
@@ -493,11 +496,11 @@ TEST(Fsm, ATaskBeyondEveryGraspIsPlannedAgainAfterARegrasp) {
   const Memory& m = rig.c->memory();
   ASSERT_TRUE(m.regrasp.has_value());
   EXPECT_TRUE(m.regrasp->placed);
-  EXPECT_DOUBLE_EQ(m.regrasp->turn_deg, 90.0);  // the smaller of the two quarter turns first
+  EXPECT_DOUBLE_EQ(m.regrasp->turn_deg(), 90.0);  // the smaller of the two quarter turns first
   EXPECT_EQ(m.regrasp->turns_tried, std::vector<double>{90.0});
   EXPECT_NE(m.regrasp->why.find("beyond reach"), std::string::npos) << m.regrasp->why;
   ASSERT_TRUE(m.regrasp->X_WO_placed.has_value());
-  EXPECT_LT(core::ComparePoses(*m.regrasp->X_WO_placed, m.regrasp->X_WO_target).position, 1e-6);
+  EXPECT_LT(core::ComparePoses(*m.regrasp->X_WO_placed, m.regrasp->X_WO_target()).position, 1e-6);
   EXPECT_EQ(rig.grasps.calls, 1);  // G is loaded once
   // the placement was the one plan that lets go; the last plan is the task's from the turned
   // pose, which ends at the task's goal in the world
@@ -537,7 +540,7 @@ TEST(Fsm, WithTheRegraspOffABoxBeyondEveryGraspFailsInBplan) {
   Rig rig;
   rig.config.regrasp.enabled = false;
   rig.planner.can_plan = [](const core::Pose& X, const core::TaskSpec&, bool release, int64_t) {
-    return release || std::abs(X.linear()(1, 0)) > 0.9;  // as above: only from a quarter turn
+    return release || QuarterTurned(X);  // as above
   };
   rig.Run();
   ASSERT_NE(rig.c->failure(), nullptr);
