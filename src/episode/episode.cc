@@ -119,7 +119,7 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   const std::string object = scenario.task->object;
   for (const auto& ob : scenario.objects) r.X_WO_initial[ob.name] = sim.ObjectPose(ob.name);
   r.X_WO_perceived = r.X_WO_initial;
-  std::size_t perceptions = 0;  // B_env records seen so far
+  bool looked_again = false;
   HandDriftMonitor drift;
   TaskWrenchApplier wrenches(sim, *scenario.task);
   double t_finished = -1, physics_seconds = 0;
@@ -128,12 +128,10 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   while (sim.time() < o.max_time) {
     c.Step(sim.time());
     const auto t_step = Clock::now();
-    // B_env ran in this step (again after a regrasp's placement): the truth it is judged against
-    const std::size_t seen = std::size_t(std::count_if(
-        c.history().begin(), c.history().end(),
-        [](const agent::BehaviourRecord& b) { return b.behaviour == agent::Behaviour::kEnv; }));
-    if (seen > perceptions) {
-      perceptions = seen;
+    // after a regrasp's placement B_env looks again, and B_plan takes the pose it saw in the same
+    // step: the truth that look is judged against
+    if (!looked_again && c.memory().regrasp && c.memory().regrasp->X_WO_placed) {
+      looked_again = true;
       for (const auto& ob : scenario.objects) r.X_WO_perceived[ob.name] = sim.ObjectPose(ob.name);
     }
     const size_t active = c.history().empty() ? 0 : c.history().size() - 1;
