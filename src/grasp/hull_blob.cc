@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <new>
 
 namespace wg::grasp {
@@ -97,6 +98,9 @@ std::string DecodeFacets(const std::string& raw, size_t P, const ContactSet& con
   size_t pos = 1;
   // the error's prefix, made only on an error (a string per plane was a tenth of a load)
   const auto at = [](size_t i) { return "plane " + std::to_string(i) + ": "; };
+  // first every facet and every plane stored as doubles, then the facets' planes in one batch
+  std::vector<int> rebuilt;
+  rebuilt.reserve(P);
   for (size_t i = 0; i < P; ++i) {
     if (pos < raw.size() && static_cast<unsigned char>(raw[pos]) == kPlaneFollows) {
       if (raw.size() < pos + 1 + kPlaneBytes) return at(i) + "truncated";
@@ -108,17 +112,25 @@ std::string DecodeFacets(const std::string& raw, size_t P, const ContactSet& con
     FacetVertices& f = gws.facets[i];
     for (int k = 0; k < 6; ++k) f[k] = static_cast<unsigned char>(raw[pos + k]);
     pos += 6;
-    Vector6 n;
-    double d = 0;
-    if (!planes.Plane(f, n, d))
-      return at(i) + "its facet's points (of " + std::to_string(planes.n_points()) +
-             ") span no hyperplane";
-    gws.normals.row(i) = n.transpose();
-    gws.offsets(i) = d;
+    rebuilt.push_back(static_cast<int>(i));
   }
   if (pos != raw.size())
     return std::to_string(raw.size() - pos) + " bytes after the n_planes = " + std::to_string(P) +
            " planes";
+  const size_t R = rebuilt.size();
+  std::vector<FacetVertices> facets(R);
+  for (size_t k = 0; k < R; ++k) facets[k] = gws.facets[rebuilt[k]];
+  std::vector<Vector6> n(R);
+  std::vector<double> d(R);
+  std::unique_ptr<bool[]> ok(new bool[R]);
+  planes.Planes(facets.data(), static_cast<int>(R), n.data(), d.data(), ok.get());
+  for (size_t k = 0; k < R; ++k) {
+    if (!ok[k])
+      return at(rebuilt[k]) + "its facet's points (of " + std::to_string(planes.n_points()) +
+             ") span no hyperplane";
+    gws.normals.row(rebuilt[k]) = n[k].transpose();
+    gws.offsets(rebuilt[k]) = d[k];
+  }
   return "";
 }
 

@@ -11,7 +11,10 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <memory>
 #include <sstream>
+
+#include "grasp/plane_batch.h"
 
 namespace wg::grasp {
 namespace {
@@ -343,41 +346,6 @@ bool PlaneThrough(const WrenchMatrix& pts, const FacetVertices& ids, Vector6& n,
   return true;
 }
 
-// The plane through six points off the origin: V x = 1 (rows of V the points) by Gaussian
-// elimination with partial pivoting, n = x / |x|, d = 1 / |x|; about four times faster than
-// PlaneThrough's complete pivoting. False when V is near singular (the plane passes near the
-// origin, or the points are dependent).
-bool PlaneOffOrigin(const WrenchMatrix& pts, const FacetVertices& ids, Vector6& n, double& d) {
-  double a[6][7];
-  for (int r = 0; r < 6; ++r) {
-    for (int k = 0; k < 6; ++k) a[r][k] = pts(k, ids[r]);
-    a[r][6] = 1;
-  }
-  for (int k = 0; k < 6; ++k) {
-    int pr = k;
-    for (int r = k + 1; r < 6; ++r)
-      if (std::abs(a[r][k]) > std::abs(a[pr][k])) pr = r;
-    if (!(std::abs(a[pr][k]) > 1e-9)) return false;
-    if (pr != k)
-      for (int c = k; c < 7; ++c) std::swap(a[k][c], a[pr][c]);
-    const double inv = 1 / a[k][k];
-    for (int r = k + 1; r < 6; ++r) {
-      const double f = a[r][k] * inv;
-      for (int c = k + 1; c < 7; ++c) a[r][c] -= f * a[k][c];
-    }
-  }
-  for (int k = 5; k >= 0; --k) {
-    double sum = a[k][6];
-    for (int c = k + 1; c < 6; ++c) sum -= a[k][c] * n(c);
-    n(k) = sum / a[k][k];
-  }
-  const double norm = n.norm();
-  if (!(norm > 0) || !std::isfinite(norm)) return false;
-  n /= norm;
-  d = 1 / norm;
-  return true;
-}
-
 }  // namespace
 
 FacetPlanes::FacetPlanes(const ContactSet& set, const GwsOptions& options)
@@ -391,15 +359,47 @@ FacetPlanes::FacetPlanes(const ContactSet& set, const GwsOptions& options)
 }
 
 bool FacetPlanes::Plane(const FacetVertices& f, Vector6& n, double& d) const {
-  for (int id : f)
-    if (id < 0 || id >= points_.cols()) return false;
-  // column 0 is the origin (L1Points): its facets have d = 0 and need the general elimination
-  const bool through_origin = std::find(f.begin(), f.end(), 0) != f.end();
-  if ((through_origin || !PlaneOffOrigin(points_, f, n, d)) && !PlaneThrough(points_, f, n, d))
-    return false;
-  if (n.dot(centroid_) > d) n = -n, d = -d;  // outward: the centroid is inside
-  if (d <= kZeroOffsetTol * scale_) d = 0;
-  return true;
+  bool ok = false;
+  Planes(&f, 1, &n, &d, &ok);
+  return ok;
+}
+
+void FacetPlanes::Planes(const FacetVertices* f, int count, Vector6* n, double* d, bool* ok) const {
+  // column 0 is the origin (L1Points): its facets have d = 0 and need the general elimination;
+  // the others go four at a time through V x = 1, n = x / |x|, d = 1 / |x| (partial pivoting,
+  // about four times faster than complete), and any whose V is near singular as those through 0
+  std::vector<int> off_origin;
+  off_origin.reserve(count);
+  for (int i = 0; i < count; ++i) {
+    ok[i] = std::all_of(f[i].begin(), f[i].end(),
+                        [&](int id) { return id >= 0 && id < points_.cols(); });
+    const bool through_origin = std::find(f[i].begin(), f[i].end(), 0) != f[i].end();
+    if (ok[i] && !through_origin) off_origin.push_back(i);
+  }
+  std::vector<FacetVertices> ids(off_origin.size());
+  for (size_t k = 0; k < off_origin.size(); ++k) ids[k] = f[off_origin[k]];
+  std::vector<Vector6> x(ids.size());
+  std::unique_ptr<bool[]> solved(new bool[ids.size()]);
+  internal::SolveOffOriginPlanes(points_, ids.data(), static_cast<int>(ids.size()), x.data(),
+                                 solved.get());
+  std::vector<bool> done(count, false);
+  for (size_t k = 0; k < off_origin.size(); ++k) {
+    const double norm = x[k].norm();
+    if (!solved[k] || !(norm > 0) || !std::isfinite(norm)) continue;
+    const int i = off_origin[k];
+    n[i] = x[k] / norm;
+    d[i] = 1 / norm;
+    done[i] = true;
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!ok[i]) continue;
+    if (!done[i] && !PlaneThrough(points_, f[i], n[i], d[i])) {
+      ok[i] = false;
+      continue;
+    }
+    if (n[i].dot(centroid_) > d[i]) n[i] = -n[i], d[i] = -d[i];  // outward: the centroid is inside
+    if (d[i] <= kZeroOffsetTol * scale_) d[i] = 0;
+  }
 }
 
 WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_contact,

@@ -95,6 +95,10 @@ class FacetPlanes {
   // round-off when the six are well apart. False when an index is out of range or the points
   // span no hyperplane.
   bool Plane(const FacetVertices& f, Eigen::Matrix<double, 6, 1>& n, double& d) const;
+  // Plane for each of f[0 .. count): n[i], d[i] and ok[i] its result, the same bit for bit as
+  // Plane's; several at a time, which is how a grasp set loads fast.
+  void Planes(const FacetVertices* f, int count, Eigen::Matrix<double, 6, 1>* n, double* d,
+              bool* ok) const;
 
  private:
   std::string error_;

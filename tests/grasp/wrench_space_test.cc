@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <random>
+#include <vector>
 
 #include "grasp/quality.h"
 #include "tests/grasp/grasp_fixtures.h"
@@ -14,6 +18,7 @@ namespace {
 using testing::RingGrasp;
 using testing::W6;
 
+using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(ContactModel, ConeEdgesHaveUnitNormalComponentAndStartAtTheTangent) {
@@ -290,6 +295,61 @@ TEST(WrenchSpace, LInfinityContainsL1AndRefusesTooManyPoints) {
   const WrenchSpace refused = BuildWrenchSpace(set, linf);
   EXPECT_FALSE(refused.status.ok);
   EXPECT_NE(refused.status.reason.find("limit"), std::string::npos);
+}
+
+// FacetPlanes::Planes solves the planes four at a time: each must come out as Plane gives it
+// alone, bit for bit, wherever it sits in the batch and whatever sits beside it (a facet
+// through the origin, a repeated vertex, an index out of range), and equal to qhull's plane.
+TEST(FacetPlanes, ABatchGivesEachPlaneAsItIsSolvedAloneAndAsQhullFoundIt) {
+  std::mt19937 rng(11);
+  const ContactSet set = testing::RandomGrasp(rng, 4, ContactModel::kPointWithFriction);
+  const WrenchSpace gws = BuildWrenchSpace(set);
+  ASSERT_TRUE(gws.status.ok) << gws.status.reason;
+  ASSERT_EQ(static_cast<int>(gws.facets.size()), gws.n_planes());
+  const FacetPlanes planes(set);
+  std::vector<FacetVertices> f = gws.facets;
+  const int P = static_cast<int>(f.size());
+  f.push_back({1, 1, 2, 3, 4, 5});                  // dependent: no hyperplane
+  f.push_back({1, 2, 3, 4, 5, planes.n_points()});  // out of range
+  f.insert(f.begin() + 2, f.back());                // a bad one among the first four
+  std::vector<Vector6> n(f.size());
+  std::vector<double> d(f.size());
+  std::unique_ptr<bool[]> ok(new bool[f.size()]);
+  planes.Planes(f.data(), static_cast<int>(f.size()), n.data(), d.data(), ok.get());
+  int through_origin = 0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    Vector6 n1;
+    double d1 = -1;
+    const bool ok1 = planes.Plane(f[i], n1, d1);
+    ASSERT_EQ(ok[i], ok1) << "facet " << i;
+    if (!ok1) continue;
+    EXPECT_EQ(std::memcmp(n[i].data(), n1.data(), sizeof(double) * 6), 0) << "facet " << i;
+    EXPECT_EQ(d[i], d1) << "facet " << i;
+    through_origin += d1 == 0;
+  }
+  EXPECT_FALSE(ok[2]);
+  EXPECT_FALSE(ok[P + 1]);
+  EXPECT_FALSE(ok[P + 2]);
+  EXPECT_GT(through_origin, 0);  // the general elimination was taken too
+  // in reverse order every plane takes another lane
+  std::vector<FacetVertices> r(f.rbegin(), f.rend());
+  std::vector<Vector6> rn(r.size());
+  std::vector<double> rd(r.size());
+  std::unique_ptr<bool[]> rok(new bool[r.size()]);
+  planes.Planes(r.data(), static_cast<int>(r.size()), rn.data(), rd.data(), rok.get());
+  for (size_t i = 0; i < f.size(); ++i) {
+    const size_t j = f.size() - 1 - i;
+    ASSERT_EQ(ok[i], rok[j]);
+    if (ok[i]) {
+      EXPECT_EQ(std::memcmp(n[i].data(), rn[j].data(), sizeof(double) * 6), 0);
+    }
+  }
+  // and against qhull's planes, facet by facet (the inserted bad facet shifted the rest)
+  for (int p = 0; p < P; ++p) {
+    const int i = p < 2 ? p : p + 1;
+    EXPECT_LT((n[i] - gws.normals.row(p).transpose()).cwiseAbs().maxCoeff(), 1e-12) << p;
+    EXPECT_NEAR(d[i], gws.offsets(p), 1e-12) << p;
+  }
 }
 
 }  // namespace
