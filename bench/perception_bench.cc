@@ -1,12 +1,14 @@
 // Perception benchmark: (1) localisation error of B_env over a sweep of the default cuboid's yaw
 // and distance from the camera, printed as a table before (2) the timings per 640x480 frame of the
 // render, the detection (+ pose estimation) at quad_decimate 1, 1.5 and 2, and both together.
+// The last argument --timings-only leaves out (1).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "core/scenario.h"
 #include "perception/environment_model.h"
@@ -121,8 +123,12 @@ BENCHMARK(BM_SenseAndLocalise)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  // --timings-only: the timings without the sweeps before them (a minute of the run)
+  const bool sweeps = !(argc > 1 && std::string(argv[argc - 1]) == "--timings-only");
+  if (!sweeps) --argc;
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   for (float quad_decimate : {1.0f, 1.5f, 2.0f}) {
+    if (!sweeps) break;
     LocalisationSweep(0.0, quad_decimate);
     LocalisationSweep(3.0, quad_decimate);
   }

@@ -12,6 +12,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libsqlite3-dev libcli11-dev libspdlog-dev ffmpeg libpng-dev zlib1g-dev
   libglpk-dev liborocos-kdl-dev clang-format clang libclang-rt-14-dev libplplot-dev plplot-driver-cairo
+  time jq
 )
 
 missing=()

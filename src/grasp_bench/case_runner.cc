@@ -159,7 +159,7 @@ sim::BenchTrialSpec BenchSpecOf(const Case& c, const grasp::GraspRecord& g) {
   return spec;
 }
 
-sim::BenchTrialParams BenchParamsOf(const Case& c) {
+sim::BenchTrialParams TrialParams() {
   sim::BenchTrialParams params;
   params.task = episode::SimGraspTrialRunner().params();
   return params;
@@ -209,7 +209,7 @@ CaseLines RunCase(const Suite& suite, const Case& c,
       SampleIndices(int(candidates.size()), suite.sample_grasps, seed ^ 0x5a4d504c45ULL);
   trialed.insert(sample.begin(), sample.end());
 
-  const sim::BenchTrialParams params = BenchParamsOf(c);
+  const sim::BenchTrialParams params = TrialParams();
   CaseLines lines;
   std::map<int, sim::BenchTrialResult> measured;
   for (const int i : trialed) {

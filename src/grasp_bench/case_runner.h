@@ -17,6 +17,8 @@ CaseLines RunCase(const Suite& suite, const Case& c, const std::vector<grasp::Gr
 
 // The benchmark trial of one grasp of a case as RunCase runs it (for videos of chosen trials).
 sim::BenchTrialSpec BenchSpecOf(const Case& c, const grasp::GraspRecord& g);
-sim::BenchTrialParams BenchParamsOf(const Case& c);
+// The trial parameters, the same for every case: the agent's hand-only trial's
+// (episode::SimGraspTrialRunner).
+sim::BenchTrialParams TrialParams();
 
 }  // namespace wg::grasp_bench

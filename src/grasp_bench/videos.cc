@@ -48,7 +48,7 @@ std::vector<std::string> RecordTrialVideos(
         (std::filesystem::path(out) / "videos" / (c.name + "_grasp_" + std::to_string(id) + ".mp4"))
             .string();
     render::HandTrialVideo video(path, caption);
-    sim::RunBenchTrial(BenchSpecOf(c, g), g, BenchParamsOf(c),
+    sim::RunBenchTrial(BenchSpecOf(c, g), g, TrialParams(),
                        [&video](sim::HandSimulation& hs) { video(hs); });
     video.Close();
     files.push_back(path);

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# The speed and accuracy figures of the README's performance goals, for one build or for two
+# side by side (before and after), measured in one sitting so that the machine's load is the
+# same for both. Prints a Markdown table; asserts nothing about the figures.
+#
+#   scripts/perf_table.sh [--runs N] BUILD_DIR [BUILD_DIR_2]
+#
+# BUILD_DIR is a CMake build directory holding wrenchgrasp and bench/{gws,perception,grasps}_bench.
+# The scenario is scenes/lift_up.yaml, its grasp set generated first when missing (by the
+# first build, into out/grasps, as the README's run command does). The figures:
+#   run           wall time of `run scenes/lift_up.yaml`, median of N (default 5); from its
+#                 reports the medians of B_plan's and B_tkex's wall time (B_tkex with its physics)
+#                 and the final object pose error against the task's goal
+#   start-up      `--help` and `sim scenes/lift_up.yaml --duration 0.1`, median of N
+#   grasp set     bytes per grasp and the open + load of the scenario's set (gws_bench)
+#   perception    render + detection + localisation per frame (perception_bench)
+#   generation    candidates per second on one core (grasps_bench, the default grid's sample)
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+runs=5
+if [ "${1:-}" = "--runs" ]; then runs="$2"; shift 2; fi
+[ $# -ge 1 ] && [ $# -le 2 ] || { sed -n 2,17p "$0" >&2; exit 2; }
+builds=()
+for b in "$@"; do
+  b="$(realpath "$b")"
+  for exe in wrenchgrasp bench/gws_bench bench/perception_bench bench/grasps_bench; do
+    [ -x "$b/$exe" ] || { echo "perf_table: no executable $b/$exe (build it first)" >&2; exit 2; }
+  done
+  builds+=("$b")
+done
+command -v jq >/dev/null || { echo "perf_table: needs jq (Debian package jq)" >&2; exit 2; }
+cd "$root"
+export WRENCHGRASP_DATA_DIR="$root"  # a build of another checkout finds this one's models
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+scene=scenes/lift_up.yaml
+
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+
+# one timed run of "$@": its wall seconds appended to file $1 (the rest of the arguments the
+# command), its stdout left in $tmp/out
+timed() {
+  local file="$1"
+  shift
+  local t0 t1
+  t0=$(date +%s%N)
+  "$@" >"$tmp/out" 2>"$tmp/err" ||
+    { echo "perf_table: '$*' failed:" >&2; tail -n 5 "$tmp/err" >&2; exit 1; }
+  t1=$(date +%s%N)
+  echo "$(((t1 - t0) / 1000))e-6" >>"$file"
+}
+median_of() { printf '%.3f' "$(median <"$1")"; }
+
+# counter NAME of the first benchmark whose name matches the regular expression BM in
+# google-benchmark's console output F (counter F BM NAME), and a benchmark's wall time (bench_ms)
+counter() {
+  awk -v bm="^$2\$" -v name="$3" '$1 ~ bm {
+    for (i = 2; i <= NF; ++i) if (index($i, name "=") == 1) { print substr($i, length(name) + 2); exit }
+  }' "$1"
+}
+bench_ms() { awk -v bm="$2" '$1 == bm {print $2; exit}' "$1"; }
+
+# the scenario's grasp set, made once by the first build
+"${builds[0]}/wrenchgrasp" run "$scene" --report "$tmp/first.json" >/dev/null 2>"$tmp/err" ||
+  { echo "perf_table: the first run failed:" >&2; tail -n 5 "$tmp/err" >&2; exit 1; }
+db="$(jq -r .grasps.database "$tmp/first.json")"
+[ -f "$db" ] || { echo "perf_table: the run names no grasp set ($db)" >&2; exit 1; }
+
+declare -A fig
+# the timed commands take turns, build after build, so that a change in the machine's load
+# during the sitting falls on every build alike (measured in blocks, the first block ran up to
+# 50 % slower, whichever build it was)
+for b in "${builds[@]}"; do "$b/wrenchgrasp" run "$scene" >/dev/null 2>&1; done  # warm caches
+for ((i = 0; i < runs; ++i)); do
+  for k in "${!builds[@]}"; do
+    b="${builds[$k]}"
+    timed "$tmp/run.$k" "$b/wrenchgrasp" run "$scene" --report "$tmp/r.json"
+    jq -r '.timings.behaviours_wall_seconds.B_plan' "$tmp/r.json" >>"$tmp/bplan.$k"
+    jq -r '[.behaviours[] | select(.behaviour == "B_tkex") | .wall_seconds_with_physics] | add' \
+      "$tmp/r.json" >>"$tmp/btkex.$k"
+    fig[$k, pose]=$(jq -r '.physics.final_pose_error |
+      "\(.m * 1000 * 100 | round / 100) mm / \(.deg * 100 | round / 100) deg"' "$tmp/r.json")
+    timed "$tmp/help.$k" "$b/wrenchgrasp" --help
+    timed "$tmp/sim.$k" "$b/wrenchgrasp" sim "$scene" --duration 0.1
+  done
+done
+for k in "${!builds[@]}"; do
+  for f in run bplan btkex help sim; do fig[$k, $f]=$(median_of "$tmp/$f.$k"); done
+done
+for k in "${!builds[@]}"; do
+  b="${builds[$k]}"
+  echo "perf_table: benchmarks of $b" >&2
+  WG_GRASP_DB="$db" "$b/bench/gws_bench" --benchmark_filter=GraspSetLoad \
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true >"$tmp/gws" 2>&1
+  fig[$k, load]=$(awk '$1 ~ /GraspSetLoad.*_median$/ {print $2 " ms wall, " $4 " ms CPU"; exit}' "$tmp/gws")
+  fig[$k, bytes]=$(counter "$tmp/gws" 'BM_GraspSetLoad.*_median' bytes_per_grasp)
+  # builds before --timings-only refuse it and run the sweeps too
+  "$b/bench/perception_bench" --benchmark_filter=SenseAndLocalise --timings-only >"$tmp/perc" 2>&1 ||
+    "$b/bench/perception_bench" --benchmark_filter=SenseAndLocalise >"$tmp/perc" 2>&1
+  fig[$k, perc]=$(printf '%s ms (render %.1f, detect %.1f)' "$(bench_ms "$tmp/perc" BM_SenseAndLocalise)" \
+    "$(counter "$tmp/perc" BM_SenseAndLocalise render_ms)" "$(counter "$tmp/perc" BM_SenseAndLocalise detect_ms)")
+  "$b/bench/grasps_bench" --benchmark_filter='BM_SimulateCandidate/20/0' >"$tmp/gen" 2>&1
+  fig[$k, gen]=$(printf '%.1f' "$(counter "$tmp/gen" 'BM_SimulateCandidate/20/0/.*' items_per_second | sed 's|/s$||')")
+done
+
+row() {  # label, goal, key
+  local line="| $1 | $2 |"
+  for k in "${!builds[@]}"; do line+=" ${fig[$k, $3]} |"; done
+  echo "$line"
+}
+echo "load average at the end: $(cut -d ' ' -f 1-3 /proc/loadavg)"
+echo
+header="| figure | goal |"
+rule="|---|---|"
+for b in "${builds[@]}"; do header+=" \`${b/#$root\//}\` |"; rule+="---|"; done
+echo "$header"
+echo "$rule"
+row "\`run $scene\`, wall s (median of $runs)" "<= 1.0" run
+row "its B_plan, wall s (median)" "" bplan
+row "its B_tkex with physics, wall s (median)" "" btkex
+row "its final object pose error" "<= 2 mm / 0.5 deg" pose
+row "\`--help\`, wall s (median of $runs)" "<= 0.05" help
+row "\`sim $scene --duration 0.1\`, wall s" "<= 0.2" sim
+row "grasp set, bytes per grasp" "<= 4 k" bytes
+row "open + load of the set ($(jq -r .grasps.G "$tmp/first.json") grasps), median of 3" "<= 50 ms" load
+row "render + detect + localise per frame" "<= 10 ms" perc
+row "grasp generation, candidates/s on one core" ">= 100" gen
