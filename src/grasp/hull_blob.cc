@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
+#include <vector>
 
 namespace wg::grasp {
 namespace {
@@ -36,16 +37,27 @@ bool ReadPlane(const std::string& raw, size_t pos, WrenchSpace& gws, int i) {
   return true;
 }
 
-// Whether the reader will rebuild plane i from its facet within kFacetPlaneTolerance.
-bool FacetRebuilds(const FacetPlanes& planes, const WrenchSpace& gws, int i) {
-  const FacetVertices& f = gws.facets[i];
-  for (int id : f)
-    if (id >= kPlaneFollows) return false;
-  Vector6 n;
-  double d = 0;
-  if (!planes.Plane(f, n, d)) return false;
-  return (n - gws.normals.row(i).transpose()).cwiseAbs().maxCoeff() <= kFacetPlaneTolerance &&
-         std::abs(d - gws.offsets(i)) <= kFacetPlaneTolerance && (d == 0) == (gws.offsets(i) == 0);
+// Per plane of gws, whether the reader will rebuild it from its facet within
+// kFacetPlaneTolerance (all of them solved in one batch, as the reader solves them).
+std::vector<bool> FacetsRebuild(const FacetPlanes& planes, const WrenchSpace& gws) {
+  const int P = gws.n_planes();
+  std::vector<bool> rebuilds(P, false);
+  if (!planes.error().empty()) return rebuilds;
+  std::vector<Vector6> n(P);
+  std::vector<double> d(P);
+  std::unique_ptr<bool[]> ok(new bool[P]);
+  planes.Planes(gws.facets.data(), P, n.data(), d.data(), ok.get());
+  for (int i = 0; i < P; ++i) {
+    const FacetVertices& f = gws.facets[i];
+    const bool indexable =
+        std::all_of(f.begin(), f.end(), [](int id) { return id < kPlaneFollows; });
+    rebuilds[i] =
+        indexable && ok[i] &&
+        (n[i] - gws.normals.row(i).transpose()).cwiseAbs().maxCoeff() <= kFacetPlaneTolerance &&
+        std::abs(d[i] - gws.offsets(i)) <= kFacetPlaneTolerance &&
+        (d[i] == 0) == (gws.offsets(i) == 0);
+  }
+  return rebuilds;
 }
 
 std::string Deflate(const std::string& raw) {
@@ -140,10 +152,10 @@ std::string EncodeHullBlob(const ContactSet& contacts, const WrenchSpace& gws) {
   const int P = gws.n_planes();
   std::string raw;
   if (P > 0 && static_cast<int>(gws.facets.size()) == P) {
-    const FacetPlanes planes(contacts);
+    const std::vector<bool> rebuilds = FacetsRebuild(FacetPlanes(contacts), gws);
     raw.push_back(static_cast<char>(kFacets));
     for (int i = 0; i < P; ++i) {
-      if (planes.error().empty() && FacetRebuilds(planes, gws, i)) {
+      if (rebuilds[i]) {
         for (int id : gws.facets[i]) raw.push_back(static_cast<char>(id));
       } else {
         raw.push_back(static_cast<char>(kPlaneFollows));
