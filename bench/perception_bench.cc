@@ -127,10 +127,11 @@ int main(int argc, char** argv) {
   const bool sweeps = !(argc > 1 && std::string(argv[argc - 1]) == "--timings-only");
   if (!sweeps) --argc;
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  for (float quad_decimate : {1.0f, 1.5f, 2.0f}) {
-    if (!sweeps) break;
-    LocalisationSweep(0.0, quad_decimate);
-    LocalisationSweep(3.0, quad_decimate);
+  if (sweeps) {
+    for (float quad_decimate : {1.0f, 1.5f, 2.0f}) {
+      LocalisationSweep(0.0, quad_decimate);
+      LocalisationSweep(3.0, quad_decimate);
+    }
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -358,12 +358,6 @@ FacetPlanes::FacetPlanes(const ContactSet& set, const GwsOptions& options)
   scale_ = points_.colwise().norm().maxCoeff();
 }
 
-bool FacetPlanes::Plane(const FacetVertices& f, Vector6& n, double& d) const {
-  bool ok = false;
-  Planes(&f, 1, &n, &d, &ok);
-  return ok;
-}
-
 void FacetPlanes::Planes(const FacetVertices* f, int count, Vector6* n, double* d, bool* ok) const {
   // column 0 is the origin (L1Points): its facets have d = 0 and need the general elimination;
   // the others go four at a time through V x = 1, n = x / |x|, d = 1 / |x| (partial pivoting,

@@ -89,14 +89,12 @@ class FacetPlanes {
   const std::string& error() const { return error_; }
   int n_points() const { return static_cast<int>(points_.cols()); }
   double torque_scale() const { return torque_scale_; }
-  // The plane n.s <= d through the six points `f`: unit n, oriented so that the points' centroid
-  // is inside, d snapped to 0 as BuildWrenchSpace snaps it. Found as the null vector of the 6 x 7
-  // system [p_k^T, -1] [n; d] = 0, so equal to qhull's plane through the same points to
-  // round-off when the six are well apart. False when an index is out of range or the points
-  // span no hyperplane.
-  bool Plane(const FacetVertices& f, Eigen::Matrix<double, 6, 1>& n, double& d) const;
-  // Plane for each of f[0 .. count): n[i], d[i] and ok[i] its result, the same bit for bit as
-  // Plane's; several at a time, which is how a grasp set loads fast.
+  // For each i < count, the plane n[i].s <= d[i] through the six points f[i]: unit n, oriented so
+  // that the points' centroid is inside, d snapped to 0 as BuildWrenchSpace snaps it. Found as the
+  // null vector of the 6 x 7 system [p_k^T, -1] [n; d] = 0, so equal to qhull's plane through the
+  // same points to round-off when the six are well apart. ok[i] is false when an index is out of
+  // range or the points span no hyperplane. Solved four at a time (how a grasp set loads fast),
+  // each plane bit for bit as it comes out alone.
   void Planes(const FacetVertices* f, int count, Eigen::Matrix<double, 6, 1>* n, double* d,
               bool* ok) const;
 

@@ -297,8 +297,8 @@ TEST(WrenchSpace, LInfinityContainsL1AndRefusesTooManyPoints) {
   EXPECT_NE(refused.status.reason.find("limit"), std::string::npos);
 }
 
-// FacetPlanes::Planes solves the planes four at a time: each must come out as Plane gives it
-// alone, bit for bit, wherever it sits in the batch and whatever sits beside it (a facet
+// FacetPlanes::Planes solves the planes four at a time: each must come out as it does alone (a
+// batch of one), bit for bit, wherever it sits in the batch and whatever sits beside it (a facet
 // through the origin, a repeated vertex, an index out of range), and equal to qhull's plane.
 TEST(FacetPlanes, ABatchGivesEachPlaneAsItIsSolvedAloneAndAsQhullFoundIt) {
   std::mt19937 rng(11);
@@ -320,7 +320,8 @@ TEST(FacetPlanes, ABatchGivesEachPlaneAsItIsSolvedAloneAndAsQhullFoundIt) {
   for (size_t i = 0; i < f.size(); ++i) {
     Vector6 n1;
     double d1 = -1;
-    const bool ok1 = planes.Plane(f[i], n1, d1);
+    bool ok1 = false;
+    planes.Planes(&f[i], 1, &n1, &d1, &ok1);
     ASSERT_EQ(ok[i], ok1) << "facet " << i;
     if (!ok1) continue;
     EXPECT_EQ(std::memcmp(n[i].data(), n1.data(), sizeof(double) * 6), 0) << "facet " << i;
