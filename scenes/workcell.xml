@@ -35,7 +35,9 @@
   <worldbody>
     <light name="key" directional="true" pos="1 -1 3" dir="-0.3 0.4 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
     <light name="fill" directional="true" pos="-1 1 3" dir="0.3 -0.2 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
-    <geom name="floor" class="static" type="plane" size="3 3 0.05" material="floor_mat"/>
+    <!-- a plane's third size is only the spacing of the grid it is drawn as: 0.5 m draws the same
+         picture as 0.05 m under these directional lights, with 144 quads instead of 14,400 -->
+    <geom name="floor" class="static" type="plane" size="3 3 0.5" material="floor_mat"/>
     <geom name="wall_back" class="static" type="box" pos="-1.0 0 1.25" size="0.02 2.0 1.25" material="wall_mat"/>
     <geom name="wall_side" class="static" type="box" pos="0.3 1.3 1.25" size="1.5 0.02 1.25" material="wall_mat"/>
     <geom name="pedestal" class="static" type="box" pos="0 0 0.39" size="0.15 0.15 0.39" rgba="0.35 0.35 0.4 1"/>

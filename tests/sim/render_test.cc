@@ -1,11 +1,15 @@
 // Offscreen rendering of the default scenario: the camera image is not blank and libapriltag
-// detects every marker that faces the camera.
+// detects every marker that faces the camera. The renderer draws planes after the other geoms
+// (render/scene_renderer.cc): the picture must not depend on where the model lists its floor.
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <set>
+#include <string>
 
 #include "core/scenario.h"
 #include "render/scene_renderer.h"
@@ -62,6 +66,52 @@ TEST(Render, DefaultSceneIsNotBlankAndFacingMarkersAreDetected) {
     }
   }
   EXPECT_GE(facing, 2);
+}
+
+// A red floor, a green box standing on it and a camera looking straight down at the box.
+std::string FloorAndBox(bool floor_first) {
+  const std::string floor = R"(<geom name="floor" type="plane" size="1 1 0.05" rgba="1 0 0 1"/>)";
+  const std::string box =
+      R"(<geom name="box" type="box" pos="0 0 0.1" size="0.1 0.1 0.1" rgba="0 1 0 1"/>)";
+  return R"(<mujoco><visual><global offwidth="64" offheight="64"/><quality shadowsize="0"/>
+    <headlight ambient="1 1 1" diffuse="0 0 0" specular="0 0 0"/></visual><worldbody>)" +
+         (floor_first ? floor + box : box + floor) +
+         R"(<camera name="down" pos="0 0 1" xyaxes="1 0 0 0 1 0" fovy="60"/></worldbody></mujoco>)";
+}
+
+core::Image RenderFloorAndBox(bool floor_first) {
+  char error[500] = "";
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const std::string xml = FloorAndBox(floor_first);
+  EXPECT_EQ(mj_makeEmptyFileVFS(&vfs, "scene.xml", int(xml.size())), 0);
+  std::memcpy(vfs.filedata[vfs.nfile - 1], xml.data(), xml.size());
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML("scene.xml", &vfs, error, 500),
+                                                 mj_deleteModel);
+  mj_deleteVFS(&vfs);
+  EXPECT_TRUE(m) << error;
+  if (!m) return core::Image(1, 1, 3);
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
+  mj_forward(m.get(), d.get());
+  render::SceneRenderer renderer(m.get(), 64, 64);
+  return renderer.Render(d.get(), "down");
+}
+
+TEST(Render, APlaneDrawnLastStaysBehindWhatStandsOnIt) {
+  for (bool floor_first : {true, false}) {
+    SCOPED_TRACE(floor_first ? "floor listed first" : "floor listed last");
+    const core::Image image = RenderFloorAndBox(floor_first);
+    ASSERT_EQ(image.width, 64);
+    // the box's top covers the middle (a 0.2 m square seen from 0.8 m at 60 deg: 25 pixels), the
+    // floor the corners
+    const std::uint8_t* centre = image.Row(32) + 3 * 32;
+    const std::uint8_t* corner = image.Row(2) + 3 * 2;
+    EXPECT_LT(centre[0], 50);
+    EXPECT_GT(centre[1], 200);
+    EXPECT_GT(corner[0], 200);
+    EXPECT_LT(corner[1], 50);
+  }
+  EXPECT_EQ(RenderFloorAndBox(true).data, RenderFloorAndBox(false).data);
 }
 
 }  // namespace
