@@ -38,8 +38,14 @@
     <!-- a plane's third size is only the spacing of the grid it is drawn as: 0.5 m draws the same
          picture as 0.05 m under these directional lights, with 144 quads instead of 14,400 -->
     <geom name="floor" class="static" type="plane" size="3 3 0.5" material="floor_mat"/>
-    <geom name="wall_back" class="static" type="box" pos="-1.0 0 1.25" size="0.02 2.0 1.25" material="wall_mat"/>
-    <geom name="wall_side" class="static" type="box" pos="0.3 1.3 1.25" size="1.5 0.02 1.25" material="wall_mat"/>
+    <!-- the walls are planes facing into the room, each a half-space to MuJoCo and FCL: the arm
+         cannot reach past their ends. As thin boxes their bounding spheres (2.4 and 1.9 m) took
+         in the whole robot, and MuJoCo ran 44 box tests against them every step for no contact:
+         17 of the composed model's 90 us per step. -->
+    <geom name="wall_back" class="static" type="plane" pos="-0.98 0 1.25" quat="0.7071068 0 0.7071068 0"
+          size="1.25 2.0 0.5" material="wall_mat"/>
+    <geom name="wall_side" class="static" type="plane" pos="0.3 1.28 1.25" quat="0.7071068 0.7071068 0 0"
+          size="1.5 1.25 0.5" material="wall_mat"/>
     <geom name="pedestal" class="static" type="box" pos="0 0 0.39" size="0.15 0.15 0.39" rgba="0.35 0.35 0.4 1"/>
     <geom name="table_top" class="static" type="box" pos="0.62 0 0.725" size="0.35 0.5 0.025" material="table_mat"
           solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="8" conaffinity="3"/>

@@ -6,8 +6,10 @@
 #   scripts/perf_table.sh [--runs N] BUILD_DIR [BUILD_DIR_2]
 #
 # BUILD_DIR is a CMake build directory holding wrenchgrasp and bench/{gws,perception,grasps}_bench.
-# The scenario is scenes/lift_up.yaml, its grasp set generated first when missing (by the
-# first build, into out/grasps, as the README's run command does). The figures:
+# Each build runs on its own checkout's scenes and models (the source directory in its
+# CMakeCache.txt), so that a change to the workcell counts where it was made. The scenario is
+# scenes/lift_up.yaml, its grasp set generated first when missing (by the first build, into this
+# checkout's out/grasps, as the README's run command does). The figures:
 #   run           wall time of `run scenes/lift_up.yaml`, median of N (default 5); from its
 #                 reports the medians of B_plan's and B_tkex's wall time (B_tkex with its physics)
 #                 and the final object pose error against the task's goal
@@ -20,17 +22,19 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 runs=5
 if [ "${1:-}" = "--runs" ]; then runs="$2"; shift 2; fi
 [ $# -ge 1 ] && [ $# -le 2 ] || { sed -n 2,17p "$0" >&2; exit 2; }
-builds=()
+builds=() sources=()
 for b in "$@"; do
   b="$(realpath "$b")"
   for exe in wrenchgrasp bench/gws_bench bench/perception_bench bench/grasps_bench; do
     [ -x "$b/$exe" ] || { echo "perf_table: no executable $b/$exe (build it first)" >&2; exit 2; }
   done
-  builds+=("$b")
+  src="$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$b/CMakeCache.txt" 2>/dev/null)"
+  [ -f "$src/scenes/lift_up.yaml" ] ||
+    { echo "perf_table: $b/CMakeCache.txt names no checkout with scenes/lift_up.yaml" >&2; exit 2; }
+  builds+=("$b") sources+=("$src")
 done
 command -v jq >/dev/null || { echo "perf_table: needs jq (Debian package jq)" >&2; exit 2; }
 cd "$root"
-export WRENCHGRASP_DATA_DIR="$root"  # a build of another checkout finds this one's models
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 scene=scenes/lift_up.yaml
@@ -60,8 +64,16 @@ counter() {
 }
 bench_ms() { awk -v bm="$2" '$1 == bm {print $2; exit}' "$1"; }
 
+# build k's wrenchgrasp on its own checkout's models and scenes: wg K ARGS..., the scenario's path
+# in ARGS written $scene and given as build k's
+wg() {
+  local k="$1"
+  shift
+  WRENCHGRASP_DATA_DIR="${sources[$k]}" "${builds[$k]}/wrenchgrasp" "${@/#$scene/${sources[$k]}/$scene}"
+}
+
 # the scenario's grasp set, made once by the first build
-"${builds[0]}/wrenchgrasp" run "$scene" --report "$tmp/first.json" >/dev/null 2>"$tmp/err" ||
+wg 0 run "$scene" --report "$tmp/first.json" >/dev/null 2>"$tmp/err" ||
   { echo "perf_table: the first run failed:" >&2; tail -n 5 "$tmp/err" >&2; exit 1; }
 db="$(jq -r .grasps.database "$tmp/first.json")"
 [ -f "$db" ] || { echo "perf_table: the run names no grasp set ($db)" >&2; exit 1; }
@@ -70,18 +82,17 @@ declare -A fig
 # the timed commands take turns, build after build, so that a change in the machine's load
 # during the sitting falls on every build alike (measured in blocks, the first block ran up to
 # 50 % slower, whichever build it was)
-for b in "${builds[@]}"; do "$b/wrenchgrasp" run "$scene" >/dev/null 2>&1; done  # warm caches
+for k in "${!builds[@]}"; do wg "$k" run "$scene" >/dev/null 2>&1; done  # warm caches
 for ((i = 0; i < runs; ++i)); do
   for k in "${!builds[@]}"; do
-    b="${builds[$k]}"
-    timed "$tmp/run.$k" "$b/wrenchgrasp" run "$scene" --report "$tmp/r.json"
+    timed "$tmp/run.$k" wg "$k" run "$scene" --report "$tmp/r.json"
     jq -r '.timings.behaviours_wall_seconds.B_plan' "$tmp/r.json" >>"$tmp/bplan.$k"
     jq -r '[.behaviours[] | select(.behaviour == "B_tkex") | .wall_seconds_with_physics] | add' \
       "$tmp/r.json" >>"$tmp/btkex.$k"
     fig[$k, pose]=$(jq -r '.physics.final_pose_error |
       "\(.m * 1000 * 100 | round / 100) mm / \(.deg * 100 | round / 100) deg"' "$tmp/r.json")
-    timed "$tmp/help.$k" "$b/wrenchgrasp" --help
-    timed "$tmp/sim.$k" "$b/wrenchgrasp" sim "$scene" --duration 0.1
+    timed "$tmp/help.$k" wg "$k" --help
+    timed "$tmp/sim.$k" wg "$k" sim "$scene" --duration 0.1
   done
 done
 for k in "${!builds[@]}"; do

@@ -67,7 +67,7 @@ core::ObjectSpec Plate(int id, double tag) {
   m.face = "+z";
   m.X_OM = core::MarkerPoseOnFace("+z", plate.size, "test", "plate");
   plate.markers.push_back(m);
-  plate.X_WO.translation() = Eigen::Vector3d(0, 2.5, 0.5);  // out of view until placed
+  plate.X_WO.translation() = Eigen::Vector3d(0, -1.5, 0.5);  // out of view until placed
   return plate;
 }
 
@@ -84,7 +84,7 @@ TEST(PerceptionRender, FrameConventionsPinned) {
   const core::ObjectSpec& plate = *sim.scenario().FindObject("plate");
   // the default box stands on the camera's axis: move it out of the way
   SetObjectPose(sim, "box",
-                core::MakePose(Eigen::Vector3d(0, 2.5, 0.2), Eigen::Quaterniond::Identity()));
+                core::MakePose(Eigen::Vector3d(0, -1.5, 0.2), Eigen::Quaterniond::Identity()));
 
   // oblique views: a fronto-parallel single tag leaves its tilt weakly constrained (measured
   // 0.6-0.8 deg), which is the estimator's limit, not a convention error
@@ -135,7 +135,7 @@ TEST(PerceptionRender, PrincipalPointConventionPinned) {
   const core::Pose X_WC = receptor.CameraPose(sim.data());
   const core::ObjectSpec& plate = *sim.scenario().FindObject("plate");
   SetObjectPose(sim, "box",
-                core::MakePose(Eigen::Vector3d(0, 2.5, 0.2), Eigen::Quaterniond::Identity()));
+                core::MakePose(Eigen::Vector3d(0, -1.5, 0.2), Eigen::Quaterniond::Identity()));
   const int cam = mj_name2id(sim.model(), mjOBJ_CAMERA, s.camera.name.c_str());
   const double configured = render::CameraReceptorConfig().principal_point_shift;
   const double shifts[] = {configured, configured == 0.0 ? -0.5 : 0.0};
