@@ -1,5 +1,5 @@
-// A scenario whose object starts inside the table, below the floor or inside another object is bad
-// input naming the object and what it is inside; every shipped scenario starts clear.
+// A scenario whose object starts inside the table, below the floor, behind a wall or inside another
+// object is bad input naming the object and what it is inside; every shipped scenario starts clear.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -40,6 +40,18 @@ TEST(SceneSanity, AnObjectBelowTheFloorIsRejected) {
   s.objects[0].X_WO.translation() = Eigen::Vector3d(1.5, 0.5, -0.05);
   const std::string error = ErrorOf(s);
   EXPECT_NE(error.find("floor"), std::string::npos) << error;
+}
+
+// the walls are half-spaces (scenes/workcell.xml): behind one is inside it, however far
+TEST(SceneSanity, AnObjectBehindAWallIsRejected) {
+  for (const auto& [where, wall] : {std::pair{Eigen::Vector3d(0.3, 1.6, 0.2), "wall_side"},
+                                    std::pair{Eigen::Vector3d(-2.5, 0, 0.2), "wall_back"}}) {
+    core::Scenario s = LiftUp();
+    s.objects[0].X_WO.translation() = where;
+    const std::string error = ErrorOf(s);
+    EXPECT_NE(error.find("objects[0].pose: object 'box' starts"), std::string::npos) << error;
+    EXPECT_NE(error.find(wall), std::string::npos) << error;
+  }
 }
 
 TEST(SceneSanity, OverlappingObjectsAreRejected) {
