@@ -1,28 +1,34 @@
 #include "perception/marker_pose.h"
 
-#include <apriltag/apriltag.h>
-#include <apriltag/apriltag_pose.h>
-#include <apriltag/common/matd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <opencv2/calib3d.hpp>
 #include <stdexcept>
+#include <vector>
 
 namespace wg::perception {
 namespace {
 
-// Layout of libapriltag's matd_t (two unsigned ints, then a flexible array of doubles) with fixed
-// storage for a 3x3 matrix, so that a homography can be handed back to libapriltag without
-// matd_create (Debian's libapriltag.so does not export the matd_* functions).
-struct Matd3x3 {
-  unsigned int nrows = 3, ncols = 3;
-  double data[9];
-};
+// The tag's corners in frame A (libapriltag's tag frame), in libapriltag's detection order,
+// which is the order OpenCV's IPPE for squares expects.
+std::vector<cv::Point3d> CornersInA(double tag_size) {
+  const double h = 0.5 * tag_size;
+  return {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+}
 
-// Releases a matrix libapriltag allocated: matd_create makes one calloc block and matd_destroy
-// is free(), but matd_destroy is not exported by Debian's library.
-void FreeMatd(matd_t* m) { std::free(m); }
+// libapriltag's object-space error of a pose: the summed squared distance of each corner, posed
+// in K, from the line of sight through its detected pixel [m^2].
+double ObjectSpaceError(const core::Pose& X_KA, const std::vector<cv::Point3d>& corners_A,
+                        const TagDetection& d, const core::CameraIntrinsics& k) {
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d ray((d.corners[i].x() - k.cx) / k.fx, (d.corners[i].y() - k.cy) / k.fy,
+                              1);
+    const Eigen::Vector3d p = X_KA * Eigen::Vector3d(corners_A[i].x, corners_A[i].y, 0);
+    sum += (p - ray * ray.dot(p) / ray.squaredNorm()).squaredNorm();
+  }
+  return sum;
+}
 
 Eigen::Matrix3d Rx180() { return Eigen::Vector3d(1, -1, -1).asDiagonal(); }
 
@@ -69,40 +75,32 @@ MarkerObservation EstimateMarkerPose(const TagDetection& detection, double tag_s
   if (!(tag_size > 0)) throw std::invalid_argument("EstimateMarkerPose: tag_size must be > 0");
   if (!(k.fx > 0) || !(k.fy > 0)) throw std::invalid_argument("EstimateMarkerPose: bad intrinsics");
 
-  // rebuild the libapriltag detection the estimator reads (corners and homography)
-  Matd3x3 H;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) H.data[r * 3 + c] = detection.H(r, c);
-  apriltag_detection_t det{};
-  det.id = detection.id;
-  det.hamming = detection.hamming;
-  det.decision_margin = float(detection.decision_margin);
-  det.H = reinterpret_cast<matd_t*>(&H);
-  det.c[0] = detection.center.x();
-  det.c[1] = detection.center.y();
-  for (int i = 0; i < 4; ++i) {
-    det.p[i][0] = detection.corners[i].x();
-    det.p[i][1] = detection.corners[i].y();
-  }
-  apriltag_detection_info_t info{&det, tag_size, k.fx, k.fy, k.cx, k.cy};
-  apriltag_pose_t pose{nullptr, nullptr};
-  MarkerObservation obs;
-  obs.object_space_error = estimate_tag_pose(&info, &pose);
+  // IPPE for squares (OpenCV): the analytic pose of a planar square from its four corners, the
+  // better of its two solutions by reprojection error. libapriltag's estimate_tag_pose (50 steps
+  // of orthogonal iteration from each of two starts) took 0.7-1.1 ms a tag, IPPE tens of
+  // microseconds, with the same accuracy over the localisation sweep (perception_bench: mean
+  // 0.756 against 0.754 mm and 0.096 deg for both, worst 2.01 mm both, 0.238 against 0.231 deg).
+  const std::vector<cv::Point3d> corners_A = CornersInA(tag_size);
+  std::vector<cv::Point2d> pixels(4);
+  for (int i = 0; i < 4; ++i) pixels[i] = {detection.corners[i].x(), detection.corners[i].y()};
+  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  cv::Vec3d rvec, tvec;
+  cv::solvePnP(corners_A, pixels, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE);
+  cv::Matx33d R_cv;
+  cv::Rodrigues(rvec, R_cv);
   Eigen::Matrix3d R;
   Eigen::Vector3d t;
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) R(r, c) = MATD_EL(pose.R, r, c);
-    t(r) = MATD_EL(pose.t, r, 0);
+    for (int c = 0; c < 3; ++c) R(r, c) = R_cv(r, c);
+    t(r) = tvec[r];
   }
-  FreeMatd(pose.R);
-  FreeMatd(pose.t);
-
-  // orthogonal iteration returns a rotation up to rounding; re-orthonormalise so that the pose
-  // algebra downstream (inverse = transpose) stays exact
+  // the rotation is orthonormal up to rounding; re-orthonormalise so that the pose algebra
+  // downstream (inverse = transpose) stays exact
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   R = svd.matrixU() * svd.matrixV().transpose();
   if (R.determinant() < 0) R = -R;  // cannot happen for a valid estimate; keep R proper anyway
 
+  MarkerObservation obs;
   obs.id = detection.id;
   obs.size = tag_size;
   obs.X_KA.linear() = R;
@@ -111,12 +109,10 @@ MarkerObservation EstimateMarkerPose(const TagDetection& detection, double tag_s
   obs.hamming = detection.hamming;
   obs.decision_margin = detection.decision_margin;
   obs.viewing_angle = ViewingAngle(obs.X_WM, X_WC.translation());
-  // the object points of libapriltag's corners in frame A, in detection order
-  const double s = 0.5 * tag_size;
-  const Eigen::Vector3d corners_A[4] = {{-s, s, 0}, {s, s, 0}, {s, -s, 0}, {-s, -s, 0}};
+  obs.object_space_error = ObjectSpaceError(obs.X_KA, corners_A, detection, k);
   double sum2 = 0;
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p_K = obs.X_KA * corners_A[i];
+    const Eigen::Vector3d p_K = obs.X_KA * Eigen::Vector3d(corners_A[i].x, corners_A[i].y, 0);
     sum2 += p_K.z() > 1e-9 ? (Project(k, p_K) - detection.corners[i]).squaredNorm() : 1e6;
   }
   obs.reprojection_error = std::sqrt(sum2 / 4);

@@ -10,7 +10,8 @@
 //      z into the tag (away from a viewer in front of it).
 //   M  the project's marker frame (core::MarkerSpec): x right, y up as printed, z out of the face.
 //      X_AM = rotation of 180 deg about x.
-// So X_WM = X_WC * X_CK * X_KA * X_AM with X_KA from libapriltag's estimate_tag_pose.
+// So X_WM = X_WC * X_CK * X_KA * X_AM, X_KA from the tag's four corners (OpenCV's IPPE for
+// squares).
 #pragma once
 
 #include <Eigen/Core>
@@ -48,11 +49,11 @@ struct MarkerObservation {
   int id = -1;
   double size = 0;  // black-square edge [m] used for the pose
   core::Pose X_WM = core::Pose::Identity();
-  core::Pose X_KA = core::Pose::Identity();  // libapriltag's raw output, for diagnostics
+  core::Pose X_KA = core::Pose::Identity();  // the tag frame A in K, for diagnostics
   int hamming = 0;
   double decision_margin = 0;
   double viewing_angle = 0;       // [rad], see ViewingAngle, from the estimated X_WM
-  double object_space_error = 0;  // estimate_tag_pose's object-space error [m^2]
+  double object_space_error = 0;  // libapriltag's measure of the pose's fit [m^2]
   double reprojection_error =
       0;  // RMS distance [px] of the 4 reprojected corners to the detected ones
   TagDetection detection;

@@ -40,8 +40,8 @@ struct TagDetection {
   // with the tag frame x right and y down as printed, i.e. bottom-left, bottom-right, top-right,
   // top-left of the printed tag.
   std::array<Eigen::Vector2d, 4> corners;
-  // libapriltag's homography from the ideal tag (corners at (+-1, +-1)) to pixels; the pose
-  // estimator starts from it.
+  // libapriltag's homography from the ideal tag (corners at (+-1, +-1)) to pixels (diagnostics:
+  // the pose comes from the corners, perception/marker_pose.h)
   Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
 };
 

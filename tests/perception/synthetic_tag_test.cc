@@ -130,5 +130,35 @@ TEST(SyntheticTag, EstimatorRejectsCallerBugs) {
   EXPECT_THROW(EstimateMarkerPose(d, 0.04, k, core::Pose::Identity()), std::invalid_argument);
 }
 
+// Corners projected exactly from a known pose X_KA: the estimate gives that pose back, with no
+// reprojection or object-space error; a corner moved by 2 px shows in both errors.
+TEST(MarkerPose, ExactCornersGiveThePoseBack) {
+  const core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(640, 480, 30);
+  const double size = 0.045, h = 0.5 * size;
+  const auto Rot = [](const Eigen::Vector3d& axis, double angle) {
+    return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  };
+  const Eigen::Vector3d corners_A[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+  const core::Pose poses[] = {
+      MakeX({0, 0, 0.8}, Eigen::Matrix3d::Identity()),
+      MakeX({0.05, -0.03, 0.9}, Rot(Eigen::Vector3d::UnitX(), 40 * kDeg)),
+      MakeX({-0.1, 0.08, 0.7}, Rot(Eigen::Vector3d(1, 2, 0.5).normalized(), 55 * kDeg)),
+      MakeX({0.02, 0.1, 1.1}, Rot(Eigen::Vector3d(-0.3, 1, 0.2).normalized(), -65 * kDeg))};
+  for (const core::Pose& X_KA : poses) {
+    TagDetection d;
+    d.id = 3;
+    for (int i = 0; i < 4; ++i) d.corners[i] = Project(k, X_KA * corners_A[i]);
+    const MarkerObservation obs = EstimateMarkerPose(d, size, k, core::Pose::Identity());
+    EXPECT_LT((obs.X_KA.translation() - X_KA.translation()).norm(), 1e-9);
+    EXPECT_LT((obs.X_KA.linear() - X_KA.linear()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(obs.reprojection_error, 1e-6);
+    EXPECT_LT(obs.object_space_error, 1e-15);
+    d.corners[2].x() += 2;
+    const MarkerObservation moved = EstimateMarkerPose(d, size, k, core::Pose::Identity());
+    EXPECT_GT(moved.reprojection_error, 0.1);
+    EXPECT_GT(moved.object_space_error, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace wg::perception
