@@ -16,18 +16,21 @@ std::vector<cv::Point3d> CornersInA(double tag_size) {
   return {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
 }
 
-// libapriltag's object-space error of a pose: the summed squared distance of each corner, posed
-// in K, from the line of sight through its detected pixel [m^2].
-double ObjectSpaceError(const core::Pose& X_KA, const std::vector<cv::Point3d>& corners_A,
-                        const TagDetection& d, const core::CameraIntrinsics& k) {
-  double sum = 0;
+// How well a pose X_KA fits the detected corners, each corner posed in K once: libapriltag's
+// object-space error (the summed squared distance of the posed corners from the lines of sight
+// through their pixels [m^2]) and the RMS reprojection error [px].
+void FitErrors(const core::Pose& X_KA, const std::vector<cv::Point3d>& corners_A,
+               const TagDetection& d, const core::CameraIntrinsics& k, MarkerObservation& obs) {
+  double object_space = 0, pixels2 = 0;
   for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p_K = X_KA * Eigen::Vector3d(corners_A[i].x, corners_A[i].y, 0);
     const Eigen::Vector3d ray((d.corners[i].x() - k.cx) / k.fx, (d.corners[i].y() - k.cy) / k.fy,
                               1);
-    const Eigen::Vector3d p = X_KA * Eigen::Vector3d(corners_A[i].x, corners_A[i].y, 0);
-    sum += (p - ray * ray.dot(p) / ray.squaredNorm()).squaredNorm();
+    object_space += (p_K - ray * ray.dot(p_K) / ray.squaredNorm()).squaredNorm();
+    pixels2 += p_K.z() > 1e-9 ? (Project(k, p_K) - d.corners[i]).squaredNorm() : 1e6;
   }
-  return sum;
+  obs.object_space_error = object_space;
+  obs.reprojection_error = std::sqrt(pixels2 / 4);
 }
 
 Eigen::Matrix3d Rx180() { return Eigen::Vector3d(1, -1, -1).asDiagonal(); }
@@ -109,13 +112,7 @@ MarkerObservation EstimateMarkerPose(const TagDetection& detection, double tag_s
   obs.hamming = detection.hamming;
   obs.decision_margin = detection.decision_margin;
   obs.viewing_angle = ViewingAngle(obs.X_WM, X_WC.translation());
-  obs.object_space_error = ObjectSpaceError(obs.X_KA, corners_A, detection, k);
-  double sum2 = 0;
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p_K = obs.X_KA * Eigen::Vector3d(corners_A[i].x, corners_A[i].y, 0);
-    sum2 += p_K.z() > 1e-9 ? (Project(k, p_K) - detection.corners[i]).squaredNorm() : 1e6;
-  }
-  obs.reprojection_error = std::sqrt(sum2 / 4);
+  FitErrors(obs.X_KA, corners_A, detection, k, obs);
   obs.detection = detection;
   return obs;
 }
