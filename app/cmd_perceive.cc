@@ -30,6 +30,7 @@ struct PerceiveOptions {
   double noise = 0;
   std::optional<std::uint64_t> seed;
   float decimate = 1.0f;
+  float search_decimate = perception::DetectorConfig().search_decimate;
 };
 
 nlohmann::json PoseJson(const core::Pose& X) {
@@ -91,7 +92,7 @@ int RunPerceive(const PerceiveOptions& o) {
   config.noise_sigma = o.noise;
   config.seed = o.seed ? *o.seed : std::uint64_t(scenario.seed);
   config.detector.quad_decimate = o.decimate;
-  if (o.decimate < 1) throw core::InputError("--decimate", "", "must be >= 1");
+  config.detector.search_decimate = o.search_decimate;
   render::CameraReceptor receptor(sim.model(), scenario, config);
   const render::CameraFrame frame = receptor.Sense(sim.data());
   const perception::EnvironmentModel env =
@@ -214,6 +215,12 @@ void RegisterPerceive(CLI::App& root, Registry& registry) {
   sub->add_option("--decimate", o->decimate,
                   "libapriltag quad_decimate (default 1: full resolution; at most 8, beyond which "
                   "a 640 x 480 image has too few pixels left for a tag)")
+      ->check(FiniteIn(1, 8));
+  sub->add_option("--search-decimate", o->search_decimate,
+                  "Search for tags on the image decimated by this factor, then find each one's "
+                  "corners at --decimate in a window around it (default 2: half the time of one "
+                  "full-resolution pass on the default camera; a tag too small for the search is "
+                  "missed). At most --decimate: one pass at --decimate")
       ->check(FiniteIn(1, 8));
   registry.emplace_back(sub, [o] { return RunPerceive(*o); });
 }

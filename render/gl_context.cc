@@ -19,6 +19,7 @@ struct Osmesa {
   decltype(&::OSMesaCreateContextExt) create_context_ext = nullptr;
   decltype(&::OSMesaMakeCurrent) make_current = nullptr;
   decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&::glFinish) finish = nullptr;
 };
 
 template <typename F>
@@ -38,6 +39,7 @@ const Osmesa& LoadOsmesa() {
     Bind(library, "OSMesaCreateContextExt", &o.create_context_ext);
     Bind(library, "OSMesaMakeCurrent", &o.make_current);
     Bind(library, "OSMesaDestroyContext", &o.destroy_context);
+    Bind(library, "glFinish", &o.finish);
     return o;
   }();
   return osmesa;
@@ -68,6 +70,11 @@ void GlContext::MakeCurrent() {
   if (!LoadOsmesa().make_current(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
                                  impl_->height))
     throw std::runtime_error("OSMesa: cannot make the GL context current");
+}
+
+const unsigned char* GlContext::Finish() {
+  LoadOsmesa().finish();
+  return impl_->buffer.data();
 }
 
 }  // namespace wg::render

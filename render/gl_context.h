@@ -16,6 +16,10 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
   void MakeCurrent();
+  // Waits for the context's rendering to the window framebuffer to end and returns that
+  // framebuffer: width x height RGBA pixels, bottom row first (OSMesa copies it into its backing
+  // buffer on glFinish). Valid until the next draw.
+  const unsigned char* Finish();
 
  private:
   struct Impl;

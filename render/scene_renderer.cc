@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace wg::render {
@@ -17,9 +18,13 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
   mjv_defaultPerturb(&perturb_);
   mjv_makeScene(m, &scene_, 4000);
   mjr_makeContext(m, &context_, mjFONTSCALE_150);
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  if (context_.currentBuffer != mjFB_OFFSCREEN)
-    throw std::runtime_error("offscreen buffer unavailable");
+  // MuJoCo's offscreen framebuffer is the model's offwidth x offheight (1280 x 960 in the
+  // workcell), and llvmpipe clears and bins all of it every frame; OSMesa's own buffer, the GL
+  // window, is the image's size (default 640 x 480 camera, single-threaded llvmpipe: 9.7-11.6 ->
+  // 8.5-9.9 ms a frame, four interleaved rounds).
+  mjr_setBuffer(mjFB_WINDOW, &context_);
+  if (context_.currentBuffer != mjFB_WINDOW)
+    throw std::runtime_error("OSMesa's framebuffer unavailable as MuJoCo's window");
   rgb_.resize(size_t(width) * height * 3);
 }
 
@@ -72,8 +77,12 @@ core::Image SceneRenderer::Render(const mjData* d, const std::string& camera,
   if (!options.overlay.empty())
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, options.overlay.c_str(), nullptr,
                 &context_);
-  mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
-  // glReadPixels rows are bottom-up: flip into top-down rows
+  // The window's RGBA pixels as they are, instead of glReadPixels into RGB: Mesa's
+  // per-pixel RGBA -> RGB repacking was a fifth of the main thread's time per frame.
+  const cv::Mat rgba(height_, width_, CV_8UC4, const_cast<unsigned char*>(gl_.Finish()));
+  cv::Mat rgb(height_, width_, CV_8UC3, rgb_.data());
+  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
+  // GL rows are bottom-up: flip into top-down rows
   core::Image image(width_, height_, 3);
   const size_t row = size_t(width_) * 3;
   for (int y = 0; y < height_; ++y)

@@ -20,7 +20,4 @@ struct Image {
   bool empty() const { return data.empty(); }
 };
 
-// ITU-R BT.601 luma of an RGB image; a gray image is returned unchanged.
-Image ToGray(const Image& rgb);
-
 }  // namespace wg::core

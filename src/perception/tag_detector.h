@@ -13,10 +13,17 @@ namespace wg::perception {
 
 // Detector settings; the defaults favour pose accuracy over speed on 640x480 renders.
 struct DetectorConfig {
-  // Quads are found on an image decimated by this factor (decoding stays at full resolution).
-  // 1.0 keeps the corners at full-resolution accuracy; 2.0 roughly halves the detection time
-  // but loses small (< ~25 px) tags.
+  // The corners come from quads found on an image decimated by this factor (decoding stays at
+  // full resolution). 1.0 keeps them at full-resolution accuracy; at 2.0 the localisation sweep's
+  // worst error grows from 2.0 to 3.9 mm (bench/perception_bench.cc).
   float quad_decimate = 1.0f;
+  // Two passes when search_decimate > quad_decimate: tags are first searched for on the image
+  // decimated by search_decimate, then each is detected again at quad_decimate in a window
+  // around it. The corners are those of a full pass at quad_decimate, at half its cost at the
+  // default 640 x 480 camera (most pixels are table, not tags), provided the search finds the
+  // tag: at 2.0 it found every tag of the sweep. A tag the search misses but whose window holds
+  // it is still found. <= quad_decimate: one pass at quad_decimate.
+  float search_decimate = 2.0f;
   // Gaussian blur [px] before quad segmentation; 0 = none (renders are noise-free unless noise is
   // added on purpose, then ~0.8 helps).
   float quad_sigma = 0.0f;
@@ -47,15 +54,16 @@ struct TagDetection {
 
 class TagDetector {
  public:
-  // Throws std::invalid_argument for quad_decimate < 1, threads < 1 or max_bits_corrected
-  // outside 0..2 (libapriltag's limit).
+  // Throws std::invalid_argument for quad_decimate or search_decimate < 1, threads < 1 or
+  // max_bits_corrected outside 0..2 (libapriltag's limit).
   explicit TagDetector(const DetectorConfig& config = {});
   ~TagDetector();
   TagDetector(const TagDetector&) = delete;
   TagDetector& operator=(const TagDetector&) = delete;
 
-  // Detects tags on an RGB or gray image (RGB is converted with core::ToGray), sorted by id.
-  // An empty image gives no detections. Not thread-safe (libapriltag keeps per-detector state).
+  // Detects tags on an RGB or gray image (RGB is converted with ToGray, perception/gray_image.h),
+  // sorted by id. An empty image gives no detections. Not thread-safe (libapriltag keeps
+  // per-detector state).
   std::vector<TagDetection> Detect(const core::Image& image);
 
   const DetectorConfig& config() const { return config_; }

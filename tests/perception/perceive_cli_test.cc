@@ -61,9 +61,26 @@ TEST(PerceiveCli, SeededNoiseIsReproducible) {
   EXPECT_LT(ja["objects"][0]["position_error_m"].get<double>(), 0.005);
 }
 
+// The default search on a decimated image localises the box where one full-resolution pass does.
+TEST(PerceiveCli, TheSearchPassKeepsTheFullResolutionPose) {
+  const Result one = RunPerceive("scenes/lift_up.yaml --json --search-decimate 1");
+  const Result two = RunPerceive("scenes/lift_up.yaml --json");
+  ASSERT_EQ(one.code, 0);
+  ASSERT_EQ(two.code, 0);
+  const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  ASSERT_EQ(a["markers"].size(), b["markers"].size());
+  for (std::size_t i = 0; i < a["markers"].size(); ++i)
+    EXPECT_EQ(a["markers"][i]["id"], b["markers"][i]["id"]);
+  const auto& pa = a["objects"][0]["X_WO"];
+  const auto& pb = b["objects"][0]["X_WO"];
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(pa[i].get<double>(), pb[i].get<double>(), 1e-4);
+  for (int i = 3; i < 7; ++i) EXPECT_NEAR(pa[i].get<double>(), pb[i].get<double>(), 1e-4);
+}
+
 TEST(PerceiveCli, BadInputExitsTwo) {
   EXPECT_EQ(RunPerceive("no_such_scenario.yaml").code, 2);
   EXPECT_EQ(RunPerceive("scenes/lift_up.yaml --noise -1").code, 2);
+  EXPECT_EQ(RunPerceive("scenes/lift_up.yaml --search-decimate 0.5").code, 2);
 }
 
 }  // namespace

@@ -62,6 +62,12 @@ core::Pose MakeX(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   return X;
 }
 
+Eigen::Matrix3d RotationXY(double roll_deg, double pitch_deg) {
+  return (Eigen::AngleAxisd(roll_deg * kDeg, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitY()))
+      .matrix();
+}
+
 struct Case {
   int id;
   double tag_size, roll, pitch, spin, x, y, z;
@@ -110,9 +116,71 @@ TEST(SyntheticTag, PoseAndCornerConvention) {
   }
 }
 
+// Two tags side by side in one image; b's pixels where it differs from the background.
+core::Image TwoTags(const core::Image& a, const core::Image& b) {
+  core::Image both = a;
+  for (std::size_t i = 0; i < both.data.size(); ++i)
+    if (b.data[i] != 150) both.data[i] = b.data[i];
+  return both;
+}
+
+// The default two passes (search on the image decimated by 2, corners at full resolution in a
+// window around each tag) give the corners of one full-resolution pass.
+TEST(SyntheticTag, TwoPassesGiveTheCornersOfOneFullPass) {
+  const core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(640, 480, 40);
+  DetectorConfig one_pass;
+  one_pass.search_decimate = 1.0f;
+  TagDetector full(one_pass), two_pass;
+  ASSERT_GT(two_pass.config().search_decimate, two_pass.config().quad_decimate);
+  const core::Pose X_1 = MakeX({-0.06, 0.02, 0.7}, RotationXY(25, -10));
+  const core::Pose X_2 = MakeX({0.07, -0.04, 0.8}, RotationXY(-15, 30));
+  const core::Image image = TwoTags(RenderTag(5, 0.045, X_1, k), RenderTag(9, 0.05, X_2, k));
+  const std::vector<TagDetection> a = full.Detect(image), b = two_pass.Detect(image);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_EQ(b[t].id, a[t].id);
+    for (int i = 0; i < 4; ++i)
+      EXPECT_LT((b[t].corners[i] - a[t].corners[i]).norm(), 0.02) << "tag " << a[t].id;
+    // the homography maps the ideal tag's corners to the detected corners, in whole-image pixels
+    const Eigen::Vector3d c = b[t].H * Eigen::Vector3d(1, -1, 1);
+    EXPECT_LT((c.hnormalized() - b[t].corners[2]).norm(), 0.05);
+  }
+}
+
+// A tag too small for the search pass is found when it lies in a found tag's window, and a tag
+// the search cannot find elsewhere is lost (the price of the search).
+TEST(SyntheticTag, TheSearchPassBoundsWhatIsFound) {
+  const core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(640, 480, 40);
+  DetectorConfig coarse;
+  coarse.search_decimate = 4.0f;  // finds the 66 px tag, not the 17 px ones
+  TagDetector detector(coarse);
+  const core::Image big = RenderTag(12, 0.06, MakeX({0, 0, 0.6}, RotationXY(0, 0)), k);
+  const core::Image small_near = RenderTag(40, 0.016, MakeX({0.047, 0, 0.6}, RotationXY(0, 0)), k);
+  const core::Image small_far =
+      RenderTag(41, 0.016, MakeX({-0.25, 0.15, 0.6}, RotationXY(0, 0)), k);
+  // the search alone (one pass at decimation 4) finds only the big tag
+  DetectorConfig search_only = coarse;
+  search_only.quad_decimate = coarse.search_decimate;
+  ASSERT_EQ(TagDetector(search_only).Detect(TwoTags(big, small_near)).size(), 1u);
+  std::vector<TagDetection> d = detector.Detect(TwoTags(big, small_near));
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].id, 12);
+  EXPECT_EQ(d[1].id, 40);
+  d = detector.Detect(TwoTags(big, small_far));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].id, 12);
+  DetectorConfig one_pass;
+  one_pass.search_decimate = 1.0f;
+  EXPECT_EQ(TagDetector(one_pass).Detect(TwoTags(big, small_far)).size(), 2u);
+}
+
 TEST(SyntheticTag, DetectorConfigIsValidated) {
   DetectorConfig bad;
   bad.quad_decimate = 0.5f;
+  EXPECT_THROW(TagDetector{bad}, std::invalid_argument);
+  bad = DetectorConfig();
+  bad.search_decimate = 0.0f;
   EXPECT_THROW(TagDetector{bad}, std::invalid_argument);
   bad = DetectorConfig();
   bad.max_bits_corrected = 3;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/scenario.h"
+#include "perception/gray_image.h"
 #include "render/scene_renderer.h"
 #include "sim/simulation.h"
 
@@ -32,7 +33,7 @@ TEST(Render, DefaultSceneIsNotBlankAndFacingMarkersAreDetected) {
   for (auto v : rgb.data) var += (v - mean) * (v - mean);
   EXPECT_GT(std::sqrt(var / rgb.data.size()), 20.0);
 
-  const core::Image gray = core::ToGray(rgb);
+  const core::Image gray = perception::ToGray(rgb);
   image_u8_t im{gray.width, gray.height, gray.width, const_cast<uint8_t*>(gray.data.data())};
   apriltag_family_t* family = tag36h11_create();
   apriltag_detector_t* detector = apriltag_detector_create();
