@@ -16,7 +16,11 @@
   <size njmax="500" nconmax="100"/>
   <visual>
     <global offwidth="1280" offheight="960" fovy="45"/>
-    <quality shadowsize="2048" offsamples="0"/>
+    <!-- 16 slices and 8 stacks per capsule, sphere and cylinder instead of MuJoCo's 28 and 16: a
+         third of the triangles, whose vertices llvmpipe processes on the rendering thread before
+         it rasterises (default camera: that thread's 3.3 -> 2.2 ms a frame, three interleaved
+         rounds). The arm's outline moves by a pixel; the boxes and their tags draw the same. -->
+    <quality shadowsize="2048" offsamples="0" numslices="16" numstacks="8"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
     <map znear="0.02" zfar="30"/>
   </visual>

@@ -142,10 +142,13 @@ std::vector<TagDetection> TagDetector::Detect(const core::Image& image) {
   const core::Image gray = ToGray(image);
   const Window whole{0, 0, gray.width, gray.height};
   std::vector<TagDetection> out;
-  if (!impl_->search) {
+  const std::vector<TagDetection> found =
+      impl_->search ? DetectIn(impl_->search->detector, gray, whole) : std::vector<TagDetection>();
+  if (found.empty()) {
+    // one pass: asked for, or the search found nothing, where a full pass may still find small
+    // tags (a frame without any tag costs the two passes' time)
     out = DetectIn(impl_->fine->detector, gray, whole);
   } else {
-    const std::vector<TagDetection> found = DetectIn(impl_->search->detector, gray, whole);
     std::vector<Window> windows;
     for (const TagDetection& d : found) windows.push_back(WindowAround(d, gray.width, gray.height));
     for (const Window& w : Merged(windows))

@@ -21,8 +21,9 @@ struct DetectorConfig {
   // decimated by search_decimate, then each is detected again at quad_decimate in a window
   // around it. The corners are those of a full pass at quad_decimate, at half its cost at the
   // default 640 x 480 camera (most pixels are table, not tags), provided the search finds the
-  // tag: at 2.0 it found every tag of the sweep. A tag the search misses but whose window holds
-  // it is still found. <= quad_decimate: one pass at quad_decimate.
+  // tag: at 2.0 it found every tag of the sweep. A tag the search misses is still found when a
+  // found tag's window holds it, or when the search found none (then one full pass follows).
+  // <= quad_decimate: one pass at quad_decimate.
   float search_decimate = 2.0f;
   // Gaussian blur [px] before quad segmentation; 0 = none (renders are noise-free unless noise is
   // added on purpose, then ~0.8 helps).

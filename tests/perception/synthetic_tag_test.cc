@@ -148,8 +148,8 @@ TEST(SyntheticTag, TwoPassesGiveTheCornersOfOneFullPass) {
   }
 }
 
-// A tag too small for the search pass is found when it lies in a found tag's window, and a tag
-// the search cannot find elsewhere is lost (the price of the search).
+// A tag too small for the search pass is found when it lies in a found tag's window or when the
+// search found no tag at all; elsewhere it is lost (the price of the search).
 TEST(SyntheticTag, TheSearchPassBoundsWhatIsFound) {
   const core::CameraIntrinsics k = core::CameraIntrinsics::FromFovy(640, 480, 40);
   DetectorConfig coarse;
@@ -173,6 +173,10 @@ TEST(SyntheticTag, TheSearchPassBoundsWhatIsFound) {
   DetectorConfig one_pass;
   one_pass.search_decimate = 1.0f;
   EXPECT_EQ(TagDetector(one_pass).Detect(TwoTags(big, small_far)).size(), 2u);
+  ASSERT_TRUE(TagDetector(search_only).Detect(small_far).empty());
+  d = detector.Detect(small_far);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].id, 41);
 }
 
 TEST(SyntheticTag, DetectorConfigIsValidated) {
