@@ -19,6 +19,7 @@ struct Osmesa {
   decltype(&::OSMesaCreateContextExt) create_context_ext = nullptr;
   decltype(&::OSMesaMakeCurrent) make_current = nullptr;
   decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&::OSMesaPixelStore) pixel_store = nullptr;
   decltype(&::glFinish) finish = nullptr;
 };
 
@@ -39,6 +40,7 @@ const Osmesa& LoadOsmesa() {
     Bind(library, "OSMesaCreateContextExt", &o.create_context_ext);
     Bind(library, "OSMesaMakeCurrent", &o.make_current);
     Bind(library, "OSMesaDestroyContext", &o.destroy_context);
+    Bind(library, "OSMesaPixelStore", &o.pixel_store);
     Bind(library, "glFinish", &o.finish);
     return o;
   }();
@@ -60,6 +62,8 @@ GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()) {
   impl_->height = height;
   impl_->buffer.resize(size_t(width) * height * 4);
   MakeCurrent();
+  // the backing buffer's rows top first, as core::Image's (OSMesa flips them as it copies)
+  LoadOsmesa().pixel_store(OSMESA_Y_UP, 0);
 }
 
 GlContext::~GlContext() {

@@ -17,7 +17,7 @@ class GlContext {
   GlContext& operator=(const GlContext&) = delete;
   void MakeCurrent();
   // Waits for the context's rendering to the window framebuffer to end and returns that
-  // framebuffer: width x height RGBA pixels, bottom row first (OSMesa copies it into its backing
+  // framebuffer: width x height RGBA pixels, top row first (OSMesa copies it into its backing
   // buffer on glFinish). Valid until the next draw.
   const unsigned char* Finish();
 

@@ -1,7 +1,6 @@
 #include "render/scene_renderer.h"
 
 #include <algorithm>
-#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -25,7 +24,6 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
   mjr_setBuffer(mjFB_WINDOW, &context_);
   if (context_.currentBuffer != mjFB_WINDOW)
     throw std::runtime_error("OSMesa's framebuffer unavailable as MuJoCo's window");
-  rgb_.resize(size_t(width) * height * 3);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -80,13 +78,9 @@ core::Image SceneRenderer::Render(const mjData* d, const std::string& camera,
   // The window's RGBA pixels as they are, instead of glReadPixels into RGB: Mesa's
   // per-pixel RGBA -> RGB repacking was a fifth of the main thread's time per frame.
   const cv::Mat rgba(height_, width_, CV_8UC4, const_cast<unsigned char*>(gl_.Finish()));
-  cv::Mat rgb(height_, width_, CV_8UC3, rgb_.data());
-  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
-  // GL rows are bottom-up: flip into top-down rows
   core::Image image(width_, height_, 3);
-  const size_t row = size_t(width_) * 3;
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(image.Row(y), rgb_.data() + (height_ - 1 - y) * row, row);
+  cv::Mat rgb(height_, width_, CV_8UC3, image.data.data());
+  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
   return image;
 }
 

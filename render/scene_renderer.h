@@ -46,7 +46,6 @@ class SceneRenderer {
   mjrContext context_;
   mjvOption option_;
   mjvPerturb perturb_;
-  std::vector<unsigned char> rgb_;
 };
 
 }  // namespace wg::render
