@@ -151,8 +151,11 @@ std::vector<TagDetection> TagDetector::Detect(const core::Image& image) {
   } else {
     std::vector<Window> windows;
     for (const TagDetection& d : found) windows.push_back(WindowAround(d, gray.width, gray.height));
-    for (const Window& w : Merged(windows))
+    for (const Window& w : Merged(windows)) {
+      // a sliver at the image's edge holds no tag libapriltag could segment
+      if (w.x1 - w.x0 < 16 || w.y1 - w.y0 < 16) continue;
       for (const TagDetection& d : DetectIn(impl_->fine->detector, gray, w)) out.push_back(d);
+    }
     // a tag the search found and the window's pass did not keeps the search's corners
     for (const TagDetection& d : found) {
       const bool again = std::any_of(out.begin(), out.end(), [&](const TagDetection& o) {
