@@ -29,7 +29,7 @@ struct PerceiveOptions {
   bool json = false;
   double noise = 0;
   std::optional<std::uint64_t> seed;
-  float decimate = 1.0f;
+  float decimate = perception::DetectorConfig().quad_decimate;
   float search_decimate = perception::DetectorConfig().search_decimate;
 };
 

@@ -1,11 +1,16 @@
 #include "perception/gray_image.h"
 
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
 
 namespace wg::perception {
 
 core::Image ToGray(const core::Image& rgb) {
   if (rgb.channels == 1) return rgb;
+  if (rgb.channels != 3)
+    throw std::invalid_argument("ToGray: " + std::to_string(rgb.channels) +
+                                " channels, not 1 or 3");
   core::Image gray(rgb.width, rgb.height, 1);
   if (rgb.empty()) return gray;
   // OpenCV's vectorised conversion: a quarter of the time of a per-pixel loop (0.1 against

@@ -156,10 +156,12 @@ std::vector<TagDetection> TagDetector::Detect(const core::Image& image) {
       if (w.x1 - w.x0 < 16 || w.y1 - w.y0 < 16) continue;
       for (const TagDetection& d : DetectIn(impl_->fine->detector, gray, w)) out.push_back(d);
     }
-    // a tag the search found and the window's pass did not keeps the search's corners
+    // a tag the search found and the window's pass did not keeps the search's corners; the two
+    // passes' centres of one tag agree to about a pixel (both refine edges at full resolution)
+    constexpr double kSameTagPx = 4.0;
     for (const TagDetection& d : found) {
       const bool again = std::any_of(out.begin(), out.end(), [&](const TagDetection& o) {
-        return o.id == d.id && (o.center - d.center).norm() < 4.0;
+        return o.id == d.id && (o.center - d.center).norm() < kSameTagPx;
       });
       if (!again) out.push_back(d);
     }

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <random>
+#include <stdexcept>
 
 namespace wg::perception {
 namespace {
@@ -39,6 +40,7 @@ TEST(GrayImage, AGrayImageComesBackUnchanged) {
   for (std::size_t i = 0; i < gray.data.size(); ++i) gray.data[i] = std::uint8_t(17 * i);
   EXPECT_EQ(ToGray(gray).data, gray.data);
   EXPECT_TRUE(ToGray(core::Image(0, 0, 3)).empty());
+  EXPECT_THROW(ToGray(core::Image(4, 4, 4)), std::invalid_argument);
 }
 
 }  // namespace
