@@ -12,6 +12,7 @@
 
 #include "core/scenario.h"
 #include "perception/environment_model.h"
+#include "perception/pose_information.h"
 #include "render/camera_receptor.h"
 #include "sim/simulation.h"
 
@@ -44,11 +45,11 @@ void LocalisationSweep(double noise, float quad_decimate) {
   dir.normalize();
   std::printf("localisation sweep, noise sigma %.1f, quad_decimate %.1f: 24 yaws per distance\n",
               noise, quad_decimate);
-  std::printf("%8s %6s %10s %10s %10s %10s %8s\n", "dist[m]", "loc", "mean[mm]", "max[mm]",
-              "mean[deg]", "max[deg]", "markers");
+  std::printf("%8s %6s %10s %10s %10s %10s %8s %8s\n", "dist[m]", "loc", "mean[mm]", "max[mm]",
+              "mean[deg]", "max[deg]", "markers", "nees/6");
   for (double s : {-0.25, -0.15, -0.05, 0.05, 0.12}) {
     int localised = 0, n = 0, used = 0;
-    double sum_p = 0, max_p = 0, sum_r = 0, max_r = 0, dist = 0;
+    double sum_p = 0, max_p = 0, sum_r = 0, max_r = 0, dist = 0, sum_nees = 0;
     for (int k = 0; k < 24; ++k) {
       core::Pose X_WO = core::Pose::Identity();
       X_WO.linear() = core::RotationFromRpy(0, 0, (15.0 * k + 3) * kDeg);
@@ -64,14 +65,17 @@ void LocalisationSweep(double noise, float quad_decimate) {
       ++localised;
       used += int(e.UsedIds().size());
       const core::PoseError err = core::ComparePoses(e.X_WO, X_WO);
+      const perception::PoseTangent d = perception::PoseDifference(e.X_WO, X_WO);
+      sum_nees += d.dot(e.information * d) / 6;
       sum_p += err.position;
       sum_r += err.rotation;
       max_p = std::max(max_p, err.position);
       max_r = std::max(max_r, err.rotation);
     }
     const int d = std::max(localised, 1);
-    std::printf("%8.3f %3d/%2d %10.3f %10.3f %10.3f %10.3f %8.2f\n", dist, localised, n,
-                sum_p / d * 1e3, max_p * 1e3, sum_r / d / kDeg, max_r / kDeg, double(used) / d);
+    std::printf("%8.3f %3d/%2d %10.3f %10.3f %10.3f %10.3f %8.2f %8.2f\n", dist, localised, n,
+                sum_p / d * 1e3, max_p * 1e3, sum_r / d / kDeg, max_r / kDeg, double(used) / d,
+                sum_nees / d);
   }
   f.sim.SetObjectPose(f.scenario.objects[0].name, f.scenario.objects[0].X_WO);
 }

@@ -430,12 +430,12 @@ ControlSubsystem::Outcome ControlSubsystem::TaskExecutionBehaviour(double t_now)
   if (!plan_started_) {
     // the carry follows the object as the camera sees it in the hand, not the planned grasp
     const std::string& object = scenario_.task->object;
-    const ObjectLocator locate = [this, object]() -> std::optional<core::Pose> {
+    const ObjectLocator locate = [this, object]() -> std::optional<SeenObject> {
       const perception::EnvironmentModel seen =
           perception::EstimateEnvironment(scenario_.objects, r_cam_.Sense(), config_.fusion);
       const perception::ObjectEstimate* o = seen.Find(object);
       if (!o || !o->localised()) return std::nullopt;
-      return o->X_WO;
+      return SeenObject{o->X_WO, o->information};
     };
     if (memory_.chosen >= 0)
       executor_.Start(memory_.P, t_now, memory_.G[memory_.chosen].X_OE, locate);

@@ -242,26 +242,35 @@ LoadSample PlanExecutor::SampleWrist() const {
 void PlanExecutor::CorrectCarry() {
   if (!X_OE_planned_ || !locate_) return;
   InHandLocalisation h;
-  const std::optional<core::Pose> X_WO = locate_();
-  if (!X_WO) {
+  const std::optional<SeenObject> seen = locate_();
+  if (!seen) {
     h.reason = "the camera did not locate the object in the hand";
     in_hand_ = h;
     return;
   }
   h.located = true;
-  h.X_OE_seen = X_WO->inverse() * manipulator_.reading().X_WE;
-  h.correction = core::ComparePoses(h.X_OE_seen, *X_OE_planned_);
-  if (h.correction.position > load_config_.max_correction_m ||
-      h.correction.rotation * 180 / M_PI > load_config_.max_correction_deg) {
+  const core::Pose& X_WE = manipulator_.reading().X_WE;
+  h.X_OE_camera = seen->X_WO.inverse() * X_WE;
+  const core::PoseError camera_correction = core::ComparePoses(h.X_OE_camera, *X_OE_planned_);
+  if (camera_correction.position > load_config_.max_correction_m ||
+      camera_correction.rotation * 180 / M_PI > load_config_.max_correction_deg) {
     char msg[160];
     std::snprintf(msg, sizeof(msg),
                   "the object seen %.4f m / %.2f deg from the planned grasp: taken for a "
                   "perception error",
-                  h.correction.position, h.correction.rotation * 180 / M_PI);
+                  camera_correction.position, camera_correction.rotation * 180 / M_PI);
     h.reason = msg;
+    h.X_OE_seen = h.X_OE_camera;
+    h.correction = camera_correction;
     in_hand_ = h;
     return;
   }
+  const perception::PoseInformation prior = perception::IsotropicPoseInformation(
+      load_config_.in_hand_prior_rotation_deg * M_PI / 180, load_config_.in_hand_prior_position_m);
+  const core::Pose X_WO_fused =
+      perception::FusePoses(X_WE * X_OE_planned_->inverse(), prior, seen->X_WO, seen->information);
+  h.X_OE_seen = X_WO_fused.inverse() * X_WE;
+  h.correction = core::ComparePoses(h.X_OE_seen, *X_OE_planned_);
   // X_WE_k' X_EO_seen = X_WO_k = X_WE_k X_EO_planned
   const core::Pose C = X_OE_planned_->inverse() * h.X_OE_seen;
   const int carry_index = core::CarryActionIndex(plan_);

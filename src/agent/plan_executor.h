@@ -25,6 +25,7 @@
 #include "agent/manipulator_effector.h"
 #include "core/plan.h"
 #include "core/status.h"
+#include "perception/pose_information.h"
 
 namespace wg::agent {
 
@@ -42,6 +43,13 @@ struct LoadIdentificationConfig {
   // in-hand correction: a located object farther than this from the planned X_OE is taken for a
   // perception error and the carry stays as planned
   double max_correction_m = 0.04, max_correction_deg = 15;
+  // What the agent knows of the object in the hand before it looks: the planned X_OE, to within
+  // these (one standard deviation per axis, perception/pose_information.h). Over 30 variant runs
+  // whose in-hand view had the object within 1 mm, the camera saw it 2.5 mm (RMS; up to 7.2 mm)
+  // and 0.43 deg from the planned X_OE: 1.4 mm and 0.25 deg per axis, taken twice and four times
+  // as wide for the tail. The seen pose corrects the planned one where its corners pin it down
+  // better (across a lone tag's line of sight), and leaves it where they do not (along it).
+  double in_hand_prior_position_m = 0.003, in_hand_prior_rotation_deg = 1.0;
   double settle = 0.5;  // [s] held still before sampling (the impedance's oscillation decays)
   double sample = 0.3;  // [s] of wrench samples averaged, one per control step
   // A load hanging free pulls with its weight only. When the wrench also holds what a weight
@@ -85,15 +93,23 @@ bool WristJudgesHold(const std::optional<LoadRecheck>& recheck, double max_load_
 
 // Where the camera saw the object in the hand, and what the carry made of it.
 struct InHandLocalisation {
-  bool located = false;                           // the camera located the object
-  bool corrected = false;                         // the carry was moved by the correction
-  std::string reason;                             // why not corrected
-  core::Pose X_OE_seen = core::Pose::Identity();  // from the camera and the measured X_WE
-  core::PoseError correction;                     // X_OE_seen against the planned X_OE
+  bool located = false;    // the camera located the object
+  bool corrected = false;  // the carry was moved by the correction
+  std::string reason;      // why not corrected
+  // the camera's pose fused with the planned one (LoadIdentificationConfig's prior), with the
+  // measured X_WE: what the carry follows
+  core::Pose X_OE_seen = core::Pose::Identity();
+  core::Pose X_OE_camera = core::Pose::Identity();  // from the camera alone
+  core::PoseError correction;                       // X_OE_seen against the planned X_OE
 };
 
-// The object's pose in the world as the camera sees it now; nothing when it cannot be located.
-using ObjectLocator = std::function<std::optional<core::Pose>()>;
+// The object as the camera sees it: its pose in the world and what the corners say about it.
+struct SeenObject {
+  core::Pose X_WO = core::Pose::Identity();
+  perception::PoseInformation information = perception::PoseInformation::Zero();
+};
+// The object as the camera sees it now; nothing when it cannot be located.
+using ObjectLocator = std::function<std::optional<SeenObject>()>;
 
 class PlanExecutor {
  public:

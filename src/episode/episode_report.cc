@@ -257,6 +257,7 @@ json InHandJson(const LoadCheck& l) {
   if (!h.located) return j;
   j["correction"] = ErrorJson(h.correction);
   j["seen_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_seen, l.true_X_OE));
+  j["camera_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_camera, l.true_X_OE));
   return j;
 }
 

@@ -117,6 +117,8 @@ ObjectEstimate LocaliseObject(const core::ObjectSpec& object,
     use.id = obs.id;
     use.viewing_angle = obs.viewing_angle;
     use.X_WO = obs.X_WM * spec->X_OM.inverse();
+    use.information = MarkerCornerInformation(obs.X_WM, obs.size, use.X_WO.translation(),
+                                              obs.intrinsics, obs.X_WC, config.corner_sigma_px);
     const double angle_deg = obs.viewing_angle / kDeg;
     if (obs.hamming > config.max_hamming) {
       use.verdict = MarkerVerdict::kHamming;
@@ -205,6 +207,7 @@ ObjectEstimate LocaliseObject(const core::ObjectSpec& object,
       est.markers[i].weight = MarkerWeight(est.markers[i].viewing_angle);
   }
   est.X_WO = MeanOf(est.markers, inliers);
+  for (int i : inliers) est.information += est.markers[i].information;
   est.status = core::Status::Ok();
   return est;
 }

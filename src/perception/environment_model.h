@@ -10,6 +10,7 @@
 #include "core/scenario.h"
 #include "core/status.h"
 #include "perception/marker_pose.h"
+#include "perception/pose_information.h"
 
 namespace wg::perception {
 
@@ -23,6 +24,10 @@ struct FusionConfig {
   double max_reprojection_px = 2.0;  // a worse corner fit means a bad quad or the wrong pose branch
   double outlier_position = 0.04;    // [m] from the consensus pose
   double outlier_rotation_deg = 15;  // [deg] from the consensus pose
+  // Noise of a detected corner [px] on our renders, for the pose's information
+  // (pose_information.h): calibrated on perception_bench's localisation sweep, where it makes the
+  // mean normalised squared error of the single-image poses 6, as for a 6-D Gaussian.
+  double corner_sigma_px = 0.25;
 };
 
 // Weight of a marker in the fusion, from its viewing angle theta [rad]: cos^2(theta). The tag's
@@ -50,6 +55,7 @@ struct MarkerUse {
   double weight = 0;         // fusion weight (0 when not used)
   double viewing_angle = 0;  // [rad]
   core::Pose X_WO = core::Pose::Identity();  // this marker's object-pose estimate X_WM X_OM^-1
+  PoseInformation information = PoseInformation::Zero();  // of X_WO from this marker's corners
 };
 
 // One object of the environment model. X_WO is meaningful only when status.ok; when not, the
@@ -59,6 +65,9 @@ struct ObjectEstimate {
   core::Status status;
   core::Pose X_WO = core::Pose::Identity();
   std::vector<MarkerUse> markers;  // every observation of one of the object's markers, by id
+  // What the used markers' corners say about X_WO (the sum of their informations): large across
+  // a tag's line of sight, small along it when one tag is seen. Zero when not localised.
+  PoseInformation information = PoseInformation::Zero();
 
   bool localised() const { return status.ok; }
   std::vector<int> UsedIds() const;

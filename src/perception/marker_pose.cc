@@ -114,6 +114,8 @@ MarkerObservation EstimateMarkerPose(const TagDetection& detection, double tag_s
   obs.viewing_angle = ViewingAngle(obs.X_WM, X_WC.translation());
   FitErrors(obs.X_KA, corners_A, detection, k, obs);
   obs.detection = detection;
+  obs.intrinsics = k;
+  obs.X_WC = X_WC;
   return obs;
 }
 

@@ -57,6 +57,9 @@ struct MarkerObservation {
   double reprojection_error =
       0;  // RMS distance [px] of the 4 reprojected corners to the detected ones
   TagDetection detection;
+  // the camera that saw it, so that fusion can weigh the corners (pose_information.h)
+  core::CameraIntrinsics intrinsics;
+  core::Pose X_WC = core::Pose::Identity();
 };
 
 // Pose of one detected tag with black-square edge `tag_size` [m], intrinsics `k` (optical

@@ -283,9 +283,11 @@ TEST(PlanExecutor, EstimatesTheLoadAfterTheGraspAndCorrectsTheCarryToTheObjectSe
   X_OE_seen.translation().x() += 0.01;
   X_OE_seen.linear() = Rot(3 * M_PI / 180, Eigen::Vector3d::UnitZ()) * X_OE_seen.linear();
   int located = 0;
-  const ObjectLocator locate = [&]() -> std::optional<core::Pose> {
+  const ObjectLocator locate = [&]() -> std::optional<SeenObject> {
     ++located;
-    return arm.reading().X_WE * X_OE_seen.inverse();
+    // a camera that pins the pose down to a nanometre outweighs the prior
+    return SeenObject{arm.reading().X_WE * X_OE_seen.inverse(),
+                      perception::IsotropicPoseInformation(1e-9, 1e-9)};
   };
   exec.Start(plan, 0.0, X_OE_planned, locate);
   const ExecutedRun r = Execute(exec, arm, hand);
@@ -326,6 +328,45 @@ TEST(PlanExecutor, EstimatesTheLoadAfterTheGraspAndCorrectsTheCarryToTheObjectSe
   EXPECT_LT(again.com_shift_m, 1e-6);
   EXPECT_NEAR(again.t_end - again.t_start, config.sample, 2e-3);
   EXPECT_TRUE(LoadRecheckVerdict(exec.load_recheck(), 0.01).ok);
+}
+
+// A lone tag fixes the pose across its line of sight, not along it: the correction follows the
+// camera across and keeps the planned grasp along, whatever the camera says there.
+TEST(PlanExecutor, TheInHandCorrectionTakesWhatTheCameraPinsDownAndKeepsTheRest) {
+  LoadedArm arm(0.5, Eigen::Vector3d(0, 0, 0.12));
+  testing::FakeHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;
+  ManipulatorEffector e_man(arm);
+  GripperEffector e_gr(hand);
+  PlanExecutor exec(e_man, e_gr);
+  const core::Plan plan = GraspAndLift(&arm);
+  core::Pose X_OE_planned = core::Pose::Identity();
+  X_OE_planned.translation() << 0, 0, 0.15;
+  // seen 4 mm off along world x (well measured) and 6 mm along world y (the line of sight)
+  const Eigen::Vector3d off_W(0.004, 0.006, 0);
+  perception::PoseInformation info = perception::IsotropicPoseInformation(1e-6, 1e-6);
+  info(4, 4) = 0;  // nothing about y
+  const ObjectLocator locate = [&]() -> std::optional<SeenObject> {
+    core::Pose X_WO = arm.reading().X_WE * X_OE_planned.inverse();
+    X_WO.translation() += off_W;
+    return SeenObject{X_WO, info};
+  };
+  exec.Start(plan, 0.0, X_OE_planned, locate);
+  const ExecutedRun r = Execute(exec, arm, hand);
+  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+  ASSERT_TRUE(exec.in_hand().has_value());
+  const InHandLocalisation& h = *exec.in_hand();
+  EXPECT_TRUE(h.corrected) << h.reason;
+  EXPECT_NEAR(h.correction.position, 0.004, 1e-7);  // x only
+  // the camera alone said 7.2 mm
+  EXPECT_NEAR(core::ComparePoses(h.X_OE_camera, X_OE_planned).position, off_W.norm(), 1e-9);
+  // the believed object, in the world, moved by the x part only
+  const core::Pose X_WE = exec.load()->X_WE;
+  const Eigen::Vector3d moved =
+      (X_WE * h.X_OE_seen.inverse()).translation() - (X_WE * X_OE_planned.inverse()).translation();
+  EXPECT_NEAR(moved.x(), 0.004, 1e-7);
+  EXPECT_NEAR(moved.y(), 0, 1e-9);
+  EXPECT_NEAR(moved.z(), 0, 1e-7);
 }
 
 TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
@@ -407,7 +448,7 @@ TEST(PlanExecutor, SkipsTheLoadAndTheLookWhenTheCarryDoesNotLift) {
   close.q << 0, 1.5, 1.5, 1.5;
   core::Plan plan;
   plan.actions = {MoveTo(X, 0.2), close, core::GraspAction{}, MoveTo(X_side, 1.0)};
-  exec.Start(plan, 0.0, core::Pose::Identity(), [] { return std::optional<core::Pose>(); });
+  exec.Start(plan, 0.0, core::Pose::Identity(), [] { return std::optional<SeenObject>(); });
   const ExecutedRun r = Execute(exec, arm, hand);
   ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
   ASSERT_TRUE(exec.load().has_value());

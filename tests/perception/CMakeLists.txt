@@ -1,5 +1,6 @@
 # Pure perception tests (no MuJoCo): synthetic tag images, frame conversions, fusion and outliers.
 wg_test(perception_test SOURCES fusion_test.cc gray_image_test.cc synthetic_tag_test.cc
+        pose_information_test.cc
         LIBS wg_perception apriltag::apriltag-utils LABELS perception)
 # r_cam and B_env on offscreen MuJoCo renders of the workcell.
 wg_test(perception_render_test SOURCES render_test.cc LIBS wg_render wg_perception LABELS perception)
