@@ -239,38 +239,65 @@ LoadSample PlanExecutor::SampleWrist() const {
   return {R_WE, manipulator_.EstimatedToolWrench() + LoadWrench(sp.load_mass, sp.load_com_E, R_WE)};
 }
 
+std::optional<SeenObject> PlanExecutor::WristSeesObject(const core::Pose& X_WO_now) const {
+  if (!load_ || !load_->estimate.ok || !load_->hanging_free) return std::nullopt;
+  // the object's frame is at its centre of mass: the load's, seen across gravity from one
+  // orientation (along it the estimate holds the planned grasp's prior), fully from several
+  Eigen::Matrix3d seen = Eigen::Matrix3d::Identity();
+  if (load_->estimate.observed_axes < 3) seen(2, 2) = 0;  // gravity is along world z
+  SeenObject wrist{X_WO_now, perception::PoseInformation::Zero()};
+  wrist.X_WO.translation() = load_->X_WE * load_->estimate.com_E;
+  const double s = load_config_.in_hand_wrist_com_sigma_m;
+  wrist.information.bottomRightCorner<3, 3>() = seen / (s * s);
+  return wrist;
+}
+
 void PlanExecutor::CorrectCarry() {
   if (!X_OE_planned_ || !locate_) return;
   InHandLocalisation h;
-  const std::optional<SeenObject> seen = locate_();
-  if (!seen) {
-    h.reason = "the camera did not locate the object in the hand";
-    in_hand_ = h;
-    return;
-  }
-  h.located = true;
   const core::Pose& X_WE = manipulator_.reading().X_WE;
-  h.X_OE_camera = seen->X_WO.inverse() * X_WE;
-  const core::PoseError camera_correction = core::ComparePoses(h.X_OE_camera, *X_OE_planned_);
-  if (camera_correction.position > load_config_.max_correction_m ||
-      camera_correction.rotation * 180 / M_PI > load_config_.max_correction_deg) {
-    char msg[160];
-    std::snprintf(msg, sizeof(msg),
-                  "the object seen %.4f m / %.2f deg from the planned grasp: taken for a "
-                  "perception error",
-                  camera_correction.position, camera_correction.rotation * 180 / M_PI);
-    h.reason = msg;
+  core::Pose X_WO = X_WE * X_OE_planned_->inverse();
+  perception::PoseInformation information = perception::IsotropicPoseInformation(
+      load_config_.in_hand_prior_rotation_deg * M_PI / 180, load_config_.in_hand_prior_position_m);
+  const auto fuse = [&](const SeenObject& o) {
+    X_WO = perception::FusePoses(X_WO, information, o.X_WO, o.information);
+    information += o.information;
+  };
+  if (const std::optional<SeenObject> seen = locate_()) {
+    h.located = true;
+    h.X_OE_camera = seen->X_WO.inverse() * X_WE;
+    const core::PoseError e = core::ComparePoses(h.X_OE_camera, *X_OE_planned_);
+    if (e.position > load_config_.max_correction_m ||
+        e.rotation * 180 / M_PI > load_config_.max_correction_deg) {
+      char msg[160];
+      std::snprintf(msg, sizeof(msg),
+                    "the object seen %.4f m / %.2f deg from the planned grasp: taken for a "
+                    "perception error",
+                    e.position, e.rotation * 180 / M_PI);
+      h.reason = msg;
+    } else {
+      fuse(*seen);
+    }
+  } else {
+    h.reason = "the camera did not locate the object in the hand";
+  }
+  // a perception error is not corrected by the wrist either: something is off with the grasp
+  if (h.located && !h.reason.empty()) {
     h.X_OE_seen = h.X_OE_camera;
-    h.correction = camera_correction;
+    h.correction = core::ComparePoses(h.X_OE_camera, *X_OE_planned_);
     in_hand_ = h;
     return;
   }
-  const perception::PoseInformation prior = perception::IsotropicPoseInformation(
-      load_config_.in_hand_prior_rotation_deg * M_PI / 180, load_config_.in_hand_prior_position_m);
-  const core::Pose X_WO_fused =
-      perception::FusePoses(X_WE * X_OE_planned_->inverse(), prior, seen->X_WO, seen->information);
-  h.X_OE_seen = X_WO_fused.inverse() * X_WE;
+  if (const std::optional<SeenObject> wrist = WristSeesObject(X_WO)) {
+    fuse(*wrist);
+    h.wrist_used = true;
+  }
+  h.X_OE_seen = X_WO.inverse() * X_WE;
   h.correction = core::ComparePoses(h.X_OE_seen, *X_OE_planned_);
+  if (!h.located && !h.wrist_used) {
+    in_hand_ = h;
+    return;
+  }
   // X_WE_k' X_EO_seen = X_WO_k = X_WE_k X_EO_planned
   const core::Pose C = X_OE_planned_->inverse() * h.X_OE_seen;
   const int carry_index = core::CarryActionIndex(plan_);

@@ -50,6 +50,10 @@ struct LoadIdentificationConfig {
   // as wide for the tail. The seen pose corrects the planned one where its corners pin it down
   // better (across a lone tag's line of sight), and leaves it where they do not (along it).
   double in_hand_prior_position_m = 0.003, in_hand_prior_rotation_deg = 1.0;
+  // The load's centre of mass (the object's frame, agent/load_estimate.h) across gravity is a
+  // second in-hand measurement, which sees what the camera misses when the fingers cover the
+  // tags. Its error over the same runs: 0.1-0.2 mm; one standard deviation taken as 0.5 mm.
+  double in_hand_wrist_com_sigma_m = 0.0005;
   double settle = 0.5;  // [s] held still before sampling (the impedance's oscillation decays)
   double sample = 0.3;  // [s] of wrench samples averaged, one per control step
   // A load hanging free pulls with its weight only. When the wrench also holds what a weight
@@ -93,11 +97,12 @@ bool WristJudgesHold(const std::optional<LoadRecheck>& recheck, double max_load_
 
 // Where the camera saw the object in the hand, and what the carry made of it.
 struct InHandLocalisation {
-  bool located = false;    // the camera located the object
-  bool corrected = false;  // the carry was moved by the correction
-  std::string reason;      // why not corrected
-  // the camera's pose fused with the planned one (LoadIdentificationConfig's prior), with the
-  // measured X_WE: what the carry follows
+  bool located = false;     // the camera located the object
+  bool corrected = false;   // the carry was moved by the correction
+  bool wrist_used = false;  // the load's centre of mass took part (PlanExecutor::CorrectCarry)
+  std::string reason;       // why the camera's view was not used
+  // the planned X_OE fused with the camera's and the wrist's (LoadIdentificationConfig's
+  // uncertainties), with the measured X_WE: what the carry follows
   core::Pose X_OE_seen = core::Pose::Identity();
   core::Pose X_OE_camera = core::Pose::Identity();  // from the camera alone
   core::PoseError correction;                       // X_OE_seen against the planned X_OE
@@ -149,7 +154,12 @@ class PlanExecutor {
   // again (the load did not hang free, passes are left).
   bool FinishLoadIdentification(double t_now);
   void HoldStillAndSample(double t_now, double rise_time);
+  // The carry follows the object where the planned grasp, the camera and the wrist's load
+  // estimate together put it, each weighed by its information (perception/pose_information.h).
   void CorrectCarry();
+  // The object's position as the load's centre of mass shows it (rotation as in X_WO_now, not
+  // measured); nothing when the load was not estimated hanging free.
+  std::optional<SeenObject> WristSeesObject(const core::Pose& X_WO_now) const;
   bool RecheckStep(double t_now);  // true when the recheck after the carry is done
   // The wrist wrench now, with the controller's load data added back (the arm's torque model
   // excludes it), for either still phase.

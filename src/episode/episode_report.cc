@@ -252,12 +252,14 @@ json LoadJson(const LoadCheck& l) {
 // the camera's in-hand localisation and the carry's correction, against the true X_OE
 json InHandJson(const LoadCheck& l) {
   const agent::InHandLocalisation& h = *l.in_hand;
-  json j = {{"located", h.located}, {"corrected", h.corrected}};
+  json j = {{"located", h.located}, {"corrected", h.corrected}, {"wrist_used", h.wrist_used}};
   if (!h.reason.empty()) j["reason"] = h.reason;
-  if (!h.located) return j;
-  j["correction"] = ErrorJson(h.correction);
-  j["seen_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_seen, l.true_X_OE));
-  j["camera_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_camera, l.true_X_OE));
+  if (h.corrected || h.located) {
+    j["correction"] = ErrorJson(h.correction);
+    j["seen_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_seen, l.true_X_OE));
+  }
+  if (h.located)
+    j["camera_vs_true_X_OE"] = ErrorJson(core::ComparePoses(h.X_OE_camera, l.true_X_OE));
   return j;
 }
 

@@ -330,22 +330,31 @@ TEST(PlanExecutor, EstimatesTheLoadAfterTheGraspAndCorrectsTheCarryToTheObjectSe
   EXPECT_TRUE(LoadRecheckVerdict(exec.load_recheck(), 0.01).ok);
 }
 
+// The load's centre of mass c_E is the object's origin: the planned grasp holds the object at
+// X_OE_planned with its origin at c_E (E's z points down, to the object).
+core::Pose PlannedGraspAt(const Eigen::Vector3d& c_E) {
+  core::Pose X_EO = core::Pose::Identity();
+  X_EO.translation() = c_E;
+  return X_EO.inverse();
+}
+
 // A lone tag fixes the pose across its line of sight, not along it: the correction follows the
 // camera across and keeps the planned grasp along, whatever the camera says there.
 TEST(PlanExecutor, TheInHandCorrectionTakesWhatTheCameraPinsDownAndKeepsTheRest) {
-  LoadedArm arm(0.5, Eigen::Vector3d(0, 0, 0.12));
+  const Eigen::Vector3d c_E(0, 0, 0.12);
+  LoadedArm arm(0.5, c_E);
   testing::FakeHand hand;
   hand.obstacle_ << 1.0, 1.0, 1.0;
   ManipulatorEffector e_man(arm);
   GripperEffector e_gr(hand);
   PlanExecutor exec(e_man, e_gr);
   const core::Plan plan = GraspAndLift(&arm);
-  core::Pose X_OE_planned = core::Pose::Identity();
-  X_OE_planned.translation() << 0, 0, 0.15;
-  // seen 4 mm off along world x (well measured) and 6 mm along world y (the line of sight)
-  const Eigen::Vector3d off_W(0.004, 0.006, 0);
+  const core::Pose X_OE_planned = PlannedGraspAt(c_E);
+  // seen 4 mm off along world x (well measured) and 6 mm along world z (the line of sight here,
+  // along gravity, which the wrist cannot see either)
+  const Eigen::Vector3d off_W(0.004, 0, 0.006);
   perception::PoseInformation info = perception::IsotropicPoseInformation(1e-6, 1e-6);
-  info(4, 4) = 0;  // nothing about y
+  info(5, 5) = 0;  // nothing about z
   const ObjectLocator locate = [&]() -> std::optional<SeenObject> {
     core::Pose X_WO = arm.reading().X_WE * X_OE_planned.inverse();
     X_WO.translation() += off_W;
@@ -357,16 +366,47 @@ TEST(PlanExecutor, TheInHandCorrectionTakesWhatTheCameraPinsDownAndKeepsTheRest)
   ASSERT_TRUE(exec.in_hand().has_value());
   const InHandLocalisation& h = *exec.in_hand();
   EXPECT_TRUE(h.corrected) << h.reason;
-  EXPECT_NEAR(h.correction.position, 0.004, 1e-7);  // x only
+  EXPECT_TRUE(h.wrist_used);
   // the camera alone said 7.2 mm
   EXPECT_NEAR(core::ComparePoses(h.X_OE_camera, X_OE_planned).position, off_W.norm(), 1e-9);
-  // the believed object, in the world, moved by the x part only
+  // the believed object, in the world, moved along x only: the camera's 1e-6 m outweighs the
+  // wrist's 0.5 mm (which says 0 across gravity) and the prior's 3 mm
   const core::Pose X_WE = exec.load()->X_WE;
   const Eigen::Vector3d moved =
       (X_WE * h.X_OE_seen.inverse()).translation() - (X_WE * X_OE_planned.inverse()).translation();
-  EXPECT_NEAR(moved.x(), 0.004, 1e-7);
-  EXPECT_NEAR(moved.y(), 0, 1e-9);
-  EXPECT_NEAR(moved.z(), 0, 1e-7);
+  EXPECT_NEAR(moved.x(), 0.004, 1e-6);
+  EXPECT_NEAR(moved.y(), 0, 1e-6);
+  EXPECT_NEAR(moved.z(), 0, 1e-6);
+  EXPECT_NEAR(h.correction.position, 0.004, 1e-6);
+}
+
+// Fingers over every tag: the wrist alone moves the carry across gravity, by the share of its
+// information in the whole, 3 mm * sigma_p^2 / (sigma_p^2 + sigma_w^2).
+TEST(PlanExecutor, TheWristCorrectsTheCarryWhenTheCameraSeesNothing) {
+  const Eigen::Vector3d c_E(0.003, 0, 0.12);  // the object sits 3 mm off the planned grasp
+  LoadedArm arm(0.5, c_E);
+  testing::FakeHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;
+  ManipulatorEffector e_man(arm);
+  GripperEffector e_gr(hand);
+  PlanExecutor exec(e_man, e_gr);
+  const core::Plan plan = GraspAndLift(&arm);
+  const core::Pose X_OE_planned = PlannedGraspAt(Eigen::Vector3d(0, 0, 0.12));
+  exec.Start(plan, 0.0, X_OE_planned, [] { return std::optional<SeenObject>(); });
+  const ExecutedRun r = Execute(exec, arm, hand);
+  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+  ASSERT_TRUE(exec.in_hand().has_value());
+  const InHandLocalisation& h = *exec.in_hand();
+  EXPECT_FALSE(h.located);
+  EXPECT_TRUE(h.wrist_used);
+  EXPECT_TRUE(h.corrected);
+  const LoadIdentificationConfig config;
+  const double sp2 = std::pow(config.in_hand_prior_position_m, 2);
+  const double sw2 = std::pow(config.in_hand_wrist_com_sigma_m, 2);
+  const Eigen::Vector3d c_seen = h.X_OE_seen.inverse().translation();  // the object's origin in E
+  EXPECT_NEAR(c_seen.x(), 0.003 * sp2 / (sp2 + sw2), 1e-6);
+  EXPECT_NEAR(c_seen.y(), 0, 1e-6);
+  EXPECT_NEAR(c_seen.z(), 0.12, 1e-6);  // along gravity: the planned grasp
 }
 
 TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
