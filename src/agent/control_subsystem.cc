@@ -438,7 +438,8 @@ ControlSubsystem::Outcome ControlSubsystem::TaskExecutionBehaviour(double t_now)
       return SeenObject{o->X_WO, o->information};
     };
     if (memory_.chosen >= 0)
-      executor_.Start(memory_.P, t_now, memory_.G[memory_.chosen].X_OE, locate);
+      executor_.Start(memory_.P, t_now, memory_.G[memory_.chosen].X_OE, locate,
+                      memory_.environment.Find(object)->information);
     else
       executor_.Start(memory_.P, t_now);
     plan_started_ = true;

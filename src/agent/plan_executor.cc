@@ -1,5 +1,7 @@
 #include "agent/plan_executor.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
 
@@ -13,10 +15,11 @@ PlanExecutor::PlanExecutor(ManipulatorEffector& manipulator, GripperEffector& gr
     : manipulator_(manipulator), gripper_(gripper), load_config_(load) {}
 
 void PlanExecutor::Start(const core::Plan& plan, double t_now, const core::Pose& X_OE_planned,
-                         ObjectLocator locate) {
+                         ObjectLocator locate, const perception::PoseInformation& planned_from) {
   Start(plan, t_now);
   X_OE_planned_ = X_OE_planned;
   locate_ = std::move(locate);
+  planned_from_ = planned_from;
 }
 
 void PlanExecutor::Start(const core::Plan& plan, double t_now) {
@@ -239,6 +242,20 @@ LoadSample PlanExecutor::SampleWrist() const {
   return {R_WE, manipulator_.EstimatedToolWrench() + LoadWrench(sp.load_mass, sp.load_com_E, R_WE)};
 }
 
+namespace {
+
+using Covariance = Eigen::Matrix<double, 6, 6>;
+
+// The covariance an information stands for; zero (exactly known) when it is not positive
+// definite, as for a pose that came with no information.
+Covariance CovarianceOf(const perception::PoseInformation& information) {
+  const Eigen::LDLT<perception::PoseInformation> ldlt(information);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return Covariance::Zero();
+  return ldlt.solve(Covariance::Identity());
+}
+
+}  // namespace
+
 std::optional<SeenObject> PlanExecutor::WristSeesObject(const core::Pose& X_WO_now) const {
   if (!load_ || !load_->estimate.ok || !load_->hanging_free) return std::nullopt;
   // the object's frame is at its centre of mass: the load's, seen across gravity from one
@@ -256,9 +273,17 @@ void PlanExecutor::CorrectCarry() {
   if (!X_OE_planned_ || !locate_) return;
   InHandLocalisation h;
   const core::Pose& X_WE = manipulator_.reading().X_WE;
-  core::Pose X_WO = X_WE * X_OE_planned_->inverse();
-  perception::PoseInformation information = perception::IsotropicPoseInformation(
-      load_config_.in_hand_prior_rotation_deg * M_PI / 180, load_config_.in_hand_prior_position_m);
+  const core::Pose X_WO_planned = X_WE * X_OE_planned_->inverse();
+  // Where the object is now differs from the planned pose by the shift of closing (what the
+  // carry must make up for) and by B_env's error (which the carry cannot see: the goal is where
+  // B_env put the object, moved by the task). The in-hand views measure both together.
+  const Covariance shift =
+      perception::IsotropicPoseInformation(load_config_.in_hand_prior_rotation_deg * M_PI / 180,
+                                           load_config_.in_hand_prior_position_m)
+          .inverse();
+  const Covariance both = shift + CovarianceOf(planned_from_);
+  core::Pose X_WO = X_WO_planned;
+  perception::PoseInformation information = both.inverse();
   const auto fuse = [&](const SeenObject& o) {
     X_WO = perception::FusePoses(X_WO, information, o.X_WO, o.information);
     information += o.information;
@@ -292,6 +317,9 @@ void PlanExecutor::CorrectCarry() {
     fuse(*wrist);
     h.wrist_used = true;
   }
+  // the shift's share of what the views saw (the conditional mean of a Gaussian split in two)
+  const perception::PoseTangent seen = perception::PoseDifference(X_WO_planned, X_WO);
+  X_WO = perception::RetractPose(X_WO_planned, shift * both.ldlt().solve(seen));
   h.X_OE_seen = X_WO.inverse() * X_WE;
   h.correction = core::ComparePoses(h.X_OE_seen, *X_OE_planned_);
   if (!h.located && !h.wrist_used) {

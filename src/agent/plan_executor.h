@@ -43,8 +43,8 @@ struct LoadIdentificationConfig {
   // in-hand correction: a located object farther than this from the planned X_OE is taken for a
   // perception error and the carry stays as planned
   double max_correction_m = 0.04, max_correction_deg = 15;
-  // What the agent knows of the object in the hand before it looks: the planned X_OE, to within
-  // these (one standard deviation per axis, perception/pose_information.h). Over 30 variant runs
+  // How far closing may have moved the object in the hand from the planned X_OE (one standard
+  // deviation per axis, perception/pose_information.h). Over 30 variant runs
   // whose in-hand view had the object within 1 mm, the camera saw it 2.5 mm (RMS; up to 7.2 mm)
   // and 0.43 deg from the planned X_OE: 1.4 mm and 0.25 deg per axis, taken twice and four times
   // as wide for the tail. The seen pose corrects the planned one where its corners pin it down
@@ -123,9 +123,11 @@ class PlanExecutor {
 
   void Start(const core::Plan& plan, double t_now);
   // Start with the in-hand correction: the carry was planned with the hand at X_OE_planned in the
-  // object, and `locate` sees the carried object during the still phase.
+  // object, from an object pose known with `planned_from` (B_env's information; zero: exactly),
+  // and `locate` sees the carried object during the still phase.
   void Start(const core::Plan& plan, double t_now, const core::Pose& X_OE_planned,
-             ObjectLocator locate);
+             ObjectLocator locate,
+             const perception::PoseInformation& planned_from = perception::PoseInformation::Zero());
   // One control step: advances the plan, steps both effectors (they command the hardware).
   ExecutionStatus Step(double t_now);
   const ExecutionStatus& status() const { return status_; }
@@ -181,6 +183,7 @@ class PlanExecutor {
   core::Pose X_lift_ = core::Pose::Identity();  // where the still phase holds the hand
   std::vector<LoadSample> load_samples_;
   std::optional<core::Pose> X_OE_planned_;
+  perception::PoseInformation planned_from_ = perception::PoseInformation::Zero();
   ObjectLocator locate_;
   std::optional<InHandLocalisation> in_hand_;
   std::optional<LoadRecheck> load_recheck_;

@@ -409,6 +409,37 @@ TEST(PlanExecutor, TheWristCorrectsTheCarryWhenTheCameraSeesNothing) {
   EXPECT_NEAR(c_seen.z(), 0.12, 1e-6);  // along gravity: the planned grasp
 }
 
+// What the hand sees may be closing's shift or B_env's error, and only the shift is the carry's
+// to make up: equally uncertain, half of it is taken (a perfect camera sees the object 4 mm off,
+// the carry moves by 2 mm).
+TEST(PlanExecutor, TheCarryTakesTheShiftsShareOfWhatTheHandSees) {
+  const Eigen::Vector3d c_E(0, 0, 0.12);
+  LoadedArm arm(0.5, c_E);
+  testing::FakeHand hand;
+  hand.obstacle_ << 1.0, 1.0, 1.0;
+  ManipulatorEffector e_man(arm);
+  GripperEffector e_gr(hand);
+  const LoadIdentificationConfig config;
+  LoadIdentificationConfig no_wrist = config;
+  no_wrist.in_hand_wrist_com_sigma_m = 1e3;  // the wrist's view weighs nothing here
+  PlanExecutor exec(e_man, e_gr, no_wrist);
+  const core::Plan plan = GraspAndLift(&arm);
+  const core::Pose X_OE_planned = PlannedGraspAt(c_E);
+  const ObjectLocator locate = [&]() -> std::optional<SeenObject> {
+    core::Pose X_WO = arm.reading().X_WE * X_OE_planned.inverse();
+    X_WO.translation().x() += 0.004;
+    return SeenObject{X_WO, perception::IsotropicPoseInformation(1e-9, 1e-9)};
+  };
+  const perception::PoseInformation b_env = perception::IsotropicPoseInformation(
+      config.in_hand_prior_rotation_deg * M_PI / 180, config.in_hand_prior_position_m);
+  exec.Start(plan, 0.0, X_OE_planned, locate, b_env);
+  const ExecutedRun r = Execute(exec, arm, hand);
+  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+  ASSERT_TRUE(exec.in_hand().has_value());
+  EXPECT_TRUE(exec.in_hand()->corrected);
+  EXPECT_NEAR(exec.in_hand()->correction.position, 0.002, 1e-7);
+}
+
 TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
   const Eigen::Vector3d c_E(0.005, -0.01, 0.12);
   LoadedArm arm(0.7, c_E);
