@@ -24,4 +24,5 @@ task:
   wrenches: [gravity]
 planner: {gamma: 0.9, free_joint: 2, free_joint_increment: 0.01, inflate: 0.01}
 verify: {d_max: 1.0}
-expect: {outcome: success, held: true, grasp_face_not: +z, max_grasp_com_distance: 0.03}
+expect: {outcome: success, held: true, grasp_face_not: +z, max_grasp_com_distance: 0.03,
+         max_final_pose_error_m: 0.002, max_final_pose_error_deg: 0.5}

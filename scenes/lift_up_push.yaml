@@ -27,4 +27,5 @@ task:
 planner: {gamma: 0.9, free_joint: 2, free_joint_increment: 0.01, inflate: 0.01}
 # The push acts in the physics (ramped on over 0.5 s, held 1 s, ramped off) at the task pose;
 # the agent re-simulates its choice in the hand-only task trial and takes a grasp that holds it.
-expect: {outcome: success, held: true, grasp_face_not: +z}
+expect: {outcome: success, held: true, grasp_face_not: +z, max_final_pose_error_m: 0.002,
+         max_final_pose_error_deg: 0.5}

@@ -356,7 +356,8 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
   if (f.Has("expect")) {
     const Fields e = f.Sub("expect");
     e.Known({"outcome", "failed_behaviour", "held", "grasp_face", "grasp_face_not",
-             "max_grasp_com_distance", "regrasp"});
+             "max_grasp_com_distance", "regrasp", "max_final_pose_error_m",
+             "max_final_pose_error_deg"});
     ExpectSpec x;
     x.outcome = e.Get<std::string>("outcome");
     if (x.outcome != "success" && x.outcome != "failure")
@@ -368,6 +369,10 @@ Scenario ParseRoot(const YAML::Node& root, const std::string& source, const std:
     if (e.Has("max_grasp_com_distance"))
       x.max_grasp_com_distance = e.Positive("max_grasp_com_distance");
     if (e.Has("regrasp")) x.regrasp = e.Get<bool>("regrasp");
+    if (e.Has("max_final_pose_error_m"))
+      x.max_final_pose_error_m = e.Positive("max_final_pose_error_m");
+    if (e.Has("max_final_pose_error_deg"))
+      x.max_final_pose_error_deg = e.Positive("max_final_pose_error_deg");
     s.expect = x;
   }
   return s;

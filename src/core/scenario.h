@@ -80,6 +80,9 @@ struct ExpectSpec {
   std::string grasp_face_not;    // ... or any face but this one
   std::optional<double> max_grasp_com_distance;  // [m] contact centre to the centre of mass
   std::optional<bool> regrasp;  // the agent set the object down turned and grasped it again
+  // the physics verdict's final object pose against the task's goal: at most this far [m] and
+  // turned [deg]
+  std::optional<double> max_final_pose_error_m, max_final_pose_error_deg;
 };
 
 struct Scenario {

@@ -88,6 +88,10 @@ void WriteExpect(const ExpectSpec& e, std::ostream& out) {
   if (e.max_grasp_com_distance)
     out << ", max_grasp_com_distance: " << ShortestNumber(*e.max_grasp_com_distance);
   if (e.regrasp) out << ", regrasp: " << (*e.regrasp ? "true" : "false");
+  if (e.max_final_pose_error_m)
+    out << ", max_final_pose_error_m: " << ShortestNumber(*e.max_final_pose_error_m);
+  if (e.max_final_pose_error_deg)
+    out << ", max_final_pose_error_deg: " << ShortestNumber(*e.max_final_pose_error_deg);
   out << "}\n";
 }
 

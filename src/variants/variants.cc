@@ -253,7 +253,10 @@ Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i, con
   nlohmann::json task;
   s.task = MakeTask(v.family, d, rng, obj, task);
   const bool fail = ExpectedToFail(v.family);
-  s.expect = core::ExpectSpec{fail ? "failure" : "success", "", !fail, "", "", std::nullopt};
+  core::ExpectSpec expect;
+  expect.outcome = fail ? "failure" : "success";
+  expect.held = !fail;
+  s.expect = expect;
   v.index = {{"name", v.name},
              {"family", v.family},
              {"expected", s.expect->outcome},

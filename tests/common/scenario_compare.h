@@ -77,6 +77,8 @@ inline void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b,
   EXPECT_EQ(a.expect->grasp_face_not, b.expect->grasp_face_not);
   EXPECT_EQ(a.expect->max_grasp_com_distance, b.expect->max_grasp_com_distance);
   EXPECT_EQ(a.expect->regrasp, b.expect->regrasp);
+  EXPECT_EQ(a.expect->max_final_pose_error_m, b.expect->max_final_pose_error_m);
+  EXPECT_EQ(a.expect->max_final_pose_error_deg, b.expect->max_final_pose_error_deg);
 }
 
 }  // namespace wg::testing

@@ -63,7 +63,7 @@ TEST(ScenarioWriter, UnusualFieldsRoundTrip) {
   s.planner = {0.95, 4, 0.02, 0};
   s.verify_d_max = 12.5;
   s.verify_method = "distance";
-  s.expect = ExpectSpec{"failure", "B_plan", false, "+z", "-x", 0.025, true};
+  s.expect = ExpectSpec{"failure", "B_plan", false, "+z", "-x", 0.025, true, 0.0021, 0.45};
   wg::testing::ExpectSameScenario(s, WriteAndLoad(s, dir.path / "odd.yaml"));
   s.task->wrenches.clear();
   s.expect.reset();

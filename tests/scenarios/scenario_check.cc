@@ -73,6 +73,18 @@ int main(int argc, char** argv) {
                                                std::to_string(error_deg) +
                                                " deg (under 50 mm / 2 deg)");
   }
+  if (x.max_final_pose_error_m || x.max_final_pose_error_deg) {
+    const nlohmann::json& e = r.at("physics").at("final_pose_error");
+    const double m = e.at("m"), deg = e.at("deg");
+    if (x.max_final_pose_error_m)
+      check(m <= *x.max_final_pose_error_m,
+            "final pose error " + std::to_string(1e3 * m) + " mm (at most " +
+                std::to_string(1e3 * *x.max_final_pose_error_m) + " mm)");
+    if (x.max_final_pose_error_deg)
+      check(deg <= *x.max_final_pose_error_deg,
+            "final pose error " + std::to_string(deg) + " deg (at most " +
+                std::to_string(*x.max_final_pose_error_deg) + " deg)");
+  }
   if (x.regrasp) {
     const bool regrasped = r.contains("regrasp") && r["regrasp"].value("placed", false);
     check(regrasped == *x.regrasp, std::string("regrasp ") +
