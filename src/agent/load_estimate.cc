@@ -4,16 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/pose.h"
+
 namespace wg::agent {
-namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
-
-}  // namespace
+using core::Skew;
 
 core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE) {
   const Eigen::Vector3d f_E = R_WE.transpose() * Eigen::Vector3d(0, 0, -mass * kGravity);

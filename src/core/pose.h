@@ -21,6 +21,9 @@ Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R);
 Vector7 Vector7FromPose(const Pose& X);
 Pose PoseFromVector7(const Vector7& v);
 
+// The cross-product matrix: Skew(a) b = a x b.
+Eigen::Matrix3d Skew(const Eigen::Vector3d& a);
+
 // Angle [rad] of the rotation R_a^T R_b, in [0, pi].
 double RotationDistance(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b);
 

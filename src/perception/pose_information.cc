@@ -6,16 +6,6 @@
 #include "perception/marker_pose.h"
 
 namespace wg::perception {
-namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d S;
-  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return S;
-}
-
-}  // namespace
-
 PoseInformation MarkerCornerInformation(const core::Pose& X_WM, double size,
                                         const Eigen::Vector3d& p_WO,
                                         const core::CameraIntrinsics& k, const core::Pose& X_WC,
@@ -33,7 +23,7 @@ PoseInformation MarkerCornerInformation(const core::Pose& X_WM, double size,
         -k.fy * p_K.y() / (p_K.z() * p_K.z());
     // d p_W / d [omega; v] = [-skew(p_W - p_WO), I]
     Eigen::Matrix<double, 3, 6> d_pW;
-    d_pW << -Skew(p_W - p_WO), Eigen::Matrix3d::Identity();
+    d_pW << -core::Skew(p_W - p_WO), Eigen::Matrix3d::Identity();
     const Eigen::Matrix<double, 2, 6> J = d_pixel_d_pK * X_KW.linear() * d_pW;
     info += J.transpose() * J;
   }

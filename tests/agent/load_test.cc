@@ -338,40 +338,59 @@ core::Pose PlannedGraspAt(const Eigen::Vector3d& c_E) {
   return X_EO.inverse();
 }
 
+// An arm carrying 0.5 kg with its centre of mass at c_E, a hand whose fingers all close on it,
+// and the executor of a grasp and lift with the in-hand look.
+struct InHandRig {
+  explicit InHandRig(const Eigen::Vector3d& c_E, const LoadIdentificationConfig& config = {})
+      : arm(0.5, c_E), e_man(arm), e_gr(hand), exec(e_man, e_gr, config) {
+    hand.obstacle_ << 1.0, 1.0, 1.0;
+  }
+  // What the look made of the object, after a successful run.
+  InHandLocalisation Run(
+      const core::Pose& X_OE_planned, ObjectLocator locate,
+      const perception::PoseInformation& planned_from = perception::PoseInformation::Zero()) {
+    exec.Start(GraspAndLift(&arm), 0.0, X_OE_planned, std::move(locate), planned_from);
+    const ExecutedRun r = Execute(exec, arm, hand);
+    EXPECT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
+    EXPECT_TRUE(exec.in_hand().has_value());
+    return exec.in_hand().value_or(InHandLocalisation{});
+  }
+  // A camera that sees the object off_W from the planned grasp, with this information.
+  ObjectLocator CameraSeeing(const core::Pose& X_OE_planned, const Eigen::Vector3d& off_W,
+                             const perception::PoseInformation& information) {
+    return [this, X_OE_planned, off_W, information]() -> std::optional<SeenObject> {
+      core::Pose X_WO = arm.reading().X_WE * X_OE_planned.inverse();
+      X_WO.translation() += off_W;
+      return SeenObject{X_WO, information};
+    };
+  }
+
+  LoadedArm arm;
+  testing::FakeHand hand;
+  ManipulatorEffector e_man;
+  GripperEffector e_gr;
+  PlanExecutor exec;
+};
+
 // A lone tag fixes the pose across its line of sight, not along it: the correction follows the
 // camera across and keeps the planned grasp along, whatever the camera says there.
 TEST(PlanExecutor, TheInHandCorrectionTakesWhatTheCameraPinsDownAndKeepsTheRest) {
   const Eigen::Vector3d c_E(0, 0, 0.12);
-  LoadedArm arm(0.5, c_E);
-  testing::FakeHand hand;
-  hand.obstacle_ << 1.0, 1.0, 1.0;
-  ManipulatorEffector e_man(arm);
-  GripperEffector e_gr(hand);
-  PlanExecutor exec(e_man, e_gr);
-  const core::Plan plan = GraspAndLift(&arm);
+  InHandRig rig(c_E);
   const core::Pose X_OE_planned = PlannedGraspAt(c_E);
   // seen 4 mm off along world x (well measured) and 6 mm along world z (the line of sight here,
   // along gravity, which the wrist cannot see either)
   const Eigen::Vector3d off_W(0.004, 0, 0.006);
   perception::PoseInformation info = perception::IsotropicPoseInformation(1e-6, 1e-6);
   info(5, 5) = 0;  // nothing about z
-  const ObjectLocator locate = [&]() -> std::optional<SeenObject> {
-    core::Pose X_WO = arm.reading().X_WE * X_OE_planned.inverse();
-    X_WO.translation() += off_W;
-    return SeenObject{X_WO, info};
-  };
-  exec.Start(plan, 0.0, X_OE_planned, locate);
-  const ExecutedRun r = Execute(exec, arm, hand);
-  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
-  ASSERT_TRUE(exec.in_hand().has_value());
-  const InHandLocalisation& h = *exec.in_hand();
+  const InHandLocalisation h = rig.Run(X_OE_planned, rig.CameraSeeing(X_OE_planned, off_W, info));
   EXPECT_TRUE(h.corrected) << h.reason;
   EXPECT_TRUE(h.wrist_used);
   // the camera alone said 7.2 mm
   EXPECT_NEAR(core::ComparePoses(h.X_OE_camera, X_OE_planned).position, off_W.norm(), 1e-9);
   // the believed object, in the world, moved along x only: the camera's 1e-6 m outweighs the
   // wrist's 0.5 mm (which says 0 across gravity) and the prior's 3 mm
-  const core::Pose X_WE = exec.load()->X_WE;
+  const core::Pose X_WE = rig.exec.load()->X_WE;
   const Eigen::Vector3d moved =
       (X_WE * h.X_OE_seen.inverse()).translation() - (X_WE * X_OE_planned.inverse()).translation();
   EXPECT_NEAR(moved.x(), 0.004, 1e-6);
@@ -383,20 +402,9 @@ TEST(PlanExecutor, TheInHandCorrectionTakesWhatTheCameraPinsDownAndKeepsTheRest)
 // Fingers over every tag: the wrist alone moves the carry across gravity, by the share of its
 // information in the whole, 3 mm * sigma_p^2 / (sigma_p^2 + sigma_w^2).
 TEST(PlanExecutor, TheWristCorrectsTheCarryWhenTheCameraSeesNothing) {
-  const Eigen::Vector3d c_E(0.003, 0, 0.12);  // the object sits 3 mm off the planned grasp
-  LoadedArm arm(0.5, c_E);
-  testing::FakeHand hand;
-  hand.obstacle_ << 1.0, 1.0, 1.0;
-  ManipulatorEffector e_man(arm);
-  GripperEffector e_gr(hand);
-  PlanExecutor exec(e_man, e_gr);
-  const core::Plan plan = GraspAndLift(&arm);
-  const core::Pose X_OE_planned = PlannedGraspAt(Eigen::Vector3d(0, 0, 0.12));
-  exec.Start(plan, 0.0, X_OE_planned, [] { return std::optional<SeenObject>(); });
-  const ExecutedRun r = Execute(exec, arm, hand);
-  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
-  ASSERT_TRUE(exec.in_hand().has_value());
-  const InHandLocalisation& h = *exec.in_hand();
+  InHandRig rig(Eigen::Vector3d(0.003, 0, 0.12));  // the object sits 3 mm off the planned grasp
+  const InHandLocalisation h = rig.Run(PlannedGraspAt(Eigen::Vector3d(0, 0, 0.12)),
+                                       [] { return std::optional<SeenObject>(); });
   EXPECT_FALSE(h.located);
   EXPECT_TRUE(h.wrist_used);
   EXPECT_TRUE(h.corrected);
@@ -414,30 +422,19 @@ TEST(PlanExecutor, TheWristCorrectsTheCarryWhenTheCameraSeesNothing) {
 // the carry moves by 2 mm).
 TEST(PlanExecutor, TheCarryTakesTheShiftsShareOfWhatTheHandSees) {
   const Eigen::Vector3d c_E(0, 0, 0.12);
-  LoadedArm arm(0.5, c_E);
-  testing::FakeHand hand;
-  hand.obstacle_ << 1.0, 1.0, 1.0;
-  ManipulatorEffector e_man(arm);
-  GripperEffector e_gr(hand);
-  const LoadIdentificationConfig config;
-  LoadIdentificationConfig no_wrist = config;
-  no_wrist.in_hand_wrist_com_sigma_m = 1e3;  // the wrist's view weighs nothing here
-  PlanExecutor exec(e_man, e_gr, no_wrist);
-  const core::Plan plan = GraspAndLift(&arm);
+  LoadIdentificationConfig config;
+  config.in_hand_wrist_com_sigma_m = 1e3;  // the wrist's view weighs nothing here
+  InHandRig rig(c_E, config);
   const core::Pose X_OE_planned = PlannedGraspAt(c_E);
-  const ObjectLocator locate = [&]() -> std::optional<SeenObject> {
-    core::Pose X_WO = arm.reading().X_WE * X_OE_planned.inverse();
-    X_WO.translation().x() += 0.004;
-    return SeenObject{X_WO, perception::IsotropicPoseInformation(1e-9, 1e-9)};
-  };
   const perception::PoseInformation b_env = perception::IsotropicPoseInformation(
       config.in_hand_prior_rotation_deg * M_PI / 180, config.in_hand_prior_position_m);
-  exec.Start(plan, 0.0, X_OE_planned, locate, b_env);
-  const ExecutedRun r = Execute(exec, arm, hand);
-  ASSERT_EQ(r.status.state, ExecutionState::kSucceeded) << r.status.reason;
-  ASSERT_TRUE(exec.in_hand().has_value());
-  EXPECT_TRUE(exec.in_hand()->corrected);
-  EXPECT_NEAR(exec.in_hand()->correction.position, 0.002, 1e-7);
+  const InHandLocalisation h =
+      rig.Run(X_OE_planned,
+              rig.CameraSeeing(X_OE_planned, Eigen::Vector3d(0.004, 0, 0),
+                               perception::IsotropicPoseInformation(1e-9, 1e-9)),
+              b_env);
+  EXPECT_TRUE(h.corrected);
+  EXPECT_NEAR(h.correction.position, 0.002, 1e-7);
 }
 
 TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {

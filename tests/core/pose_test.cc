@@ -31,6 +31,12 @@ TEST(Pose, Vector7RoundTripAndZeroQuaternion) {
   EXPECT_THROW(PoseFromVector7(bad), std::invalid_argument);
 }
 
+TEST(Pose, SkewIsTheCrossProduct) {
+  const Eigen::Vector3d a(0.3, -1.2, 2.0), b(-0.7, 0.4, 1.1);
+  EXPECT_TRUE((Skew(a) * b).isApprox(a.cross(b), 1e-15));
+  EXPECT_TRUE(Skew(a).transpose().isApprox(-Skew(a), 1e-15));
+}
+
 TEST(Pose, RotationDistanceIsTheRelativeAngle) {
   const Eigen::Matrix3d A = RotationFromRpy(0.2, 0.1, -0.3);
   for (double angle : {1e-7, 0.01, 1.0, 3.0}) {
