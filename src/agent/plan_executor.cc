@@ -269,6 +269,18 @@ std::optional<SeenObject> PlanExecutor::WristSeesObject(const core::Pose& X_WO_n
   return wrist;
 }
 
+std::string PlanExecutor::TooFarOff(const char* how, const core::PoseError& e) const {
+  if (e.position <= load_config_.max_correction_m &&
+      e.rotation * 180 / M_PI <= load_config_.max_correction_deg)
+    return "";
+  char msg[160];
+  std::snprintf(msg, sizeof(msg),
+                "the object %s %.4f m / %.2f deg from the planned grasp: taken for a perception "
+                "error",
+                how, e.position, e.rotation * 180 / M_PI);
+  return msg;
+}
+
 void PlanExecutor::CorrectCarry() {
   if (!X_OE_planned_ || !locate_) return;
   InHandLocalisation h;
@@ -291,18 +303,8 @@ void PlanExecutor::CorrectCarry() {
   if (const std::optional<SeenObject> seen = locate_()) {
     h.located = true;
     h.X_OE_camera = seen->X_WO.inverse() * X_WE;
-    const core::PoseError e = core::ComparePoses(h.X_OE_camera, *X_OE_planned_);
-    if (e.position > load_config_.max_correction_m ||
-        e.rotation * 180 / M_PI > load_config_.max_correction_deg) {
-      char msg[160];
-      std::snprintf(msg, sizeof(msg),
-                    "the object seen %.4f m / %.2f deg from the planned grasp: taken for a "
-                    "perception error",
-                    e.position, e.rotation * 180 / M_PI);
-      h.reason = msg;
-    } else {
-      fuse(*seen);
-    }
+    h.reason = TooFarOff("seen", core::ComparePoses(h.X_OE_camera, *X_OE_planned_));
+    if (h.reason.empty()) fuse(*seen);
   } else {
     h.reason = "the camera did not locate the object in the hand";
   }
@@ -323,6 +325,11 @@ void PlanExecutor::CorrectCarry() {
   h.X_OE_seen = X_WO.inverse() * X_WE;
   h.correction = core::ComparePoses(h.X_OE_seen, *X_OE_planned_);
   if (!h.located && !h.wrist_used) {
+    in_hand_ = h;
+    return;
+  }
+  if (const std::string why = TooFarOff("believed", h.correction); !why.empty()) {
+    h.reason = why;
     in_hand_ = h;
     return;
   }

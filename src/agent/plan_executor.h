@@ -40,8 +40,8 @@ struct ExecutionStatus {
 struct LoadIdentificationConfig {
   bool enabled = true;
   double lift = 0.02;  // [m] rise off the table along the carry's first segment
-  // in-hand correction: a located object farther than this from the planned X_OE is taken for a
-  // perception error and the carry stays as planned
+  // in-hand correction: an object seen (or believed, with the wrist's view) farther than this
+  // from the planned X_OE is taken for a perception error and the carry stays as planned
   double max_correction_m = 0.04, max_correction_deg = 15;
   // How far closing may have moved the object in the hand from the planned X_OE (one standard
   // deviation per axis, perception/pose_information.h). Over 30 variant runs
@@ -162,6 +162,9 @@ class PlanExecutor {
   // The object's position as the load's centre of mass shows it (rotation as in X_WO_now, not
   // measured); nothing when the load was not estimated hanging free.
   std::optional<SeenObject> WristSeesObject(const core::Pose& X_WO_now) const;
+  // Why an in-hand pose `e` off the planned grasp is taken for a perception error (beyond
+  // max_correction_m / _deg); empty when it is not.
+  std::string TooFarOff(const char* how, const core::PoseError& e) const;
   bool RecheckStep(double t_now);  // true when the recheck after the carry is done
   // The wrist wrench now, with the controller's load data added back (the arm's torque model
   // excludes it), for either still phase.

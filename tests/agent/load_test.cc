@@ -437,6 +437,28 @@ TEST(PlanExecutor, TheCarryTakesTheShiftsShareOfWhatTheHandSees) {
   EXPECT_NEAR(h.correction.position, 0.002, 1e-7);
 }
 
+// An object seen, or believed with the wrist's view, more than 4 cm off the planned grasp is a
+// perception error: the carry stays as planned.
+TEST(PlanExecutor, AnObjectFarOffThePlannedGraspIsNotFollowed) {
+  const Eigen::Vector3d c_E(0, 0, 0.12);
+  const core::Pose X_OE_planned = PlannedGraspAt(c_E);
+  InHandRig camera(c_E);
+  const InHandLocalisation seen = camera.Run(
+      X_OE_planned, camera.CameraSeeing(X_OE_planned, Eigen::Vector3d(0.06, 0, 0),
+                                        perception::IsotropicPoseInformation(1e-6, 1e-6)));
+  EXPECT_TRUE(seen.located);
+  EXPECT_FALSE(seen.corrected);
+  EXPECT_NE(seen.reason.find("seen 0.0600 m"), std::string::npos) << seen.reason;
+  EXPECT_NE(seen.reason.find("perception error"), std::string::npos) << seen.reason;
+
+  InHandRig wrist(Eigen::Vector3d(0.06, 0, 0.12));  // the load's centre 6 cm off
+  const InHandLocalisation believed =
+      wrist.Run(X_OE_planned, [] { return std::optional<SeenObject>(); });
+  EXPECT_TRUE(believed.wrist_used);
+  EXPECT_FALSE(believed.corrected);
+  EXPECT_NE(believed.reason.find("believed"), std::string::npos) << believed.reason;
+}
+
 TEST(PlanExecutor, TheRecheckAfterTheCarrySeesALoadThatMovedInTheHand) {
   const Eigen::Vector3d c_E(0.005, -0.01, 0.12);
   LoadedArm arm(0.7, c_E);
