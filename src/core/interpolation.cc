@@ -19,8 +19,7 @@ Vector6 InterpolationTwist(const Pose& X0, const Pose& X1, double u, double T,
                            const Eigen::Vector3d& p_F) {
   // the point p_F moves straight at constant speed and the frame turns at a constant rate about
   // the slerp's axis, so the origin moves at v_p + w x (origin - p)
-  const Eigen::AngleAxisd turn(X1.linear() * X0.linear().transpose());
-  const Eigen::Vector3d w = turn.axis() * turn.angle() / T;
+  const Eigen::Vector3d w = RotationVector(X0.linear(), X1.linear()) / T;
   const Eigen::Vector3d v_p = (X1 * p_F - X0 * p_F) / T;
   const Pose X = InterpolatePose(X0, X1, u, p_F);
   Vector6 twist;

@@ -19,6 +19,11 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& a) {
   return S;
 }
 
+Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to) {
+  const Eigen::AngleAxisd turn(Eigen::Matrix3d(R_to * R_from.transpose()));
+  return turn.angle() * turn.axis();
+}
+
 Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *

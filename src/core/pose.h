@@ -24,6 +24,10 @@ Pose PoseFromVector7(const Vector7& v);
 // The cross-product matrix: Skew(a) b = a x b.
 Eigen::Matrix3d Skew(const Eigen::Vector3d& a);
 
+// The rotation vector (axis times angle, in the frame both are given in) of the turn that takes
+// R_from to R_to: log(R_to R_from^T).
+Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to);
+
 // Angle [rad] of the rotation R_a^T R_b, in [0, pi].
 double RotationDistance(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b);
 

@@ -38,9 +38,8 @@ PoseInformation IsotropicPoseInformation(double sigma_rotation, double sigma_pos
 }
 
 PoseTangent PoseDifference(const core::Pose& X_a, const core::Pose& X_b) {
-  const Eigen::AngleAxisd aa(Eigen::Matrix3d(X_b.linear() * X_a.linear().transpose()));
   PoseTangent d;
-  d << aa.angle() * aa.axis(), X_b.translation() - X_a.translation();
+  d << core::RotationVector(X_a.linear(), X_b.linear()), X_b.translation() - X_a.translation();
   return d;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pose.h"
 #include "sim/mujoco_handle.h"
 
 namespace wg::sim {
@@ -92,8 +93,7 @@ void ArmController::Update(const mjModel* m, mjData* d) {
   } else if (c.mode == ArmMode::kCartesianImpedance) {
     Vector6 e;
     e.head<3>() = c.X_WE_d.translation() - X.translation();
-    const Eigen::AngleAxisd aa(c.X_WE_d.linear() * X.linear().transpose());
-    e.tail<3>() = aa.angle() * aa.axis();
+    e.tail<3>() = core::RotationVector(X.linear(), c.X_WE_d.linear());
     const Vector6 v = J * qd;
     // arm block of the joint-space inertia, for the operational-space inertia Lambda
     RowMatrix M_full(m->nv, m->nv);

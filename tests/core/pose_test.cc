@@ -37,6 +37,14 @@ TEST(Pose, SkewIsTheCrossProduct) {
   EXPECT_TRUE(Skew(a).transpose().isApprox(-Skew(a), 1e-15));
 }
 
+TEST(Pose, RotationVectorIsTheTurnsAxisTimesItsAngle) {
+  const Eigen::Matrix3d R_from = RotationFromRpy(0.2, -0.4, 1.0);
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, -2, 0.5).normalized();
+  const Eigen::Matrix3d R_to = Eigen::AngleAxisd(0.7, axis).toRotationMatrix() * R_from;
+  EXPECT_TRUE(RotationVector(R_from, R_to).isApprox(0.7 * axis, 1e-12));
+  EXPECT_LT(RotationVector(R_from, R_from).norm(), 1e-15);
+}
+
 TEST(Pose, RotationDistanceIsTheRelativeAngle) {
   const Eigen::Matrix3d A = RotationFromRpy(0.2, 0.1, -0.3);
   for (double angle : {1e-7, 0.01, 1.0, 3.0}) {
