@@ -65,7 +65,8 @@ std::vector<planning::SelectedGrasp> GraspsFromDatabase(const PlanArgs& a, const
                                                         const planning::LwrIk& ik) {
   grasp::GraspDatabase db(a.db, grasp::OpenMode::kReadOnly);
   db.RequireObject(o.name, o.size, o.friction);
-  const std::vector<grasp::GraspRecord> records = db.LoadGrasps(o.name);
+  // only G_best is planned: the selection rebuilds the planes of the grasps that can reach it
+  std::vector<grasp::GraspRecord> records = db.LoadGrasps(o.name, grasp::PlaneLoading::kDeferred);
   const core::Pose& X_WO = world.objects().at(world.FindObject(o.name)).X_WO;
   const grasp::WrenchMatrix W = grasp::ScenarioTaskWrenches(*s.task, o.mass, X_WO);
   const grasp::FeasibilityCheck feasibility = [&](const std::vector<grasp::GraspRecord>& G) {

@@ -5,7 +5,10 @@
 //   BM_GraspSetLoad: a set of 1000 generator-like grasps (2-6 contacts on the faces of the
 //     0.06 x 0.06 x 0.20 m box, 8-edge cones, mu 0.8) written once to a temporary file, or the
 //     file named by $WG_GRASP_DB (its first object) -> open + LoadGrasps per iteration (wall
-//     time, and CPU time summed over the decoding threads), bytes_per_grasp, planes_per_grasp.
+//     time, and CPU time summed over the decoding threads), bytes_per_grasp, planes_per_grasp;
+//     /deferred:1 leaves the planes for the selection (PlaneLoading::kDeferred).
+//   BM_GraspSetSelect: the same load and then SelectForTask against gravity, as B_plan does:
+//     /deferred:1 rebuilds only the planes of the grasps the bound cannot rule out (evaluated).
 //   BM_QhullRebuildPerGrasp: BuildWrenchSpace of the same grasps' contacts (no volume), what a
 //     rebuild on load without the facets would cost.
 #include <benchmark/benchmark.h>
@@ -19,6 +22,7 @@
 
 #include "grasp/grasp_database.h"
 #include "grasp/quality.h"
+#include "grasp/task_selection.h"
 #include "grasp/task_wrenches.h"
 #include "grasp/wrench_space.h"
 #include "tests/grasp/lp_quality.h"
@@ -252,12 +256,17 @@ const LoadFixture& Fixture() {
   return fixture;
 }
 
+// Arg 0: PlaneLoading::kNow, 1: kDeferred (planes left for the selection).
+PlaneLoading LoadingOf(const benchmark::State& state) {
+  return state.range(0) == 0 ? PlaneLoading::kNow : PlaneLoading::kDeferred;
+}
+
 void BM_GraspSetLoad(benchmark::State& state) {
   const LoadFixture& f = Fixture();
   size_t grasps = 0, planes = 0;
   for (auto _ : state) {
     const GraspDatabase db(f.path, OpenMode::kReadOnly);
-    const std::vector<GraspRecord> set = db.LoadGrasps(f.object);
+    const std::vector<GraspRecord> set = db.LoadGrasps(f.object, LoadingOf(state));
     grasps = set.size();
     planes = 0;
     for (const GraspRecord& g : set) planes += g.gws.n_planes();
@@ -266,7 +275,39 @@ void BM_GraspSetLoad(benchmark::State& state) {
   state.counters["planes_per_grasp"] = double(planes) / grasps;
   state.counters["bytes_per_grasp"] = double(std::filesystem::file_size(f.path)) / grasps;
 }
-BENCHMARK(BM_GraspSetLoad)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_GraspSetLoad)
+    ->ArgName("deferred")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// Load + the task-oriented selection against gravity on the upright object (gamma 0.9, every
+// grasp executable): what B_plan needs from a set. evaluated = grasps whose M was computed.
+void BM_GraspSetSelect(benchmark::State& state) {
+  const LoadFixture& f = Fixture();
+  const WrenchMatrix W = GravityWrenches(0.5, {0, 0, -9.81}, {core::Pose::Identity()});
+  int evaluated = 0;
+  size_t grasps = 0;
+  for (auto _ : state) {
+    const GraspDatabase db(f.path, OpenMode::kReadOnly);
+    std::vector<GraspRecord> set = db.LoadGrasps(f.object, LoadingOf(state));
+    const TaskSelection s = SelectForTask(set, W, 0.9, {});
+    benchmark::DoNotOptimize(s.G_best.data());
+    evaluated = s.n_evaluated;
+    grasps = set.size();
+  }
+  state.counters["grasps"] = double(grasps);
+  state.counters["evaluated"] = evaluated;
+}
+BENCHMARK(BM_GraspSetSelect)
+    ->ArgName("deferred")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_QhullRebuildPerGrasp(benchmark::State& state) {
   const std::vector<ContactSet>& sets = Fixture().contacts;

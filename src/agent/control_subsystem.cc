@@ -251,7 +251,16 @@ core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
   // re-simulated in the hand-only task trial first; a grasp that fails there is set aside and the
   // planner chooses again among the others. When no grasp of a batch yields a plan (or every
   // planned one failed its trial), the next grasps of G in order of M, within the fallback budget.
-  const std::vector<int> order = FallbackOrder(memory_);
+  // the fallback ranks all of G by M, which the selection evaluated only where it could reach
+  // gamma M_best: the rest of G_ev is evaluated when the fallback is first needed
+  std::optional<std::vector<int>> fallback;
+  const auto order = [&]() -> const std::vector<int>& {
+    if (!fallback) {
+      grasp::EvaluateRemaining(memory_.G, memory_.W, memory_.M);
+      fallback = FallbackOrder(memory_);
+    }
+    return *fallback;
+  };
   memory_.fallback_tried.clear();  // each task planned has the whole budget
   std::size_t next = 0;
   std::vector<bool> set_aside(memory_.G.size(), false);
@@ -261,7 +270,7 @@ core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
   std::optional<std::pair<int, planning::ManipulationResult>> best_failed_trial;
   double best_k = -1;
   while (true) {
-    std::vector<int> batch = g_best_done ? NextCandidates(order, &next) : memory_.G_best;
+    std::vector<int> batch = g_best_done ? NextCandidates(order(), &next) : memory_.G_best;
     g_best_done = true;
     if (batch.empty()) break;
     while (true) {
@@ -303,11 +312,11 @@ core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
                               " planned grasps held the task in the hand-only trial (first: " +
                               memory_.trials.front().second.reason + ")" +
                               (first_failure.empty() ? "" : "; no plan for the others"));
-  const bool all_tried = memory_.fallback_tried.size() == order.size();
+  const bool all_tried = memory_.fallback_tried.size() == order().size();
   return core::Status::Fail(
       "no plan for any of the " + std::to_string(memory_.G_best.size()) + " grasps of G_best (" +
       first_failure + ") nor for " +
-      (all_tried ? "any of the " + std::to_string(order.size()) +
+      (all_tried ? "any of the " + std::to_string(order().size()) +
                        " other grasps of G with M > 0: no grasp of the set can carry out the task "
                        "from where the object stands"
                  : "the " + std::to_string(memory_.fallback_tried.size()) +

@@ -25,7 +25,7 @@ void DatabaseGraspSource::Prefetch(const core::ObjectSpec& object) {
   // everything by value: the future, a member, is destroyed (and waits for the thread) after the
   // members declared after it
   prefetched_ = std::async(std::launch::async, [path = prefetched_path_, object, params = params_] {
-    return sim::LoadCompleteGraspSet(path, object, params);
+    return sim::LoadCompleteGraspSet(path, object, params, grasp::PlaneLoading::kDeferred);
   });
 }
 
@@ -48,8 +48,9 @@ agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
   try {
     std::optional<std::vector<grasp::GraspRecord>> read;
     if (prefetched_.valid() && prefetched_path_ == path) read = prefetched_.get();
-    set.grasps =
-        read ? std::move(*read) : sim::LoadOrGenerateGraspSet(path, object, params_, options);
+    set.grasps = read ? std::move(*read)
+                      : sim::LoadOrGenerateGraspSet(path, object, params_, options,
+                                                    grasp::PlaneLoading::kDeferred);
   } catch (const core::InputError&) {
     throw;  // a foreign, stale or corrupt database: bad input, exit 2
   } catch (const std::runtime_error& e) {

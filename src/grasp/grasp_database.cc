@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -185,7 +186,7 @@ class RowChecker {
 
 }  // namespace
 
-GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path) {
+GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path, PlaneLoading planes) {
   namespace hand = robot::barrett;
   const RowChecker check(path, row.id);
   const double tol = kJointRangeTolerance;
@@ -279,6 +280,11 @@ GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path) {
   }
   // the planes last: a facet list is rebuilt from the contacts
   check.IntRange(row.n_planes, 0, kMaxStoredPlanes, "n_planes");
+  if (planes == PlaneLoading::kDeferred) {
+    w.planes_deferred = true;
+    g.deferred_hull = DeferredHull{row.hull, row.n_planes, path};
+    return g;
+  }
   const std::string corrupt = DecodeHullBlob(row.hull, row.n_planes, g.contacts, w);
   if (!corrupt.empty()) check.Fail("hull", corrupt);
   return g;
@@ -727,36 +733,63 @@ void GraspDatabase::MarkComplete(int64_t object_id) {
 
 namespace {
 
-// DecodeGraspRow of every row on up to hardware_concurrency threads (rebuilding the planes is
-// 42 % of a load: ~0.12 us per plane); the result and the error thrown, that of the first corrupt
-// row, do not depend on the thread count.
-std::vector<GraspRecord> DecodeRows(const std::vector<GraspRow>& rows, const std::string& path) {
-  constexpr size_t kRowsPerThread = 64;  // below this a thread costs more than it saves
-  const size_t threads = std::clamp<size_t>(rows.size() / kRowsPerThread, 1,
-                                            std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<GraspRecord> out(rows.size());
-  std::vector<std::exception_ptr> errors(rows.size());
-  auto work = [&](size_t t) {
-    for (size_t i = t; i < rows.size(); i += threads) {
+// work(i) for every i < n on up to hardware_concurrency threads, at least `per_thread` each (below
+// that a thread costs more than it saves); the exception rethrown is that of the lowest i, so
+// neither the result nor the error depends on the thread count.
+void ParallelFor(size_t n, size_t per_thread, const std::function<void(size_t)>& work) {
+  const size_t threads =
+      std::clamp<size_t>(n / per_thread, 1, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::exception_ptr> errors(n);
+  auto stripe = [&](size_t t) {
+    for (size_t i = t; i < n; i += threads) {
       try {
-        out[i] = DecodeGraspRow(rows[i], path);
+        work(i);
       } catch (...) {
         errors[i] = std::current_exception();
       }
     }
   };
   std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(stripe, t);
+  stripe(0);
   for (std::thread& th : pool) th.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+// DecodeGraspRow of every row (rebuilding the planes is 42 % of a load: ~0.12 us per plane).
+std::vector<GraspRecord> DecodeRows(const std::vector<GraspRow>& rows, const std::string& path,
+                                    PlaneLoading planes) {
+  std::vector<GraspRecord> out(rows.size());
+  ParallelFor(rows.size(), 64, [&](size_t i) { out[i] = DecodeGraspRow(rows[i], path, planes); });
   return out;
 }
 
 }  // namespace
 
-std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object) const {
+void LoadDeferredPlanes(std::vector<GraspRecord>& G, const std::vector<int>& which) {
+  std::vector<int> todo;
+  for (int i : which)
+    if (G.at(i).deferred_hull) todo.push_back(i);
+  std::sort(todo.begin(), todo.end());  // each grasp once, however often `which` names it
+  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+  // a grasp's ~650 planes take ~80 us, so a few grasps already pay for a thread
+  ParallelFor(todo.size(), 8, [&](size_t k) {
+    GraspRecord& g = G[todo[k]];
+    const DeferredHull& hull = *g.deferred_hull;
+    WrenchSpace& w = g.gws;
+    w.planes_deferred = false;
+    const std::string corrupt = DecodeHullBlob(hull.blob, hull.n_planes, g.contacts, w);
+    if (!corrupt.empty()) {
+      w.planes_deferred = true;
+      RowChecker(hull.path, g.id).Fail("hull", corrupt);
+    }
+    g.deferred_hull.reset();
+  });
+}
+
+std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object,
+                                                   PlaneLoading planes) const {
   std::vector<GraspRow> rows;
   Statement s(db_, (std::string("SELECT ") + kGraspColumns +
                     " FROM grasps g JOIN objects o ON g.object_id = o.id WHERE o.name = ? "
@@ -764,7 +797,7 @@ std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object) co
                        .c_str());
   s.Bind(1, object);
   while (s.Step()) rows.push_back(ReadRow(s));
-  return DecodeRows(rows, path_);
+  return DecodeRows(rows, path_, planes);
 }
 
 std::optional<GraspRecord> GraspDatabase::LoadGrasp(int64_t id) const {

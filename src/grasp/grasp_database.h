@@ -62,6 +62,13 @@ enum class OpenMode {
   kCreate,     // creates a missing or empty file with the schema
 };
 
+// Whether a load rebuilds the GWS planes at once. Rebuilding them is most of a load (~0.12 us
+// per plane, ~650 planes per grasp); kDeferred keeps each grasp's stored hull instead
+// (GraspRecord::deferred_hull, gws.planes_deferred) for LoadDeferredPlanes, so that a caller that
+// bounds M first (SelectForTask) rebuilds only the grasps it must evaluate. Every other column is
+// decoded and validated either way.
+enum class PlaneLoading { kNow, kDeferred };
+
 // The columns of one grasps row as SQLite returns them, before any interpretation: blobs as raw
 // bytes, so a blob of the wrong size is seen as such rather than truncated.
 struct GraspRow {
@@ -83,7 +90,14 @@ struct GraspRow {
 // joints' soft limits), a hull blob that does not inflate, disagrees with n_planes or holds a
 // facet whose points span no hyperplane, a GWS measure out of range, or contacts that are not a
 // valid contacts.json document.
-GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path);
+GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path,
+                           PlaneLoading planes = PlaneLoading::kNow);
+
+// Loads the planes of the grasps G[i], i in `which`, that were read with PlaneLoading::kDeferred
+// (the others are left as they are), on up to hardware_concurrency threads. Throws
+// core::InputError naming the file, row and column hull when a stored hull is corrupt (the first
+// such grasp of `which`), as a load with PlaneLoading::kNow would have.
+void LoadDeferredPlanes(std::vector<GraspRecord>& G, const std::vector<int>& which);
 
 // What a grasp set was made for: a stored set is used only when all of it matches.
 struct ObjectKey {
@@ -156,7 +170,8 @@ class GraspDatabase {
 
   // Every stored grasp of an object, by id, each through DecodeGraspRow (rows decoded on up to
   // hardware_concurrency threads; the first corrupt row by id is the one reported).
-  std::vector<GraspRecord> LoadGrasps(const std::string& object) const;
+  std::vector<GraspRecord> LoadGrasps(const std::string& object,
+                                      PlaneLoading planes = PlaneLoading::kNow) const;
   std::optional<GraspRecord> LoadGrasp(int64_t id) const;
 
   // Bytes of the database file (after a checkpoint of the WAL on a writable handle).

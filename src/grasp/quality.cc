@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -56,6 +58,13 @@ core::Wrench Scaled(const core::Wrench& w, double lambda) {
   s.tail<3>() *= lambda;
   return s;
 }
+// A broken invariant, not bad input: a caller evaluated a grasp whose planes it never loaded.
+void RequirePlanes(const WrenchSpace& gws) {
+  if (!gws.planes_deferred) return;
+  std::fprintf(stderr, "grasp quality of a GWS whose planes are deferred (LoadDeferredPlanes)\n");
+  std::abort();
+}
+
 std::vector<const WrenchSpace*> Pointers(const std::vector<WrenchSpace>& grasps) {
   std::vector<const WrenchSpace*> out;
   for (const WrenchSpace& g : grasps) out.push_back(&g);
@@ -65,6 +74,7 @@ std::vector<const WrenchSpace*> Pointers(const std::vector<WrenchSpace>& grasps)
 }  // namespace
 
 double WrenchQuality(const WrenchSpace& gws, const core::Wrench& w_ext) {
+  RequirePlanes(gws);
   if (!w_ext.allFinite()) return 0;
   const core::Wrench s = -Scaled(w_ext, gws.torque_scale);
   const double tol = kRayTol * s.norm();
@@ -114,6 +124,7 @@ void GwsBatch::Append(Eigen::MatrixXd& m, int& rows, const Eigen::Matrix<double,
 }
 
 void GwsBatch::Add(const WrenchSpace& gws) {
+  RequirePlanes(gws);
   Range r;
   r.torque_scale = gws.torque_scale;
   r.pos_begin = pos_rows_;

@@ -69,6 +69,10 @@ struct WrenchSpace {
   // Six small integers instead of seven doubles, from which FacetPlanes rebuilds the plane
   // without a hull: the grasp database stores these (grasp/hull_blob.h).
   std::vector<FacetVertices> facets;
+  // The planes (and facets) are not loaded yet: the grasp was read with PlaneLoading::kDeferred
+  // (grasp_database.h) and LoadDeferredPlanes has not run. A quality query then aborts, since
+  // without planes every WQ would read as +infinity.
+  bool planes_deferred = false;
 
   int n_planes() const { return static_cast<int>(offsets.size()); }
 };
@@ -88,6 +92,8 @@ class FacetPlanes {
   // Empty, or why the set has no hull points (an invalid contact or centre of mass).
   const std::string& error() const { return error_; }
   int n_points() const { return static_cast<int>(points_.cols()); }
+  // The hull's points, one per column (scaled coordinates; column 0 is the origin).
+  const WrenchMatrix& points() const { return points_; }
   double torque_scale() const { return torque_scale_; }
   // For each i < count, the plane n[i].s <= d[i] through the six points f[i]: unit n, oriented so
   // that the points' centroid is inside, d snapped to 0 as BuildWrenchSpace snaps it. Found as the

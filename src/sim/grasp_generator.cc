@@ -715,24 +715,27 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
 
 std::optional<std::vector<grasp::GraspRecord>> LoadCompleteGraspSet(const std::string& db_path,
                                                                     const core::ObjectSpec& object,
-                                                                    const GeneratorParams& params) {
+                                                                    const GeneratorParams& params,
+                                                                    grasp::PlaneLoading planes) {
   std::error_code ec;
   if (!std::filesystem::exists(db_path, ec)) return std::nullopt;
   const grasp::GraspDatabase db(db_path, grasp::OpenMode::kReadOnly);
   const std::optional<grasp::ObjectSummary> stored =
       db.MatchObject(MakeObjectKey(object, params));  // refuses stale sets
   if (!stored || !stored->complete) return std::nullopt;
-  return db.LoadGrasps(object.name);
+  return db.LoadGrasps(object.name, planes);
 }
 
 std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(const std::string& db_path,
                                                        const core::ObjectSpec& object,
                                                        const GeneratorParams& params,
-                                                       const GenerateOptions& options) {
-  if (auto complete = LoadCompleteGraspSet(db_path, object, params)) return std::move(*complete);
+                                                       const GenerateOptions& options,
+                                                       grasp::PlaneLoading planes) {
+  if (auto complete = LoadCompleteGraspSet(db_path, object, params, planes))
+    return std::move(*complete);
   grasp::GraspDatabase db(db_path, grasp::OpenMode::kCreate);
   GenerateGrasps(db, object, params, options);
-  return db.LoadGrasps(object.name);
+  return db.LoadGrasps(object.name, planes);
 }
 
 ModelPtr ComposeGraspPlotModel(const core::ObjectSpec& object,

@@ -262,17 +262,17 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
 // The grasp set of `object` from the database at `db_path` when it holds it complete; nothing when
 // the file or the set is missing or incomplete. Only reads (the file may sit in a shared,
 // read-only data set). Throws core::InputError for a corrupt, foreign or stale database.
-std::optional<std::vector<grasp::GraspRecord>> LoadCompleteGraspSet(const std::string& db_path,
-                                                                    const core::ObjectSpec& object,
-                                                                    const GeneratorParams& params);
+// `planes`: whether the GWS planes are rebuilt now or left for the selection (grasp_database.h).
+std::optional<std::vector<grasp::GraspRecord>> LoadCompleteGraspSet(
+    const std::string& db_path, const core::ObjectSpec& object, const GeneratorParams& params,
+    grasp::PlaneLoading planes = grasp::PlaneLoading::kNow);
 
 // The agent's B_gengr entry point: the grasp set of `object` from the database at `db_path`,
 // generating (or finishing) it first when it is missing or incomplete. Throws core::InputError for
 // a corrupt, foreign or stale database (see GraspDatabase and GenerateGrasps).
-std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(const std::string& db_path,
-                                                       const core::ObjectSpec& object,
-                                                       const GeneratorParams& params,
-                                                       const GenerateOptions& options);
+std::vector<grasp::GraspRecord> LoadOrGenerateGraspSet(
+    const std::string& db_path, const core::ObjectSpec& object, const GeneratorParams& params,
+    const GenerateOptions& options, grasp::PlaneLoading planes = grasp::PlaneLoading::kNow);
 
 // A small model for the paper's Fig. 5: the object at the origin, one sphere per entry (centre in
 // O, radius [m], rgba) and a camera "plot_cam" looking at the object from `view_dir` (in O).

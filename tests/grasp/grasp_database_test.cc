@@ -172,6 +172,21 @@ TEST(GraspDatabase, RecordsRoundTripExactly) {
     EXPECT_EQ(loaded[i].id, int64_t(i + 1)) << "ids follow the commit order";
     EXPECT_EQ(loaded[i].object, "box");
   }
+  // deferred: every column but the planes now, the same planes once loaded
+  std::vector<GraspRecord> deferred = db.LoadGrasps("box", PlaneLoading::kDeferred);
+  ASSERT_EQ(deferred.size(), want.size());
+  std::vector<int> all;
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_TRUE(deferred[i].gws.planes_deferred);
+    EXPECT_EQ(deferred[i].gws.n_planes(), 0);
+    all.push_back(int(i));
+  }
+  LoadDeferredPlanes(deferred, all);
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_FALSE(deferred[i].gws.planes_deferred);
+    EXPECT_FALSE(deferred[i].deferred_hull.has_value());
+    ExpectSameGrasp(deferred[i], want[i]);
+  }
   const auto one = db.LoadGrasp(3);
   ASSERT_TRUE(one.has_value());
   ExpectSameGrasp(*one, want[2]);
@@ -717,8 +732,13 @@ TEST(GraspDatabase, ACorruptRowIsBadInputNamingFileTableRowAndColumn) {
                                        "UPDATE grasps SET " + c.set + " WHERE id = 2");
     GraspDatabase db(path, OpenMode::kReadOnly);
     EXPECT_TRUE(db.LoadGrasp(1).has_value()) << "the other rows stay readable";
-    for (const auto& load : std::vector<std::function<void()>>{[&] { db.LoadGrasp(2); },
-                                                               [&] { db.LoadGrasps("box"); }}) {
+    // a deferred load checks every column but the hull, whose planes are loaded later
+    const auto deferred = [&] {
+      std::vector<GraspRecord> G = db.LoadGrasps("box", PlaneLoading::kDeferred);
+      LoadDeferredPlanes(G, {0, 1, 2, 3});
+    };
+    for (const auto& load : std::vector<std::function<void()>>{
+             [&] { db.LoadGrasp(2); }, [&] { db.LoadGrasps("box"); }, deferred}) {
       const std::string m = Message(load);
       EXPECT_NE(m.find(path), std::string::npos) << m;
       EXPECT_NE(m.find("table grasps"), std::string::npos) << m;

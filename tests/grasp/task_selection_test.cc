@@ -3,11 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <stdexcept>
 
+#include "core/error.h"
+#include "grasp/grasp_database.h"
+#include "grasp/hull_blob.h"
 #include "grasp/quality.h"
 #include "grasp/selection.h"
 #include "grasp/task_wrenches.h"
@@ -185,6 +190,120 @@ TEST(TaskSelection, FailsWithTheReasonWhenNothingCanBeExecutedOrResists) {
   const TaskSelection empty = SelectForTask({}, kGravity, 0.9, {});
   EXPECT_FALSE(empty.status.ok);
   EXPECT_TRUE(empty.M.empty() && empty.G_best.empty());
+}
+
+// ------------------------------------------------------------------------- deferred planes
+
+// `g` as a load with PlaneLoading::kDeferred leaves it: the stored hull kept, no planes.
+GraspRecord Deferred(const GraspRecord& g) {
+  GraspRecord d = g;
+  d.deferred_hull = DeferredHull{EncodeHullBlob(g.contacts, g.gws), g.gws.n_planes(), "mem.sqlite"};
+  d.gws.normals.resize(0, 6);
+  d.gws.offsets.resize(0);
+  d.gws.facets.clear();
+  d.gws.planes_deferred = true;
+  return d;
+}
+
+// Many random grasps, some of them not executable, against gravity at three poses and a push.
+struct DeferredCase {
+  std::vector<GraspRecord> G;
+  WrenchMatrix W;
+  FeasibilityCheck feasibility;
+};
+
+DeferredCase ManyGrasps() {
+  DeferredCase c;
+  std::mt19937 rng(1217);
+  for (int i = 0; i < 240; ++i)
+    c.G.push_back(
+        RecordOf(i + 1, testing::RandomGrasp(rng, 3 + i % 2, ContactModel::kPointWithFriction)));
+  TaskWrenchSpec spec;
+  spec.mass = 0.5;
+  spec.poses_WO = {RotX(0), RotX(40), RotX(80)};
+  spec.user.push_back({W6(2, 0, 0, 0, 0, 0), WrenchFrame::kWorld});
+  c.W = TaskWrenchSet(spec);
+  c.feasibility = [](const std::vector<GraspRecord>& grasps) {
+    std::vector<core::Status> out(grasps.size());
+    for (size_t i = 0; i < grasps.size(); i += 5) out[i] = core::Status::Fail("out of reach");
+    return out;
+  };
+  return c;
+}
+
+TEST(TaskSelection, DeferredPlanesSelectExactlyWhatEveryPlaneSelects) {
+  const DeferredCase c = ManyGrasps();
+  // the planes as PlaneLoading::kNow loads them: decoded from the same stored hull
+  std::vector<GraspRecord> now;
+  std::vector<int> every;
+  for (const GraspRecord& g : c.G) every.push_back(int(now.size())), now.push_back(Deferred(g));
+  LoadDeferredPlanes(now, every);
+  for (const double gamma : {1.0, 0.9, 0.5}) {
+    SCOPED_TRACE(gamma);
+    const TaskSelection all = SelectForTask(now, c.W, gamma, c.feasibility);
+    ASSERT_TRUE(all.status.ok) << all.status.reason;
+    EXPECT_EQ(all.n_evaluated, int(c.G.size()));
+    std::vector<GraspRecord> G;
+    for (const GraspRecord& g : c.G) G.push_back(Deferred(g));
+    const TaskSelection some = SelectForTask(G, c.W, gamma, c.feasibility);
+    ASSERT_TRUE(some.status.ok) << some.status.reason;
+    EXPECT_EQ(some.G_best, all.G_best);
+    EXPECT_EQ(some.M_best, all.M_best);
+    for (size_t i = 0; i < G.size(); ++i) {
+      if (std::isnan(some.M[i])) {
+        // not evaluated: its planes stay deferred, and it could not have been selected
+        EXPECT_TRUE(G[i].gws.planes_deferred);
+        EXPECT_TRUE(!all.feasible[i].ok || all.M[i] < gamma * all.M_best) << i;
+      } else {
+        EXPECT_EQ(some.M[i], all.M[i]) << i;
+      }
+    }
+    // the bound spares most of the planes, more so the stricter gamma
+    EXPECT_LT(some.n_evaluated, int(G.size()) / 2) << some.n_evaluated;
+    std::vector<double> M = some.M;
+    EvaluateRemaining(G, c.W, M);
+    EXPECT_EQ(M, all.M);
+    for (const GraspRecord& g : G) EXPECT_FALSE(g.gws.planes_deferred);
+  }
+}
+
+TEST(TaskSelection, LoadingDeferredPlanesGivesTheStoredPlanes) {
+  const DeferredCase c = ManyGrasps();
+  std::vector<GraspRecord> G;
+  for (const GraspRecord& g : c.G) G.push_back(Deferred(g));
+  LoadDeferredPlanes(G, {3, 7, 3});
+  for (size_t i = 0; i < G.size(); ++i) {
+    const bool loaded = i == 3 || i == 7;
+    EXPECT_EQ(G[i].gws.planes_deferred, !loaded) << i;
+    EXPECT_EQ(G[i].deferred_hull.has_value(), !loaded) << i;
+    if (!loaded) continue;
+    ASSERT_EQ(G[i].gws.n_planes(), c.G[i].gws.n_planes());
+    EXPECT_LT((G[i].gws.normals - c.G[i].gws.normals).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((G[i].gws.offsets - c.G[i].gws.offsets).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(TaskSelection, ACorruptDeferredHullIsBadInputNamingTheFileRowAndColumn) {
+  const DeferredCase c = ManyGrasps();
+  std::vector<GraspRecord> G;
+  for (const GraspRecord& g : c.G) G.push_back(Deferred(g));
+  for (GraspRecord& g : G) g.deferred_hull->n_planes += 1;  // every stored hull disagrees
+  try {
+    SelectForTask(G, c.W, 0.9, c.feasibility);
+    ADD_FAILURE() << "no core::InputError";
+  } catch (const core::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("mem.sqlite"), std::string::npos) << m;
+    EXPECT_NE(m.find("table grasps, row id "), std::string::npos) << m;
+    EXPECT_NE(m.find("column hull"), std::string::npos) << m;
+  }
+}
+
+TEST(TaskSelectionDeathTest, AQualityOfDeferredPlanesIsABrokenInvariant) {
+  const GraspRecord g = Deferred(ThreeGrasps()[0]);
+  EXPECT_DEATH(WrenchQuality(g.gws, kGravity.col(0)), "deferred");
+  const std::vector<GraspRecord> G = {g};
+  EXPECT_DEATH(SelectForTask(G, kGravity, 0.9, {}), "deferred planes");
 }
 
 // `run` (the agent's B_plan), `plan --db` and `grasps evaluate` must choose G_best from the same
