@@ -14,14 +14,15 @@
 #                 reports the medians of B_plan's and B_tkex's wall time (B_tkex with its physics)
 #                 and the final object pose error against the task's goal
 #   start-up      `--help` and `sim scenes/lift_up.yaml --duration 0.1`, median of N
-#   grasp set     bytes per grasp and the open + load of the scenario's set (gws_bench)
+#   grasp set     bytes per grasp and the open + load of the scenario's set, with every plane
+#                 and with the planes deferred, alone and with the selection (gws_bench)
 #   perception    render + detection + localisation per frame (perception_bench)
 #   generation    candidates per second on one core (grasps_bench, the default grid's sample)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 runs=5
 if [ "${1:-}" = "--runs" ]; then runs="$2"; shift 2; fi
-[ $# -ge 1 ] && [ $# -le 2 ] || { sed -n 2,17p "$0" >&2; exit 2; }
+[ $# -ge 1 ] && [ $# -le 2 ] || { sed -n 2,20p "$0" >&2; exit 2; }
 builds=() sources=()
 for b in "$@"; do
   b="$(realpath "$b")"
@@ -63,6 +64,11 @@ counter() {
   }' "$1"
 }
 bench_ms() { awk -v bm="$2" '$1 == bm {print $2; exit}' "$1"; }
+# "W ms wall, C ms CPU" of the median of the gws_bench benchmark matching BM, or n/a
+gws_ms() {
+  awk -v bm="^$1" '$1 ~ bm && $1 ~ /_median$/ {print $2 " ms wall, " $4 " ms CPU"; found = 1; exit}
+    END {if (!found) print "n/a (not in this build)"}' "$tmp/gws"
+}
 
 # build k's wrenchgrasp on its own checkout's models and scenes: wg K ARGS..., the scenario's path
 # in ARGS written $scene and given as build k's
@@ -101,9 +107,15 @@ done
 for k in "${!builds[@]}"; do
   b="${builds[$k]}"
   echo "perf_table: benchmarks of $b" >&2
-  WG_GRASP_DB="$db" "$b/bench/gws_bench" --benchmark_filter=GraspSetLoad \
+  WG_GRASP_DB="$db" "$b/bench/gws_bench" --benchmark_filter='GraspSet(Load|Select)' \
     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true >"$tmp/gws" 2>&1
-  fig[$k, load]=$(awk '$1 ~ /GraspSetLoad.*_median$/ {print $2 " ms wall, " $4 " ms CPU"; exit}' "$tmp/gws")
+  # builds before the deferred planes have one GraspSetLoad (all planes) and no GraspSetSelect
+  fig[$k, load]=$(gws_ms 'BM_GraspSetLoad(/deferred:0)?/')
+  fig[$k, load_deferred]=$(gws_ms 'BM_GraspSetLoad/deferred:1/')
+  fig[$k, select]=$(gws_ms 'BM_GraspSetSelect/deferred:0/')
+  fig[$k, select_deferred]=$(gws_ms 'BM_GraspSetSelect/deferred:1/')
+  evaluated=$(counter "$tmp/gws" 'BM_GraspSetSelect/deferred:1/.*_median' evaluated)
+  [ -n "$evaluated" ] && fig[$k, select_deferred]+=", $evaluated grasps evaluated"
   fig[$k, bytes]=$(counter "$tmp/gws" 'BM_GraspSetLoad.*_median' bytes_per_grasp)
   # builds before --timings-only refuse it and run the sweeps too
   "$b/bench/perception_bench" --benchmark_filter=SenseAndLocalise --timings-only >"$tmp/perc" 2>&1 ||
@@ -133,6 +145,9 @@ row "its final object pose error" "<= 2 mm / 0.5 deg" pose
 row "\`--help\`, wall s (median of $runs)" "<= 0.05" help
 row "\`sim $scene --duration 0.1\`, wall s" "<= 0.2" sim
 row "grasp set, bytes per grasp" "<= 4 k" bytes
-row "open + load of the set ($(jq -r .grasps.G "$tmp/first.json") grasps), median of 3" "<= 50 ms" load
+row "open + load of the set ($(jq -r .grasps.G "$tmp/first.json") grasps, every plane), median of 3" "<= 50 ms" load
+row "the same, planes deferred (as \`run\` and \`plan\` load)" "<= 50 ms" load_deferred
+row "load + selection against gravity, every plane" "" select
+row "load + selection, planes deferred" "" select_deferred
 row "render + detect + localise per frame" "<= 10 ms" perc
 row "grasp generation, candidates/s on one core" ">= 100" gen

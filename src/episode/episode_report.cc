@@ -302,11 +302,12 @@ json EpisodeReportJson(const EpisodeResult& e) {
   AddOutcome(e.outcome, r);
   AddBehaviours(e, r);
   r["perception"] = PerceptionJson(e);
-  r["grasps"] = {{"G", m.G.size()},
-                 {"G_best", m.G_best.size()},
-                 {"M_best", m.M_best},
-                 {"generated", m.grasps_generated},
-                 {"database", e.grasp_database}};
+  // grasps whose M was evaluated: the selection bounds the others below gamma M_best
+  const auto evaluated =
+      std::count_if(m.M.begin(), m.M.end(), [](double M) { return !std::isnan(M); });
+  r["grasps"] = {
+      {"G", m.G.size()},    {"M_evaluated", evaluated},        {"G_best", m.G_best.size()},
+      {"M_best", m.M_best}, {"generated", m.grasps_generated}, {"database", e.grasp_database}};
   if (m.chosen >= 0) r["chosen_grasp"] = ChosenGraspJson(m);
   r["grasp_trials"] = TrialsJson(m);
   if (const auto& x = e.grasp_execution) {

@@ -24,9 +24,10 @@ void DatabaseGraspSource::Prefetch(const core::ObjectSpec& object) {
   prefetched_path_ = DatabasePath(object);
   // everything by value: the future, a member, is destroyed (and waits for the thread) after the
   // members declared after it
-  prefetched_ = std::async(std::launch::async, [path = prefetched_path_, object, params = params_] {
-    return sim::LoadCompleteGraspSet(path, object, params, grasp::PlaneLoading::kDeferred);
-  });
+  prefetched_ = std::async(std::launch::async,
+                           [path = prefetched_path_, object, params = params_, planes = planes_] {
+                             return sim::LoadCompleteGraspSet(path, object, params, planes);
+                           });
 }
 
 agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
@@ -49,8 +50,7 @@ agent::GraspSet DatabaseGraspSource::Load(const core::ObjectSpec& object,
     std::optional<std::vector<grasp::GraspRecord>> read;
     if (prefetched_.valid() && prefetched_path_ == path) read = prefetched_.get();
     set.grasps = read ? std::move(*read)
-                      : sim::LoadOrGenerateGraspSet(path, object, params_, options,
-                                                    grasp::PlaneLoading::kDeferred);
+                      : sim::LoadOrGenerateGraspSet(path, object, params_, options, planes_);
   } catch (const core::InputError&) {
     throw;  // a foreign, stale or corrupt database: bad input, exit 2
   } catch (const std::runtime_error& e) {

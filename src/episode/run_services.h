@@ -9,6 +9,7 @@
 
 #include "agent/services.h"
 #include "core/scenario.h"
+#include "grasp/grasp_database.h"
 #include "planning/collision_world.h"
 #include "planning/ik_lwr.h"
 #include "render/camera_receptor.h"
@@ -38,12 +39,16 @@ class SimMarkerReceptor : public agent::MarkerReceptor {
 class DatabaseGraspSource : public agent::GraspSource {
  public:
   // `progress` reports generation (the progress bar); the agent's own callback is also called.
+  // `planes`: the agent's selection rebuilds the GWS planes it needs (kDeferred); a caller that
+  // evaluates every grasp loads them all at once (kNow).
   DatabaseGraspSource(std::string directory, sim::GeneratorParams params, int jobs,
-                      sim::ProgressFn progress)
+                      sim::ProgressFn progress,
+                      grasp::PlaneLoading planes = grasp::PlaneLoading::kDeferred)
       : directory_(std::move(directory)),
         params_(std::move(params)),
         jobs_(jobs),
-        progress_(std::move(progress)) {}
+        progress_(std::move(progress)),
+        planes_(planes) {}
   agent::GraspSet Load(const core::ObjectSpec& object,
                        const std::function<void(int, int)>& progress) override;
   // The database file used for an object.
@@ -65,6 +70,7 @@ class DatabaseGraspSource : public agent::GraspSource {
   sim::GeneratorParams params_;
   int jobs_;
   sim::ProgressFn progress_;
+  grasp::PlaneLoading planes_;
 };
 
 // The manipulation planner on the environment model: the workcell, the objects at their

@@ -73,9 +73,11 @@ std::map<std::string, std::vector<grasp::GraspRecord>> LoadGraspSets(
     const std::string label = "grasp set " + std::to_string(++k) + "/" +
                               std::to_string(objects.size()) + " " +
                               fs::path(path).filename().string();
+    // every grasp's M is predicted: every plane is needed
     episode::DatabaseGraspSource source(
         db_dir, sim::GeneratorParams{}, o.jobs,
-        o.generation_progress ? o.generation_progress(label) : sim::ProgressFn{});
+        o.generation_progress ? o.generation_progress(label) : sim::ProgressFn{},
+        grasp::PlaneLoading::kNow);
     agent::GraspSet set = source.Load(object, [](int, int) {});
     if (!set.status.ok) throw std::runtime_error(label + ": " + set.status.reason);
     result.grasp_sets_generated += set.generated;
