@@ -260,6 +260,11 @@ const LoadFixture& Fixture() {
 PlaneLoading LoadingOf(const benchmark::State& state) {
   return state.range(0) == 0 ? PlaneLoading::kNow : PlaneLoading::kDeferred;
 }
+// Both loadings, timed by wall clock with the CPU time of every decoding thread beside it.
+void EveryPlaneAndDeferred(benchmark::internal::Benchmark* b) {
+  b->ArgName("deferred")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+  b->MeasureProcessCPUTime()->UseRealTime();
+}
 
 void BM_GraspSetLoad(benchmark::State& state) {
   const LoadFixture& f = Fixture();
@@ -275,13 +280,7 @@ void BM_GraspSetLoad(benchmark::State& state) {
   state.counters["planes_per_grasp"] = double(planes) / grasps;
   state.counters["bytes_per_grasp"] = double(std::filesystem::file_size(f.path)) / grasps;
 }
-BENCHMARK(BM_GraspSetLoad)
-    ->ArgName("deferred")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_GraspSetLoad)->Apply(EveryPlaneAndDeferred);
 
 // Load + the task-oriented selection against gravity on the upright object (gamma 0.9, every
 // grasp executable): what B_plan needs from a set. evaluated = grasps whose M was computed.
@@ -301,13 +300,7 @@ void BM_GraspSetSelect(benchmark::State& state) {
   state.counters["grasps"] = double(grasps);
   state.counters["evaluated"] = evaluated;
 }
-BENCHMARK(BM_GraspSetSelect)
-    ->ArgName("deferred")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_GraspSetSelect)->Apply(EveryPlaneAndDeferred);
 
 void BM_QhullRebuildPerGrasp(benchmark::State& state) {
   const std::vector<ContactSet>& sets = Fixture().contacts;
