@@ -95,8 +95,8 @@ GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path,
 
 // Loads the planes of the grasps G[i], i in `which`, that were read with PlaneLoading::kDeferred
 // (the others are left as they are), on up to hardware_concurrency threads. Throws
-// core::InputError naming the file, row and column hull when a stored hull is corrupt (the first
-// such grasp of `which`), as a load with PlaneLoading::kNow would have.
+// core::InputError naming the file, row and column hull when a stored hull is corrupt (of the
+// lowest such index), as a load with PlaneLoading::kNow would have.
 void LoadDeferredPlanes(std::vector<GraspRecord>& G, const std::vector<int>& which);
 
 // What a grasp set was made for: a stored set is used only when all of it matches.
