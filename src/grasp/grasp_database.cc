@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -757,13 +760,98 @@ void ParallelFor(size_t n, size_t per_thread, const std::function<void(size_t)>&
     if (e) std::rethrow_exception(e);
 }
 
-// DecodeGraspRow of every row (rebuilding the planes is 42 % of a load: ~0.12 us per plane).
-std::vector<GraspRecord> DecodeRows(const std::vector<GraspRow>& rows, const std::string& path,
-                                    PlaneLoading planes) {
-  std::vector<GraspRecord> out(rows.size());
-  ParallelFor(rows.size(), 64, [&](size_t i) { out[i] = DecodeGraspRow(rows[i], path, planes); });
-  return out;
-}
+// The rows of a query decoded while they are read: SQLite's connection stays on this thread,
+// which hands the rows to decoding threads in chunks as it reads them (reading alone is ~10 ms of
+// the default box's set, decoding ~55 ms of CPU without the planes) and decodes too once the
+// last row is read. The result and the error thrown, that of the first corrupt row in the
+// query's order, do not depend on the thread count.
+class PipelinedDecoder {
+ public:
+  PipelinedDecoder(const std::string& path, PlaneLoading planes) : path_(path), planes_(planes) {}
+
+  std::vector<GraspRecord> Run(Statement& s) {
+    const unsigned workers = std::max(1u, std::thread::hardware_concurrency()) - 1;
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < workers; ++t) pool.emplace_back([this] { Decode(); });
+    std::exception_ptr read_error;
+    try {
+      Read(s);
+    } catch (...) {
+      read_error = std::current_exception();
+    }
+    Finish();
+    Decode();
+    for (std::thread& th : pool) th.join();
+    if (read_error) std::rethrow_exception(read_error);
+    std::vector<GraspRecord> out;
+    for (Chunk& c : chunks_) {
+      for (const std::exception_ptr& e : c.errors)
+        if (e) std::rethrow_exception(e);
+      for (GraspRecord& g : c.out) out.push_back(std::move(g));
+    }
+    return out;
+  }
+
+ private:
+  static constexpr size_t kChunkRows = 32;
+  struct Chunk {
+    std::vector<GraspRow> rows;
+    std::vector<GraspRecord> out;
+    std::vector<std::exception_ptr> errors;
+  };
+
+  void Read(Statement& s) {
+    Chunk chunk;
+    while (s.Step()) {
+      chunk.rows.push_back(ReadRow(s));
+      if (chunk.rows.size() == kChunkRows) Hand(std::move(chunk)), chunk = Chunk();
+    }
+    if (!chunk.rows.empty()) Hand(std::move(chunk));
+  }
+  void Hand(Chunk chunk) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      chunks_.push_back(std::move(chunk));  // a deque: the chunks being decoded stay in place
+    }
+    ready_.notify_one();
+  }
+  void Finish() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      read_all_ = true;
+    }
+    ready_.notify_all();
+  }
+  // Decodes chunks until every chunk read is taken and the reading is over.
+  void Decode() {
+    while (true) {
+      Chunk* c = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        ready_.wait(lock, [this] { return next_ < chunks_.size() || read_all_; });
+        if (next_ == chunks_.size()) return;
+        c = &chunks_[next_++];
+      }
+      c->out.resize(c->rows.size());
+      c->errors.resize(c->rows.size());
+      for (size_t i = 0; i < c->rows.size(); ++i) {
+        try {
+          c->out[i] = DecodeGraspRow(c->rows[i], path_, planes_);
+        } catch (...) {
+          c->errors[i] = std::current_exception();
+        }
+      }
+    }
+  }
+
+  const std::string& path_;
+  const PlaneLoading planes_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Chunk> chunks_;
+  size_t next_ = 0;  // the first chunk no thread has taken
+  bool read_all_ = false;
+};
 
 }  // namespace
 
@@ -790,14 +878,12 @@ void LoadDeferredPlanes(std::vector<GraspRecord>& G, const std::vector<int>& whi
 
 std::vector<GraspRecord> GraspDatabase::LoadGrasps(const std::string& object,
                                                    PlaneLoading planes) const {
-  std::vector<GraspRow> rows;
   Statement s(db_, (std::string("SELECT ") + kGraspColumns +
                     " FROM grasps g JOIN objects o ON g.object_id = o.id WHERE o.name = ? "
                     "ORDER BY g.id")
                        .c_str());
   s.Bind(1, object);
-  while (s.Step()) rows.push_back(ReadRow(s));
-  return DecodeRows(rows, path_, planes);
+  return PipelinedDecoder(path_, planes).Run(s);
 }
 
 std::optional<GraspRecord> GraspDatabase::LoadGrasp(int64_t id) const {

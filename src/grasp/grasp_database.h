@@ -168,8 +168,9 @@ class GraspDatabase {
   // Marks the object's set complete (every candidate simulated).
   void MarkComplete(int64_t object_id);
 
-  // Every stored grasp of an object, by id, each through DecodeGraspRow (rows decoded on up to
-  // hardware_concurrency threads; the first corrupt row by id is the one reported).
+  // Every stored grasp of an object, by id, each through DecodeGraspRow (rows decoded while they
+  // are read, on up to hardware_concurrency threads; the first corrupt row by id is the one
+  // reported).
   std::vector<GraspRecord> LoadGrasps(const std::string& object,
                                       PlaneLoading planes = PlaneLoading::kNow) const;
   std::optional<GraspRecord> LoadGrasp(int64_t id) const;
