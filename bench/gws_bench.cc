@@ -294,7 +294,7 @@ void BM_GraspSetSelect(benchmark::State& state) {
     std::vector<GraspRecord> set = db.LoadGrasps(f.object, LoadingOf(state));
     const TaskSelection s = SelectForTask(set, W, 0.9, {});
     benchmark::DoNotOptimize(s.G_best.data());
-    evaluated = s.n_evaluated;
+    evaluated = EvaluatedCount(s.M);
     grasps = set.size();
   }
   state.counters["grasps"] = double(grasps);

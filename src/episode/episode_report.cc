@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grasp/task_selection.h"
+
 namespace wg::episode {
 namespace {
 
@@ -303,8 +305,7 @@ json EpisodeReportJson(const EpisodeResult& e) {
   AddBehaviours(e, r);
   r["perception"] = PerceptionJson(e);
   // grasps whose M was evaluated: the selection bounds the others below gamma M_best
-  const auto evaluated =
-      std::count_if(m.M.begin(), m.M.end(), [](double M) { return !std::isnan(M); });
+  const int evaluated = grasp::EvaluatedCount(m.M);
   r["grasps"] = {
       {"G", m.G.size()},    {"M_evaluated", evaluated},        {"G_best", m.G_best.size()},
       {"M_best", m.M_best}, {"generated", m.grasps_generated}, {"database", e.grasp_database}};

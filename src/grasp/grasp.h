@@ -5,7 +5,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,14 +29,6 @@ struct GraspCandidate {
   double standoff = 0;  // back-off from the first touch before closing [m]
 };
 
-// The stored hull of a grasp loaded without its planes (PlaneLoading::kDeferred in
-// grasp_database.h): what LoadDeferredPlanes decodes when a query needs the planes.
-struct DeferredHull {
-  std::string blob;      // the grasps.hull column as stored
-  int64_t n_planes = 0;  // the grasps.n_planes column
-  std::string path;      // the database file, for errors
-};
-
 // A grasp found by simulated finger closing.
 struct GraspRecord {
   int64_t id = 0;  // database id (1, 2, ... in candidate order); 0 before it is stored
@@ -51,8 +42,6 @@ struct GraspRecord {
   std::vector<std::string> parts;     // per contact: "palm", "f1", "f2" or "f3"
   std::vector<double> normal_forces;  // per contact, at stall [N]
   WrenchSpace gws;                    // planes, force closure, epsilon, volume (L1)
-  // Set while the planes are not loaded (gws.planes_deferred): the hull to load them from.
-  std::optional<DeferredHull> deferred_hull;
 };
 
 }  // namespace wg::grasp

@@ -284,8 +284,7 @@ GraspRecord DecodeGraspRow(const GraspRow& row, const std::string& path, PlaneLo
   // the planes last: a facet list is rebuilt from the contacts
   check.IntRange(row.n_planes, 0, kMaxStoredPlanes, "n_planes");
   if (planes == PlaneLoading::kDeferred) {
-    w.planes_deferred = true;
-    g.deferred_hull = DeferredHull{row.hull, row.n_planes, path};
+    w.deferred = DeferredPlanes{row.hull, row.n_planes, path};
     return g;
   }
   const std::string corrupt = DecodeHullBlob(row.hull, row.n_planes, g.contacts, w);
@@ -858,21 +857,19 @@ class PipelinedDecoder {
 void LoadDeferredPlanes(std::vector<GraspRecord>& G, const std::vector<int>& which) {
   std::vector<int> todo;
   for (int i : which)
-    if (G.at(i).deferred_hull) todo.push_back(i);
+    if (G.at(i).gws.planes_deferred()) todo.push_back(i);
   std::sort(todo.begin(), todo.end());  // each grasp once, however often `which` names it
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   // a grasp's ~650 planes take ~80 us, so a few grasps already pay for a thread
   ParallelFor(todo.size(), 8, [&](size_t k) {
     GraspRecord& g = G[todo[k]];
-    const DeferredHull& hull = *g.deferred_hull;
-    WrenchSpace& w = g.gws;
-    w.planes_deferred = false;
-    const std::string corrupt = DecodeHullBlob(hull.blob, hull.n_planes, g.contacts, w);
-    if (!corrupt.empty()) {
-      w.planes_deferred = true;
-      RowChecker(hull.path, g.id).Fail("hull", corrupt);
-    }
-    g.deferred_hull.reset();
+    DeferredPlanes stored = std::move(*g.gws.deferred);
+    g.gws.deferred.reset();
+    const std::string corrupt = DecodeHullBlob(stored.blob, stored.n_planes, g.contacts, g.gws);
+    if (corrupt.empty()) return;
+    const std::string path = stored.path;
+    g.gws.deferred = std::move(stored);  // still deferred: a later load reports the same error
+    RowChecker(path, g.id).Fail("hull", corrupt);
   });
 }
 

@@ -64,7 +64,7 @@ enum class OpenMode {
 
 // Whether a load rebuilds the GWS planes at once. Rebuilding them is most of a load (~0.12 us
 // per plane, ~650 planes per grasp); kDeferred keeps each grasp's stored hull instead
-// (GraspRecord::deferred_hull, gws.planes_deferred) for LoadDeferredPlanes, so that a caller that
+// (WrenchSpace::deferred) for LoadDeferredPlanes, so that a caller that
 // bounds M first (SelectForTask) rebuilds only the grasps it must evaluate. Every other column is
 // decoded and validated either way.
 enum class PlaneLoading { kNow, kDeferred };

@@ -60,7 +60,7 @@ core::Wrench Scaled(const core::Wrench& w, double lambda) {
 }
 // A broken invariant, not bad input: a caller evaluated a grasp whose planes it never loaded.
 void RequirePlanes(const WrenchSpace& gws) {
-  if (!gws.planes_deferred) return;
+  if (!gws.planes_deferred()) return;
   std::fprintf(stderr, "grasp quality of a GWS whose planes are deferred (LoadDeferredPlanes)\n");
   std::abort();
 }

@@ -54,7 +54,7 @@ void EvaluateWhereBoundAllows(const std::vector<GraspRecord>& G, const WrenchMat
   std::vector<int> deferred;
   std::vector<QualityBound> bounds;
   for (int i = 0; i < int(G.size()); ++i) {
-    if (!G[i].gws.planes_deferred || !feasible[i].ok) continue;
+    if (!G[i].gws.planes_deferred() || !feasible[i].ok) continue;
     deferred.push_back(i);
     bounds.emplace_back(G[i].contacts, W);
   }
@@ -92,7 +92,6 @@ core::Status AnyFeasible(const std::vector<core::Status>& feasible) {
 
 TaskSelection Select(const std::vector<GraspRecord>& G, const WrenchMatrix& W, double gamma,
                      const FeasibilityCheck& feasibility, const PlaneLoader& load) {
-  SelectGrasps({}, gamma);  // throws std::invalid_argument for a gamma outside (0, 1] first
   TaskSelection out;
   out.feasible = feasibility ? feasibility(G) : EveryGraspFeasible(G);
   if (out.feasible.size() != G.size()) {
@@ -103,17 +102,14 @@ TaskSelection Select(const std::vector<GraspRecord>& G, const WrenchMatrix& W, d
   out.M.assign(G.size(), kNaN);
   std::vector<int> loaded;
   for (int i = 0; i < int(G.size()); ++i)
-    if (!G[i].gws.planes_deferred) loaded.push_back(i);
+    if (!G[i].gws.planes_deferred()) loaded.push_back(i);
   Evaluate(G, loaded, W, load, out.M);
   EvaluateWhereBoundAllows(G, W, gamma, out.feasible, load, out.M);
   // an executable grasp competes with its M, the others with 0, which never sets M_best; a grasp
   // not evaluated is below gamma M_best, so 0 changes nothing either
   std::vector<double> M_selectable(G.size(), 0);
-  for (size_t i = 0; i < G.size(); ++i) {
-    if (std::isnan(out.M[i])) continue;
-    ++out.n_evaluated;
-    if (out.feasible[i].ok) M_selectable[i] = out.M[i];
-  }
+  for (size_t i = 0; i < G.size(); ++i)
+    if (out.feasible[i].ok && !std::isnan(out.M[i])) M_selectable[i] = out.M[i];
   const Selection selection = SelectGrasps(M_selectable, gamma);
   out.M_best = selection.m_best;
   if (!G.empty()) out.status = AnyFeasible(out.feasible);
@@ -138,12 +134,16 @@ TaskSelection SelectForTask(std::vector<GraspRecord>& G, const WrenchMatrix& W, 
 TaskSelection SelectForTask(const std::vector<GraspRecord>& G, const WrenchMatrix& W, double gamma,
                             const FeasibilityCheck& feasibility) {
   for (const GraspRecord& g : G) {
-    if (!g.gws.planes_deferred) continue;
+    if (!g.gws.planes_deferred()) continue;
     std::fprintf(stderr, "SelectForTask: grasp %lld of a const set has deferred planes\n",
                  static_cast<long long>(g.id));
     std::abort();
   }
   return Select(G, W, gamma, feasibility, [](const std::vector<int>&) {});
+}
+
+int EvaluatedCount(const std::vector<double>& M) {
+  return int(std::count_if(M.begin(), M.end(), [](double m) { return !std::isnan(m); }));
 }
 
 void EvaluateRemaining(std::vector<GraspRecord>& G, const WrenchMatrix& W, std::vector<double>& M) {

@@ -29,7 +29,6 @@ struct TaskSelection {
   // or its bound is below gamma M_best). EvaluateRemaining fills in the NaNs.
   std::vector<double> M;
   std::vector<core::Status> feasible;  // per grasp of G: can it be executed, and if not why
-  int n_evaluated = 0;                 // grasps whose M is not NaN
   double M_best = 0;                   // the largest M of the executable grasps
   std::vector<int> G_best;             // indices into G, best M first (ties: lower index first)
   // Fails when G is empty, when no grasp can be executed, or when no executable grasp resists the
@@ -54,6 +53,9 @@ TaskSelection SelectForTask(std::vector<GraspRecord>& G, const WrenchMatrix& W, 
 // it aborts, when one is deferred); M is then the whole G_ev.
 TaskSelection SelectForTask(const std::vector<GraspRecord>& G, const WrenchMatrix& W, double gamma,
                             const FeasibilityCheck& feasibility);
+
+// The grasps whose M was evaluated: those not NaN in M.
+int EvaluatedCount(const std::vector<double>& M);
 
 // Evaluates M for every grasp of G whose M is NaN (loading its planes), so that M is the whole
 // G_ev: for a caller that ranks grasps outside G_best (the agent's fallback).

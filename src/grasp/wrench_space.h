@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,14 @@ struct GwsOptions {
 // The six hull points (columns of the L1 hull's input, see L1HullPoints) spanning one facet.
 using FacetVertices = std::array<int, 6>;
 
+// The stored hull of a GWS read without its planes (PlaneLoading::kDeferred in
+// grasp_database.h): what LoadDeferredPlanes rebuilds them from.
+struct DeferredPlanes {
+  std::string blob;      // the grasps.hull column as stored
+  int64_t n_planes = 0;  // the grasps.n_planes column
+  std::string path;      // the database file, for errors
+};
+
 // Planes describe the hull: n_i . s <= d_i for every scaled wrench s inside, |n_i| = 1.
 struct WrenchSpace {
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> normals;  // P x 6, outward, unit
@@ -69,10 +79,11 @@ struct WrenchSpace {
   // Six small integers instead of seven doubles, from which FacetPlanes rebuilds the plane
   // without a hull: the grasp database stores these (grasp/hull_blob.h).
   std::vector<FacetVertices> facets;
-  // The planes (and facets) are not loaded yet: the grasp was read with PlaneLoading::kDeferred
-  // (grasp_database.h) and LoadDeferredPlanes has not run. A quality query then aborts, since
-  // without planes every WQ would read as +infinity.
-  bool planes_deferred = false;
+  // Set while the planes (and facets) are not loaded: the grasp was read with
+  // PlaneLoading::kDeferred (grasp_database.h) and LoadDeferredPlanes has not run. A quality
+  // query then aborts, since without planes every WQ would read as +infinity.
+  std::optional<DeferredPlanes> deferred;
+  bool planes_deferred() const { return deferred.has_value(); }
 
   int n_planes() const { return static_cast<int>(offsets.size()); }
 };

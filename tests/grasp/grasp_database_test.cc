@@ -177,14 +177,13 @@ TEST(GraspDatabase, RecordsRoundTripExactly) {
   ASSERT_EQ(deferred.size(), want.size());
   std::vector<int> all;
   for (size_t i = 0; i < want.size(); ++i) {
-    EXPECT_TRUE(deferred[i].gws.planes_deferred);
+    EXPECT_TRUE(deferred[i].gws.planes_deferred());
     EXPECT_EQ(deferred[i].gws.n_planes(), 0);
     all.push_back(int(i));
   }
   LoadDeferredPlanes(deferred, all);
   for (size_t i = 0; i < want.size(); ++i) {
-    EXPECT_FALSE(deferred[i].gws.planes_deferred);
-    EXPECT_FALSE(deferred[i].deferred_hull.has_value());
+    EXPECT_FALSE(deferred[i].gws.planes_deferred());
     ExpectSameGrasp(deferred[i], want[i]);
   }
   const auto one = db.LoadGrasp(3);

@@ -197,11 +197,11 @@ TEST(TaskSelection, FailsWithTheReasonWhenNothingCanBeExecutedOrResists) {
 // `g` as a load with PlaneLoading::kDeferred leaves it: the stored hull kept, no planes.
 GraspRecord Deferred(const GraspRecord& g) {
   GraspRecord d = g;
-  d.deferred_hull = DeferredHull{EncodeHullBlob(g.contacts, g.gws), g.gws.n_planes(), "mem.sqlite"};
+  d.gws.deferred =
+      DeferredPlanes{EncodeHullBlob(g.contacts, g.gws), g.gws.n_planes(), "mem.sqlite"};
   d.gws.normals.resize(0, 6);
   d.gws.offsets.resize(0);
   d.gws.facets.clear();
-  d.gws.planes_deferred = true;
   return d;
 }
 
@@ -242,7 +242,7 @@ TEST(TaskSelection, DeferredPlanesSelectExactlyWhatEveryPlaneSelects) {
     SCOPED_TRACE(gamma);
     const TaskSelection all = SelectForTask(now, c.W, gamma, c.feasibility);
     ASSERT_TRUE(all.status.ok) << all.status.reason;
-    EXPECT_EQ(all.n_evaluated, int(c.G.size()));
+    EXPECT_EQ(EvaluatedCount(all.M), int(c.G.size()));
     std::vector<GraspRecord> G;
     for (const GraspRecord& g : c.G) G.push_back(Deferred(g));
     const TaskSelection some = SelectForTask(G, c.W, gamma, c.feasibility);
@@ -252,18 +252,18 @@ TEST(TaskSelection, DeferredPlanesSelectExactlyWhatEveryPlaneSelects) {
     for (size_t i = 0; i < G.size(); ++i) {
       if (std::isnan(some.M[i])) {
         // not evaluated: its planes stay deferred, and it could not have been selected
-        EXPECT_TRUE(G[i].gws.planes_deferred);
+        EXPECT_TRUE(G[i].gws.planes_deferred());
         EXPECT_TRUE(!all.feasible[i].ok || all.M[i] < gamma * all.M_best) << i;
       } else {
         EXPECT_EQ(some.M[i], all.M[i]) << i;
       }
     }
     // the bound spares most of the planes, more so the stricter gamma
-    EXPECT_LT(some.n_evaluated, int(G.size()) / 2) << some.n_evaluated;
+    EXPECT_LT(EvaluatedCount(some.M), int(G.size()) / 2) << EvaluatedCount(some.M);
     std::vector<double> M = some.M;
     EvaluateRemaining(G, c.W, M);
     EXPECT_EQ(M, all.M);
-    for (const GraspRecord& g : G) EXPECT_FALSE(g.gws.planes_deferred);
+    for (const GraspRecord& g : G) EXPECT_FALSE(g.gws.planes_deferred());
   }
 }
 
@@ -274,8 +274,7 @@ TEST(TaskSelection, LoadingDeferredPlanesGivesTheStoredPlanes) {
   LoadDeferredPlanes(G, {3, 7, 3});
   for (size_t i = 0; i < G.size(); ++i) {
     const bool loaded = i == 3 || i == 7;
-    EXPECT_EQ(G[i].gws.planes_deferred, !loaded) << i;
-    EXPECT_EQ(G[i].deferred_hull.has_value(), !loaded) << i;
+    EXPECT_EQ(G[i].gws.planes_deferred(), !loaded) << i;
     if (!loaded) continue;
     ASSERT_EQ(G[i].gws.n_planes(), c.G[i].gws.n_planes());
     EXPECT_LT((G[i].gws.normals - c.G[i].gws.normals).cwiseAbs().maxCoeff(), 1e-12);
@@ -287,7 +286,7 @@ TEST(TaskSelection, ACorruptDeferredHullIsBadInputNamingTheFileRowAndColumn) {
   const DeferredCase c = ManyGrasps();
   std::vector<GraspRecord> G;
   for (const GraspRecord& g : c.G) G.push_back(Deferred(g));
-  for (GraspRecord& g : G) g.deferred_hull->n_planes += 1;  // every stored hull disagrees
+  for (GraspRecord& g : G) g.gws.deferred->n_planes += 1;  // every stored hull disagrees
   try {
     SelectForTask(G, c.W, 0.9, c.feasibility);
     ADD_FAILURE() << "no core::InputError";
