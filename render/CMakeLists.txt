@@ -4,7 +4,7 @@
 # headers only, and libdl.
 wg_module(render
   SOURCES gl_context.cc scene_renderer.cc video_writer.cc video_recorder.cc camera_receptor.cc
-          grasp_quality_plot.cc tactile_inset.cc hand_trial_video.cc
+          grasp_quality_plot.cc tactile_inset.cc hand_trial_video.cc textures.cc
   DEPS wg_sim wg_perception wg_core mujoco::mujoco ${CMAKE_DL_LIBS}
        opencv_core opencv_imgproc wg_image_io)
 target_include_directories(wg_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -16,6 +16,7 @@ namespace {
 constexpr const char* kOsmesaLibrary = "libOSMesa.so.8";
 
 struct Osmesa {
+  void* library = nullptr;
   decltype(&::OSMesaCreateContextExt) create_context_ext = nullptr;
   decltype(&::OSMesaMakeCurrent) make_current = nullptr;
   decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
@@ -37,6 +38,7 @@ const Osmesa& LoadOsmesa() {
       throw std::runtime_error(std::string("OSMesa: cannot load ") + kOsmesaLibrary + " (" +
                                ::dlerror() + "); install Debian's libosmesa6 (scripts/setup.sh)");
     Osmesa o;
+    o.library = library;
     Bind(library, "OSMesaCreateContextExt", &o.create_context_ext);
     Bind(library, "OSMesaMakeCurrent", &o.make_current);
     Bind(library, "OSMesaDestroyContext", &o.destroy_context);
@@ -48,6 +50,12 @@ const Osmesa& LoadOsmesa() {
 }
 
 }  // namespace
+
+void* GlFunction(const char* name) {
+  void* f = nullptr;
+  Bind(LoadOsmesa().library, name, &f);
+  return f;
+}
 
 struct GlContext::Impl {
   OSMesaContext ctx = nullptr;

@@ -7,6 +7,10 @@
 
 namespace wg::render {
 
+// A GL entry point (e.g. "glTexImage2D") from OSMesa, which this module opens at run time instead
+// of linking. Throws std::runtime_error when OSMesa has no such function.
+void* GlFunction(const char* name);
+
 class GlContext {
  public:
   // Creates an RGBA context with a depth buffer and a backing buffer of width x height.

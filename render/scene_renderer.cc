@@ -4,9 +4,11 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "render/textures.h"
+
 namespace wg::render {
 
-SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
+SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, Mipmaps mipmaps)
     : m_(m), width_(width), height_(height), gl_(width, height) {
   if (width > m->vis.global.offwidth || height > m->vis.global.offheight)
     throw std::runtime_error(
@@ -16,7 +18,15 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
   mjv_defaultOption(&option_);
   mjv_defaultPerturb(&perturb_);
   mjv_makeScene(m, &scene_, 4000);
-  mjr_makeContext(m, &context_, mjFONTSCALE_150);
+  if (mipmaps == Mipmaps::kGl) {
+    mjr_makeContext(m, &context_, mjFONTSCALE_150);
+  } else {
+    // the textures are uploaded apart, their mipmaps made on the CPU (render/textures.h says why)
+    mjModel without_textures = *m;
+    without_textures.ntex = 0;
+    mjr_makeContext(&without_textures, &context_, mjFONTSCALE_150);
+    UploadTextures(m, &context_);
+  }
   // MuJoCo's offscreen framebuffer is the model's offwidth x offheight (1280 x 960 in the
   // workcell), and llvmpipe clears and bins all of it every frame; OSMesa's own buffer, the GL
   // window, is the image's size (default 640 x 480 camera, single-threaded llvmpipe: 9.7-11.6 ->

@@ -21,11 +21,15 @@ struct RenderOptions {
   std::string overlay;  // text drawn at the top left (behaviour, time), empty for none
 };
 
+// Where the textures' mipmaps are made: on the CPU (render/textures.h; 0.2 s less start-up on
+// llvmpipe) or by MuJoCo's own upload with glGenerateMipmap, to compare the pictures.
+enum class Mipmaps { kCpu, kGl };
+
 class SceneRenderer {
  public:
   // `m` must outlive the renderer; width/height at most the model's offscreen buffer
   // (<visual><global offwidth/offheight>). Throws std::runtime_error otherwise.
-  SceneRenderer(const mjModel* m, int width, int height);
+  SceneRenderer(const mjModel* m, int width, int height, Mipmaps mipmaps = Mipmaps::kCpu);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;

@@ -50,16 +50,28 @@
           size="1.25 2.0 0.5" material="wall_mat"/>
     <geom name="wall_side" class="static" type="plane" pos="0.3 1.28 1.25" quat="0.7071068 0.7071068 0 0"
           size="1.5 1.25 0.5" material="wall_mat"/>
-    <geom name="pedestal" class="static" type="box" pos="0 0 0.39" size="0.15 0.15 0.39" rgba="0.35 0.35 0.4 1"/>
-    <geom name="table_top" class="static" type="box" pos="0.62 0 0.725" size="0.35 0.5 0.025" material="table_mat"
-          solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="8" conaffinity="3"/>
-    <!-- table_top: contype 8 / conaffinity 3 touches the arm and the hand, and of a scenario object only the
-         small spheres at its corners, not its box (src/sim/scene_composer.cc, ObjectContacts: MuJoCo 2.2's
-         box-box collider launched a resting cuboid at some poses; sphere-box contacts are exact). -->
-    <geom name="table_leg_1" class="static" type="cylinder" pos="0.32 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
-    <geom name="table_leg_2" class="static" type="cylinder" pos="0.92 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
-    <geom name="table_leg_3" class="static" type="cylinder" pos="0.32 0.45 0.35" size="0.025 0.35" material="table_mat"/>
-    <geom name="table_leg_4" class="static" type="cylinder" pos="0.92 0.45 0.35" size="0.025 0.35" material="table_mat"/>
+    <!-- The solids stand in bodies of their own, without joints (static, welded to the world), not
+         in the worldbody: MuJoCo 2.2 tests every geom of the worldbody against every geom of every
+         body, each step, while bodies go through its sweep-and-prune first. Here that was ~380 geom
+         pairs a step, now ~230 (callgrind, 2 s of `sim scenes/lift_up.yaml`: collision 335 -> 300
+         M instructions; the run's physics is the same to the last digit). The planes stay in the
+         worldbody: a plane's bounding box is the whole world anyway. -->
+    <body name="pedestal_body">
+      <geom name="pedestal" class="static" type="box" pos="0 0 0.39" size="0.15 0.15 0.39" rgba="0.35 0.35 0.4 1"/>
+    </body>
+    <body name="table_top_body">
+      <geom name="table_top" class="static" type="box" pos="0.62 0 0.725" size="0.35 0.5 0.025" material="table_mat"
+            solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="8" conaffinity="3"/>
+      <!-- table_top: contype 8 / conaffinity 3 touches the arm and the hand, and of a scenario object only the
+           small spheres at its corners, not its box (src/sim/scene_composer.cc, ObjectContacts: MuJoCo 2.2's
+           box-box collider launched a resting cuboid at some poses; sphere-box contacts are exact). -->
+    </body>
+    <body name="table_legs_body">
+      <geom name="table_leg_1" class="static" type="cylinder" pos="0.32 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
+      <geom name="table_leg_2" class="static" type="cylinder" pos="0.92 -0.45 0.35" size="0.025 0.35" material="table_mat"/>
+      <geom name="table_leg_3" class="static" type="cylinder" pos="0.32 0.45 0.35" size="0.025 0.35" material="table_mat"/>
+      <geom name="table_leg_4" class="static" type="cylinder" pos="0.92 0.45 0.35" size="0.025 0.35" material="table_mat"/>
+    </body>
     <!-- the stand-alone camera (SAC), looking at the table's workspace from the front-right, 0.85 m from the default object -->
     <camera name="scene_cam" pos="1.107 -0.273 1.475" xyaxes="0.47410 0.88047 0 -0.64706 0.34842 0.67817" fovy="30"/>
     <!-- a close view of the robot and the table for videos (the video camera of wrenchgrasp run and sim) -->

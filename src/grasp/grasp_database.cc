@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "grasp/contacts_json.h"
 #include "grasp/hull_blob.h"
 #include "robot/barrett_hand.h"
@@ -735,30 +736,6 @@ void GraspDatabase::MarkComplete(int64_t object_id) {
 
 namespace {
 
-// work(i) for every i < n on up to hardware_concurrency threads, at least `per_thread` each (below
-// that a thread costs more than it saves); the exception rethrown is that of the lowest i, so
-// neither the result nor the error depends on the thread count.
-void ParallelFor(size_t n, size_t per_thread, const std::function<void(size_t)>& work) {
-  const size_t threads =
-      std::clamp<size_t>(n / per_thread, 1, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::exception_ptr> errors(n);
-  auto stripe = [&](size_t t) {
-    for (size_t i = t; i < n; i += threads) {
-      try {
-        work(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(stripe, t);
-  stripe(0);
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
 // The rows of a query decoded while they are read: SQLite's connection stays on this thread,
 // which hands the rows to decoding threads in chunks as it reads them (reading alone is ~10 ms of
 // the default box's set, decoding ~55 ms of CPU without the planes) and decodes too once the
@@ -861,7 +838,7 @@ void LoadDeferredPlanes(std::vector<GraspRecord>& G, const std::vector<int>& whi
   std::sort(todo.begin(), todo.end());  // each grasp once, however often `which` names it
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   // a grasp's ~650 planes take ~80 us, so a few grasps already pay for a thread
-  ParallelFor(todo.size(), 8, [&](size_t k) {
+  core::ParallelFor(todo.size(), 8, [&](size_t k) {
     GraspRecord& g = G[todo[k]];
     DeferredPlanes stored = std::move(*g.gws.deferred);
     g.gws.deferred.reset();

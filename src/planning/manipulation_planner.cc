@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/task_wrench_schedule.h"
 #include "planning/reach.h"
 #include "robot/barrett_hand.h"
@@ -447,7 +448,11 @@ ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem)
   // the order of planning: by the lowest IK cost each grasp could reach, then by M
   std::vector<double> bound(n);
   std::vector<int> order(n);
-  for (int k = 0; k < n; ++k) bound[k] = LowestIkCost(problem, problem.grasps[k]), order[k] = k;
+  // a full IK sweep is ~1 ms, G_best's 40 are spread over the cores (the sweeps are pure)
+  core::ParallelFor(size_t(n), 4, [&](size_t k) {
+    bound[k] = LowestIkCost(problem, problem.grasps[k]);
+    order[k] = int(k);
+  });
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     if (bound[a] != bound[b]) return bound[a] < bound[b];
     return problem.grasps[a].M > problem.grasps[b].M;

@@ -8,8 +8,10 @@
 //   2. the palm carries the object through the task's poses at the planner's speed limits, each
 //      user wrench of the task applied at each pose (ramped on, held, ramped off), as in `run`;
 //   3. at the last pose, an extra copy of the task wrench the grasp is weakest against (the
-//      column of W with the lowest WQ) rises from 0 until the object slips: the grasp held
-//      gravity, the task's wrenches and (k - 1) extra weakest wrenches; k* is the margin (capped).
+//      column of W with the lowest WQ) rises from 0 until the object slips or k reaches the safety
+//      factor: the grasp held gravity, the task's wrenches and (k - 1) extra weakest wrenches; k*
+//      is the margin, capped at the safety factor (the benchmark's trial, sim/bench_trial.h,
+//      measures it further).
 // The object must stay within the hold criterion (core/hold_criterion.h) of its place in the hand
 // through steps 2-3 (up to k*); the trial passes when it does, k* >= the safety factor, and the
 // task's drift (step 2) stays within the hold bounds divided by the safety factor: the trial
@@ -34,7 +36,7 @@ namespace wg::sim {
 struct TaskTrialResult {
   bool closed = false;     // every finger stalled and the object is in the hand after settling
   bool held_task = false;  // within the hold criterion through the task (step 2)
-  double k_star = 0;       // margin (step 3); 0 when the task was not held
+  double k_star = 0;       // margin (step 3), at most the safety factor; 0 when not held
   bool passed = false;     // held_task, k_star >= safety_factor, drift within bound / factor
   double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift through the task
   double normal_force = 0;            // [N] total hand-object normal force after settling

@@ -21,9 +21,9 @@ struct TaskTrialParams {
   // carrying, at the planner's speed limits
   double max_linear_speed = 0.05;  // [m/s]
   double max_angular_speed = 0.5;  // [rad/s]
-  // the margin
+  // the margin: k rises to the safety factor, where the task trial stops (its verdict needs no
+  // more)
   double margin_rate = 1.0;  // [1/s] of k
-  double max_margin = 4.0;   // k* is capped here
   double safety_factor = 1.5;
 };
 

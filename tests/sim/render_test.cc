@@ -5,7 +5,9 @@
 #include <apriltag/tag36h11.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <set>
@@ -113,6 +115,34 @@ TEST(Render, APlaneDrawnLastStaysBehindWhatStandsOnIt) {
     EXPECT_LT(corner[1], 50);
   }
   EXPECT_EQ(RenderFloorAndBox(true).data, RenderFloorAndBox(false).data);
+}
+
+// The renderer makes its textures' mipmaps on the CPU (render/textures.h); the pictures must be
+// those of MuJoCo's own upload, where llvmpipe's glGenerateMipmap makes them: the shipped scenes'
+// floor and tags, from every camera, within one grey level at a few pixels.
+TEST(Render, CpuMipmapsDrawWhatGlMipmapsDraw) {
+  for (const char* scene : {"lift_up", "lift_rotate", "out_of_reach"}) {
+    const core::Scenario s =
+        core::LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/" + scene + ".yaml");
+    Simulation sim(s);
+    ASSERT_GT(sim.model()->ntex, 1) << "the floor and at least one tag";
+    render::SceneRenderer cpu(sim.model(), 640, 480, render::Mipmaps::kCpu);
+    render::SceneRenderer gl(sim.model(), 640, 480, render::Mipmaps::kGl);
+    for (const char* camera : {"scene_cam", "video_cam", "overview_cam"}) {
+      SCOPED_TRACE(std::string(scene) + ", " + camera);
+      const core::Image a = cpu.Render(sim.data(), camera), b = gl.Render(sim.data(), camera);
+      ASSERT_EQ(a.data.size(), b.data.size());
+      int differing = 0, worst = 0;
+      for (size_t i = 0; i < a.data.size(); i += 3) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.data[i + c]) - b.data[i + c]));
+        differing += d > 0;
+        worst = std::max(worst, d);
+      }
+      EXPECT_LE(worst, 1);
+      EXPECT_LT(differing, 640 * 480 / 1000) << "more than 0.1 % of the pixels";
+    }
+  }
 }
 
 }  // namespace
