@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/paper_cuboid.h"
 #include "core/hold_criterion.h"
 #include "sim/grasp_generator.h"
@@ -119,15 +121,36 @@ TEST(TaskTrial, APushFarBeyondTheGraspSlipsAtItsPose) {
   EXPECT_NE(r.reason.find("task wrench 0 at task pose 0"), std::string::npos) << r.reason;
 }
 
+// The ramp stops at the safety factor (k* is capped there); raised far, it measures the margin.
 TEST(TaskTrial, TheMarginGrowsAsTheLoadShrinks) {
   core::ObjectSpec light = Box(), heavier = Box();
   light.mass = 0.3;
   heavier.mass = 1.2;
-  const TaskTrialResult a = RunTaskTrial(Lift(light), TopGrasp());
-  const TaskTrialResult b = RunTaskTrial(Lift(heavier), TopGrasp());
+  TaskTrialParams far;
+  far.safety_factor = 10;  // the drift bound over it stays above this grasp's 0.1 mm
+  const TaskTrialResult a = RunTaskTrial(Lift(light), TopGrasp(), far);
+  const TaskTrialResult b = RunTaskTrial(Lift(heavier), TopGrasp(), far);
   ASSERT_TRUE(a.held_task) << a.reason;
-  EXPECT_GE(a.k_star, b.k_star);
+  ASSERT_TRUE(b.held_task) << b.reason;
+  EXPECT_LT(b.k_star, far.safety_factor) << "the heavier box slips before the ramp's end";
+  EXPECT_GT(a.k_star, b.k_star);
   std::printf("k* %.2f at 0.3 kg, %.2f at 1.2 kg\n", a.k_star, b.k_star);
+}
+
+// Stopping the ramp at the safety factor changes no verdict: the physics up to k = factor is the
+// same, so the grasp passes with k* = factor exactly when a longer ramp finds k* >= factor.
+TEST(TaskTrial, TheRampStopsAtTheSafetyFactor) {
+  const TaskTrialResult capped = RunTaskTrial(Lift(Box()), TopGrasp());
+  TaskTrialParams longer;
+  longer.safety_factor = 4;
+  const TaskTrialResult measured = RunTaskTrial(Lift(Box()), TopGrasp(), longer);
+  ASSERT_TRUE(capped.passed) << capped.reason;
+  EXPECT_EQ(capped.k_star, TaskTrialParams{}.safety_factor);
+  EXPECT_GE(measured.k_star, TaskTrialParams{}.safety_factor);
+  EXPECT_EQ(capped.drift_m, measured.drift_m);  // the task's drift, before the ramp
+  // 1 / margin_rate seconds per unit of k
+  EXPECT_NEAR(measured.simulated_seconds - capped.simulated_seconds,
+              (std::min(measured.k_star, 4.0) - capped.k_star) / longer.margin_rate, 0.01);
 }
 
 TEST(TaskTrial, IsDeterministic) {
