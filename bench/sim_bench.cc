@@ -1,6 +1,6 @@
 // Simulation and rendering speed of the default scenario:
 // real-time factor of physics + controllers headless, and 640x480 render frames/s with and
-// without shadows. Run: build/bench/sim_bench
+// without shadows, and a renderer's start-up. Run: build/bench/sim_bench
 #include <benchmark/benchmark.h>
 
 #include "core/scenario.h"
@@ -49,6 +49,24 @@ void BM_Render640x480(benchmark::State& state) {
   state.SetLabel(o.shadows ? "shadows" : "no shadows");
 }
 BENCHMARK(BM_Render640x480)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
+
+// A renderer's start (OSMesa context, MuJoCo's GL context, the textures) and its first frame,
+// with the mipmaps made on the CPU (what every command does) or by glGenerateMipmap.
+void BM_RendererStartup(benchmark::State& state) {
+  wg::sim::Simulation sim(Default());
+  const auto mipmaps = state.range(0) ? wg::render::Mipmaps::kGl : wg::render::Mipmaps::kCpu;
+  for (auto _ : state) {
+    wg::render::SceneRenderer renderer(sim.model(), 640, 480, mipmaps);
+    benchmark::DoNotOptimize(renderer.Render(sim.data(), "scene_cam"));
+  }
+  state.SetLabel(state.range(0) ? "mipmaps by glGenerateMipmap" : "mipmaps on the CPU");
+}
+BENCHMARK(BM_RendererStartup)
     ->Arg(0)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
