@@ -1,8 +1,8 @@
 // The model's textures uploaded as MuJoCo's mjr_makeContext uploads them, with one difference:
 // the mipmaps of 2d textures are made here, on the CPU, instead of by glGenerateMipmap. On
 // llvmpipe, glGenerateMipmap blits each level with a fragment shader that LLVM compiles on the
-// first call, 0.17-0.28 s of every renderer's start-up (the default scene: a 256 x 256 floor and
-// a 120 x 120 texture per tag id); halving them here takes well under a millisecond.
+// first call, 0.17-0.31 s of every renderer's start-up (the default scene: a 256 x 256 floor and
+// a 120 x 120 texture per tag id); halving them here takes about a millisecond.
 #pragma once
 
 #include <mujoco/mujoco.h>
