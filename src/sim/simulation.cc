@@ -105,10 +105,13 @@ void Simulation::RejectInitialPenetration() const {
   constexpr double kMaxInitialPenetration = 0.001;  // [m]
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
+  // static: welded to the world, in the worldbody or in a body without joints (the workcell's
+  // solids stand in such bodies, scenes/workcell.xml)
+  auto is_static = [&](int geom) { return m->body_weldid[m->geom_bodyid[geom]] == 0; };
   for (int s = 0; s < m->ngeom; ++s) {
-    if (m->geom_type[s] != mjGEOM_SPHERE || m->geom_bodyid[s] == 0) continue;
+    if (m->geom_type[s] != mjGEOM_SPHERE || is_static(s)) continue;
     for (int b = 0; b < m->ngeom; ++b) {
-      if (m->geom_type[b] != mjGEOM_BOX || m->geom_bodyid[b] != 0) continue;
+      if (m->geom_type[b] != mjGEOM_BOX || !is_static(b)) continue;
       if (!(m->geom_contype[b] & m->geom_conaffinity[s])) continue;
       const double depth = SphereDepthInBox(m, d, s, b);
       if (depth <= kMaxInitialPenetration) continue;
