@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <regex>
 
+#include "common/workcell_edits.h"
 #include "core/error.h"
 #include "core/plan.h"
 #include "core/scenario.h"
@@ -33,6 +36,26 @@ TEST(SceneSanity, AnObjectInsideTheTableIsRejected) {
   const std::string error = ErrorOf(s);
   EXPECT_NE(error.find("objects[0].pose: object 'box' starts"), std::string::npos) << error;
   EXPECT_NE(error.find("table_top"), std::string::npos) << error;
+}
+
+// A user's workcell may keep its table in the worldbody, as the shipped one did before its solids
+// moved into static bodies: the check finds it there too.
+TEST(SceneSanity, AnObjectInsideATableOfTheWorldbodyIsRejected) {
+  core::Scenario s = LiftUp();
+  const std::string original = testing::ReadText(s.workcell);
+  const std::string flat = std::regex_replace(
+      original, std::regex(R"(<body name="table_top_body">([\s\S]*?)</body>)"), "$1");
+  ASSERT_NE(flat, original) << "the workcell has no table_top_body";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "wg_scene_sanity_worldbody_table";
+  std::filesystem::create_directories(dir);
+  s.workcell = (dir / "workcell.xml").string();
+  std::ofstream(s.workcell) << flat;
+  s.objects[0].X_WO.translation().z() -= 0.02;
+  const std::string error = ErrorOf(s);
+  EXPECT_NE(error.find("objects[0].pose: object 'box' starts"), std::string::npos) << error;
+  EXPECT_NE(error.find("table_top"), std::string::npos) << error;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SceneSanity, AnObjectBelowTheFloorIsRejected) {
