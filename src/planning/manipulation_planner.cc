@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 
@@ -449,10 +450,9 @@ ManipulationResult ManipulationPlanner::Plan(const ManipulationProblem& problem)
   std::vector<double> bound(n);
   std::vector<int> order(n);
   // a full IK sweep is ~1 ms, G_best's 40 are spread over the cores (the sweeps are pure)
-  core::ParallelFor(size_t(n), 4, [&](size_t k) {
-    bound[k] = LowestIkCost(problem, problem.grasps[k]);
-    order[k] = int(k);
-  });
+  core::ParallelFor(size_t(n), 4,
+                    [&](size_t k) { bound[k] = LowestIkCost(problem, problem.grasps[k]); });
+  std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     if (bound[a] != bound[b]) return bound[a] < bound[b];
     return problem.grasps[a].M > problem.grasps[b].M;
