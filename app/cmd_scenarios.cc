@@ -63,8 +63,9 @@ void RegisterScenarios(CLI::App& root, Registry& registry) {
   sub->add_option("--seed", c->seed, "Generator seed")->required()->check(IntegerIn(0, kMaxSeed));
   sub->add_option("--out", c->out, "Folder to write to (DIR)")->required()->check(OutputFolder());
   sub->add_option("--families", c->families,
-                  "Comma-separated task families: lift, rotate_x, rotate_y, push (expected to "
-                  "succeed), slippery, heavy, pull (deliberate losses, expected to fail)")
+                  "Comma-separated task families: lift, rotate_x, rotate_y, push (the default), "
+                  "rotate_z, carry (expected to succeed), slippery, heavy, pull (deliberate "
+                  "losses, expected to fail)")
       ->capture_default_str();
   sub->add_option("--objects", c->objects,
                   "K distinct cuboids shared round-robin by the variants, so that grasp sets are "

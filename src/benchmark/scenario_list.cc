@@ -65,16 +65,16 @@ BenchScenario Load(const fs::path& file,
 std::string FamilyOf(const core::TaskSpec& task) {
   for (const core::TaskPoseSpec& p : task.poses) {
     if (p.angle_deg == 0) continue;
-    if (p.axis.isApprox(Eigen::Vector3d::UnitX(), 1e-9) ||
-        p.axis.isApprox(-Eigen::Vector3d::UnitX(), 1e-9))
-      return "rotate_x";
-    if (p.axis.isApprox(Eigen::Vector3d::UnitY(), 1e-9) ||
-        p.axis.isApprox(-Eigen::Vector3d::UnitY(), 1e-9))
-      return "rotate_y";
+    for (int axis = 0; axis < 3; ++axis)
+      if (p.axis.isApprox(Eigen::Vector3d::Unit(axis), 1e-9) ||
+          p.axis.isApprox(-Eigen::Vector3d::Unit(axis), 1e-9))
+        return std::string("rotate_") + char('x' + axis);
     return "rotate";
   }
   for (const core::TaskWrenchSpec& w : task.wrenches)
     if (!w.gravity && !w.wrench.isZero()) return "push";
+  for (const core::TaskPoseSpec& p : task.poses)
+    if (!p.translate.head<2>().isZero()) return "carry";
   return "lift";
 }
 

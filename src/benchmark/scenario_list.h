@@ -18,8 +18,9 @@ struct BenchScenario {
   std::string expected;  // "success", "failure" or "" (none): variants.json, else expect.outcome
 };
 
-// lift, rotate_x, rotate_y, push or rotate: a rotation about world x -> rotate_x, about world y ->
-// rotate_y, about another axis -> rotate; else a wrench other than gravity -> push; else lift.
+// A rotation about world x, y or z -> rotate_x, rotate_y, rotate_z, about another axis -> rotate;
+// else a wrench other than gravity -> push; else a move across (a pose translated horizontally)
+// -> carry; else lift.
 std::string FamilyOf(const core::TaskSpec& task);
 
 // Throws core::InputError for a path that is neither a folder nor a file, a folder without

@@ -159,8 +159,9 @@ core::TaskWrenchSpec Gravity() {
   w.gravity = true;
   return w;
 }
-// A horizontal world force of magnitude f in a direction drawn to the degree.
-Eigen::Vector3d HorizontalForce(Rng& rng, double f, double& direction_deg) {
+// A horizontal world vector (a force, a displacement) of length f in a direction drawn to the
+// degree.
+Eigen::Vector3d Horizontal(Rng& rng, double f, double& direction_deg) {
   direction_deg = std::floor(rng.In({0, 360}));
   return Eigen::Vector3d(f * std::cos(Rad(direction_deg)), f * std::sin(Rad(direction_deg)), 0);
 }
@@ -172,11 +173,11 @@ core::TaskSpec MakeTask(const std::string& family, const ObjectDraw& d, Rng& rng
   core::TaskSpec t;
   t.object = o.name;
   t.wrenches = {Gravity()};
-  if (family == "rotate_x" || family == "rotate_y") {
+  if (family.rfind("rotate_", 0) == 0) {
     const double magnitude = DrawIn(rng, kRotateAngleDeg, kAngleSteps);
     const double angle = rng.Coin() ? magnitude : -magnitude;
     core::TaskPoseSpec turn = Lift(kRotateLift);
-    turn.axis = family == "rotate_x" ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    turn.axis = Eigen::Vector3d::Unit(family.back() - 'x');
     turn.angle_deg = angle;
     t.poses = {Lift(kRotateLift), turn};
     j = {{"lift_m", kRotateLift}, {"axis", Vec(turn.axis)}, {"angle_deg", angle}};
@@ -185,12 +186,24 @@ core::TaskSpec MakeTask(const std::string& family, const ObjectDraw& d, Rng& rng
   const double h = DrawIn(rng, kLift, 1e3);
   t.poses = {Lift(h)};
   j = {{"lift_m", h}};
+  if (family == "carry") {
+    // lifted first, so that the object leaves the table before it moves across it
+    const double distance = DrawIn(rng, kCarryDistance, kLengthSteps);
+    double direction_deg = 0;
+    core::TaskPoseSpec moved = Lift(h);
+    const Eigen::Vector3d d = Horizontal(rng, distance, direction_deg);
+    moved.translate.head<2>() << Rounded(d.x(), kLengthSteps), Rounded(d.y(), kLengthSteps);
+    t.poses.push_back(moved);
+    j["carry_m"] = distance;
+    j["direction_deg"] = direction_deg;
+    j["translate"] = Vec(moved.translate);
+  }
   if (family == "push" || family == "pull") {
     const double f = DrawIn(rng, family == "push" ? kPushForce : kPullForce, kForceSteps);
     double direction_deg = -90;  // pull: downward (elevation -90), else horizontal
     const bool down = family == "pull" && rng.Coin();
     const Eigen::Vector3d force =
-        down ? Eigen::Vector3d(0, 0, -f) : HorizontalForce(rng, f, direction_deg);
+        down ? Eigen::Vector3d(0, 0, -f) : Horizontal(rng, f, direction_deg);
     t.wrenches.push_back(WorldForce(force));
     j["force_n"] = f;
     j["force"] = Vec(force);
@@ -212,10 +225,11 @@ void CheckOptions(const core::Scenario& base, const VaryOptions& o) {
     throw core::InputError("--objects", "", "must be within 1 .. --n");
   if (o.families.empty()) throw core::InputError("--families", "", "names no family");
   for (const std::string& f : o.families)
-    if (std::find(KnownFamilies().begin(), KnownFamilies().end(), f) == KnownFamilies().end())
-      throw core::InputError(
-          "--families", "",
-          "unknown family '" + f + "' (use lift, rotate_x, rotate_y, push, slippery, heavy, pull)");
+    if (std::find(KnownFamilies().begin(), KnownFamilies().end(), f) == KnownFamilies().end()) {
+      std::string known;
+      for (const std::string& k : KnownFamilies()) known += (known.empty() ? "" : ", ") + k;
+      throw core::InputError("--families", "", "unknown family '" + f + "' (use " + known + ")");
+    }
   if (!base.task) throw core::InputError(base.file, "task", "the base scenario has no task");
 }
 
@@ -274,8 +288,8 @@ Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i, con
 }  // namespace
 
 const std::vector<std::string>& KnownFamilies() {
-  static const std::vector<std::string> f = {"lift",     "rotate_x", "rotate_y", "push",
-                                             "slippery", "heavy",    "pull"};
+  static const std::vector<std::string> f = {"lift",  "rotate_x", "rotate_y", "push", "rotate_z",
+                                             "carry", "slippery", "heavy",    "pull"};
   return f;
 }
 const std::vector<std::string>& DefaultFamilies() {
@@ -299,9 +313,10 @@ std::string RangesText() {
       "markers: the base's ids and faces, each scaled with its face, the printed tag at least %g "
       "mm inside each edge\n"
       "lift: up %g-%g m\n"
-      "rotate_x, rotate_y: up %g m, then the same plus %g..%g or %g..%g deg about world x (y) "
-      "through the object centre\n"
+      "rotate_x, rotate_y, rotate_z: up %g m, then the same plus %g..%g or %g..%g deg about world "
+      "x (y, z) through the object centre\n"
       "push: up %g-%g m with gravity and one %g-%g N horizontal world force (direction 0-359 deg)\n"
+      "carry: up %g-%g m, then moved %g-%g m horizontally at that height (direction 0-359 deg)\n"
       "slippery (expected failure): as lift, friction %g-%g\n"
       "heavy (expected failure): as lift, mass %g-%g kg\n"
       "pull (expected failure): as lift plus a %g-%g N world force, downward or horizontal\n",
@@ -310,8 +325,9 @@ std::string RangesText() {
       kNewMass.hi, kFriction.lo, kFriction.hi, kMaxShift, -kMaxYawDeg, kMaxYawDeg,
       kMarkerMargin * 1e3, kLift.lo, kLift.hi, kRotateLift, -kRotateAngleDeg.hi,
       -kRotateAngleDeg.lo, kRotateAngleDeg.lo, kRotateAngleDeg.hi, kLift.lo, kLift.hi,
-      kPushForce.lo, kPushForce.hi, kSlipperyFriction.lo, kSlipperyFriction.hi, kHeavyMass.lo,
-      kHeavyMass.hi, kPullForce.lo, kPullForce.hi);
+      kPushForce.lo, kPushForce.hi, kLift.lo, kLift.hi, kCarryDistance.lo, kCarryDistance.hi,
+      kSlipperyFriction.lo, kSlipperyFriction.hi, kHeavyMass.lo, kHeavyMass.hi, kPullForce.lo,
+      kPullForce.hi);
   return buf;
 }
 

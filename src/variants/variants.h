@@ -29,15 +29,17 @@ inline constexpr Range kFriction{0.5, 1.0};            // both modes
 inline constexpr double kMaxShift = 0.04;              // horizontal move from the base pose [m]
 inline constexpr double kMaxYawDeg = 40;               // yaw change about world z
 inline constexpr Range kLift{0.05, 0.12};              // lift, push and the loss families
-inline constexpr double kRotateLift = 0.05;            // rotate_x, rotate_y: lift first
+inline constexpr double kRotateLift = 0.05;            // rotate_x, rotate_y, rotate_z: lift first
 inline constexpr Range kRotateAngleDeg{45, 90};        // |angle|, either sign
+inline constexpr Range kCarryDistance{0.05, 0.12};     // carry: horizontal, after the lift
 inline constexpr Range kPushForce{5, 12};              // push: horizontal, world frame
 inline constexpr Range kSlipperyFriction{0.05, 0.15};  // slippery
 inline constexpr Range kHeavyMass{4, 8};               // heavy
 inline constexpr Range kPullForce{60, 120};            // pull: downward or horizontal
 inline constexpr double kMarkerMargin = 0.001;  // the printed tag clears each face edge by this
 
-// lift, rotate_x, rotate_y, push (expected to succeed), slippery, heavy, pull (expected to fail).
+// lift, rotate_x, rotate_y, push, rotate_z, carry (expected to succeed), slippery, heavy, pull
+// (expected to fail).
 const std::vector<std::string>& KnownFamilies();
 const std::vector<std::string>& DefaultFamilies();  // lift, rotate_x, rotate_y, push
 bool ExpectedToFail(const std::string& family);

@@ -88,6 +88,36 @@ TEST(Reasons, ALongListInParenthesesCollapsesShortDetailsStay) {
   EXPECT_EQ(NormaliseReason("first (" + list), "first (" + NormaliseReason(list));
 }
 
+core::TaskPoseSpec Pose(const Eigen::Vector3d& translate, const Eigen::Vector3d& axis,
+                        double angle_deg) {
+  core::TaskPoseSpec p;
+  p.translate = translate;
+  p.axis = axis;
+  p.angle_deg = angle_deg;
+  return p;
+}
+
+TEST(Families, OfEachKindOfTask) {
+  const Eigen::Vector3d up(0, 0, 0.1), z = Eigen::Vector3d::UnitZ();
+  core::TaskSpec t;
+  t.poses = {Pose(up, z, 0)};
+  EXPECT_EQ(FamilyOf(t), "lift");
+  t.poses.push_back(Pose(Eigen::Vector3d(0.05, -0.02, 0.1), z, 0));
+  EXPECT_EQ(FamilyOf(t), "carry");
+  t.poses = {Pose(up, z, 0), Pose(up, -z, 60)};
+  EXPECT_EQ(FamilyOf(t), "rotate_z") << "either sense of the axis";
+  t.poses.back().axis = Eigen::Vector3d::UnitY();
+  EXPECT_EQ(FamilyOf(t), "rotate_y");
+  t.poses.back().axis = Eigen::Vector3d(1, 1, 0).normalized();
+  EXPECT_EQ(FamilyOf(t), "rotate");
+  // a push is told by its wrench, even when the object also moves across
+  t.poses = {Pose(Eigen::Vector3d(0.05, 0, 0.1), z, 0)};
+  core::TaskWrenchSpec push;
+  push.wrench.head<3>() = Eigen::Vector3d(5, 0, 0);
+  t.wrenches = {push};
+  EXPECT_EQ(FamilyOf(t), "push");
+}
+
 TEST(Families, ComeFromTheTaskWithoutAnIndex) {
   const auto list = ListScenarios({kScenes});  // plan files are left out
   std::map<std::string, std::string> family, expected;

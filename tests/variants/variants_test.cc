@@ -128,14 +128,31 @@ void CheckVariant(const core::Scenario& base, const core::Scenario& v, const nlo
   EXPECT_EQ(v.expect->outcome, ExpectedToFail(family) ? "failure" : "success");
   EXPECT_EQ(v.expect->held, !ExpectedToFail(family));
   EXPECT_EQ(entry["expected"], v.expect->outcome);
-  if (family == "rotate_x" || family == "rotate_y") {
+  if (family.rfind("rotate_", 0) == 0) {
     ASSERT_EQ(t.poses.size(), 2u);
     EXPECT_EQ(t.poses[0].translate, Eigen::Vector3d(0, 0, kRotateLift));
     EXPECT_EQ(t.poses[1].translate, Eigen::Vector3d(0, 0, kRotateLift));
-    EXPECT_EQ(t.poses[1].axis,
-              family == "rotate_x" ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+    const Eigen::Vector3d axis = family == "rotate_x"   ? Eigen::Vector3d::UnitX()
+                                 : family == "rotate_y" ? Eigen::Vector3d::UnitY()
+                                                        : Eigen::Vector3d::UnitZ();
+    EXPECT_EQ(t.poses[1].axis, axis);
     ExpectIn(std::abs(t.poses[1].angle_deg), kRotateAngleDeg, "angle");
     ASSERT_EQ(t.wrenches.size(), 1u);
+    return;
+  }
+  if (family == "carry") {
+    // lifted straight up, then moved across at the same height
+    ASSERT_EQ(t.poses.size(), 2u);
+    EXPECT_EQ(t.poses[0].translate.head<2>(), Eigen::Vector2d::Zero());
+    ExpectIn(t.poses[0].translate.z(), kLift, "lift");
+    EXPECT_EQ(t.poses[1].translate.z(), t.poses[0].translate.z());
+    // each component rounded to 0.1 mm
+    ExpectIn(t.poses[1].translate.head<2>().norm(),
+             {kCarryDistance.lo - 1e-4, kCarryDistance.hi + 1e-4}, "carry");
+    EXPECT_EQ(t.poses[0].angle_deg, 0);
+    EXPECT_EQ(t.poses[1].angle_deg, 0);
+    ASSERT_EQ(t.wrenches.size(), 1u);
+    EXPECT_TRUE(t.wrenches[0].gravity);
     return;
   }
   ASSERT_EQ(t.poses.size(), 1u);
@@ -175,7 +192,9 @@ void CheckSet(ObjectMode mode, uint64_t seed) {
     sizes_per_object[entry["object"]["index"]].insert(entry["object"]["size"].dump());
     EXPECT_TRUE(fs::equivalent(v.workcell, dir.path / "workcell.xml"));
   }
-  for (const std::string& f : KnownFamilies()) EXPECT_GE(per_family[f], 28) << f;
+  // variant i has family i mod |families|
+  for (const std::string& f : KnownFamilies())
+    EXPECT_GE(per_family[f], 200 / int(KnownFamilies().size())) << f;
   EXPECT_EQ(sizes_per_object.size(), 20u);
   for (const auto& [k, sizes] : sizes_per_object) EXPECT_EQ(sizes.size(), 1u) << "object " << k;
 }
