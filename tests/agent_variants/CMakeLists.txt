@@ -1,6 +1,6 @@
 # The agent on scenarios nobody tuned it for: fixed-seed variants made by `scenarios vary` (the
 # fixture variants_setup.sh), each a test that runs `wrenchgrasp run` and checks its expect:
-# block (success and held for the four task families, failure and held: false for the deliberate
+# block (success and held for the six task families, failure and held: false for the deliberate
 # losses). The variants' names follow from `scenarios vary`: family i mod 4, index i.
 set(variants_out ${PROJECT_BINARY_DIR}/variants)
 set(variants_db ${PROJECT_BINARY_DIR}/variants_grasps)
@@ -20,7 +20,7 @@ foreach(i RANGE 0 11)
   endif()
   list(APPEND variant_files succeed/${name})
 endforeach()
-list(APPEND variant_files fail/slippery_0000 fail/heavy_0001 fail/pull_0002 regress/push_0187
+list(APPEND variant_files more/rotate_z_0000 more/carry_0001 fail/slippery_0000 fail/heavy_0001 fail/pull_0002 regress/push_0187
      regress/rotate_x_0009_small regress/rotate_y_0008_regrasp)
 foreach(file ${variant_files})
   string(REPLACE "/" "_" test ${file})

@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # The fixture of the `variants` tests: fixed-seed variants of scenes/lift_up.yaml (12 across the
-# four task families that must succeed and hold, 3 deliberate losses that must fail with
-# held: false, and three regression cases), and their grasp sets, made once so the variant tests
-# only read them.
+# four default task families and one of each of the other two, which must succeed and hold, 3
+# deliberate losses that must fail with held: false, and three regression cases), and their grasp
+# sets, made once so the variant tests only read them.
 # Usage: variants_setup.sh WRENCHGRASP SOURCE_DIR OUT_DIR GRASP_DB_DIR
 set -euo pipefail
 bin=$1 src=$2 out=$3 db=$4
 rm -rf "$out"
 mkdir -p "$out" "$db"
 "$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 12 --objects 2 --seed 7 --out "$out/succeed"
+# The two families that are not a default, on the same seed and objects as the set above (object
+# k depends on the seed and k only), so that they need no grasp set of their own.
+"$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 2 --objects 2 --seed 7 --families rotate_z,carry \
+  --out "$out/more"
 "$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 3 --objects 1 --seed 8 \
   --families slippery,heavy,pull --out "$out/fail"
 # The regression case, variant 187 of the 430-variant set in README.md: its first grasp held the
@@ -45,5 +49,5 @@ if ! grep -q 'regrasp: true}$' "$out/regress/rotate_y_0008_regrasp.yaml" ||
   echo "variants_setup: seed 6060's rotate_y_0008 is no longer the variant this case was made from" >&2
   exit 1
 fi
-"$bin" bench agent "$out/succeed" "$out/fail" "$out/regress" --out "$out/bench" --grasp-db-dir "$db" \
+"$bin" bench agent "$out/succeed" "$out/more" "$out/fail" "$out/regress" --out "$out/bench" --grasp-db-dir "$db" \
   --jobs 2 --generate-only
