@@ -229,6 +229,10 @@ std::optional<TrialVerdict> ControlSubsystem::TrialOf(int grasp) {
         "no tactile pad touches the object after closing: B_grver could not tell a slip from a "
         "hold";
   }
+  // the object's motion in the hand through the task comes after the in-hand correction, which
+  // measures it once the fingers have closed: what the trial saw of it, the run repeats
+  const core::PoseTolerance& tolerance = memory_.task->tolerance;
+  v.within_tolerance = v.drift_m <= tolerance.m && v.drift_deg <= tolerance.deg;
   memory_.trials.push_back({grasp, v});
   return v;
 }
@@ -249,8 +253,11 @@ std::vector<int> ControlSubsystem::NextCandidates(const std::vector<int>& order,
 core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
   // The paper: plan every grasp of G_best, the lowest IK cost wins. Beyond it: the winner is
   // re-simulated in the hand-only task trial first; a grasp that fails there is set aside and the
-  // planner chooses again among the others. When no grasp of a batch yields a plan (or every
-  // planned one failed its trial), the next grasps of G in order of M, within the fallback budget.
+  // planner chooses again among the others. A grasp that passes but whose object moved in the hand
+  // beyond the task's tolerance in the trial is set aside the same way, and taken when no other
+  // grasp of its batch passes within the tolerance. When no grasp of a batch yields a plan (or
+  // every planned one failed its trial), the next grasps of G in order of M, within the fallback
+  // budget.
   // the fallback ranks all of G by M, which the selection evaluated only where it could reach
   // gamma M_best: the rest of G_ev is evaluated when the fallback is first needed
   std::optional<std::vector<int>> fallback;
@@ -268,7 +275,15 @@ core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
   std::string first_failure;
   bool g_best_done = false;
   std::optional<std::pair<int, planning::ManipulationResult>> best_failed_trial;
+  // the first grasp that passed its trial but moved in the hand beyond the task's tolerance
+  std::optional<std::pair<int, planning::ManipulationResult>> imprecise;
   double best_k = -1;
+  const auto commit = [this](int chosen, planning::ManipulationResult result) {
+    memory_.planning = std::move(result);
+    memory_.P = memory_.planning.plan;
+    memory_.chosen = chosen;
+    return core::Status::Ok();
+  };
   while (true) {
     std::vector<int> batch = g_best_done ? NextCandidates(order(), &next) : memory_.G_best;
     g_best_done = true;
@@ -286,26 +301,30 @@ core::Status ControlSubsystem::PlanBestGrasps(bool with_trials, bool release) {
       const int chosen = candidates[result.best];
       const std::optional<TrialVerdict> trial =
           with_trials ? TrialOf(chosen) : std::optional<TrialVerdict>();
-      if (!trial || trial->passed) {
-        memory_.planning = std::move(result);
-        memory_.P = memory_.planning.plan;
-        memory_.chosen = chosen;
-        return core::Status::Ok();
-      }
+      if (!trial || (trial->passed && trial->within_tolerance))
+        return commit(chosen, std::move(result));
       set_aside[chosen] = true;
+      if (trial->passed) {
+        // it holds, but the object would reach the task's poses off by what it moved in the hand:
+        // kept for when no other grasp of this batch does better
+        if (!imprecise) imprecise.emplace(chosen, std::move(result));
+        if (int(memory_.trials.size()) >= config_.max_trials) break;
+        continue;
+      }
       const double k = trial->held_task ? trial->k_star : -1;
       if (trial->held_task && k > best_k) best_k = k, best_failed_trial.emplace(chosen, result);
       if (int(memory_.trials.size()) >= config_.max_trials) break;
     }
+    // a grasp that holds is not given up for the fallback's planning (up to fallback_budget
+    // grasps) in search of a more precise one
+    if (imprecise) break;
     if (with_trials && trials_ && int(memory_.trials.size()) >= config_.max_trials) break;
   }
+  if (imprecise) return commit(imprecise->first, std::move(imprecise->second));
   if (best_failed_trial) {
     // no grasp passed with the safety factor: the planned one that held the task with the
     // largest margin
-    memory_.chosen = best_failed_trial->first;
-    memory_.planning = std::move(best_failed_trial->second);
-    memory_.P = memory_.planning.plan;
-    return core::Status::Ok();
+    return commit(best_failed_trial->first, std::move(best_failed_trial->second));
   }
   if (!memory_.trials.empty())
     return core::Status::Fail("none of the " + std::to_string(memory_.trials.size()) +

@@ -162,7 +162,8 @@ class ControlSubsystem {
   Outcome PlanningBehaviour();
   core::Status SelectGraspsForTask(const core::ObjectSpec& object);
   // Plans memory_.task over G_best, then the fallback; with_trials: the hand-only trial checks
-  // the planner's choice; release: the plan lets go at the end (a placement).
+  // the planner's choice (held with the safety factor, the drift within the task's tolerance);
+  // release: the plan lets go at the end (a placement).
   core::Status PlanBestGrasps(bool with_trials, bool release);
   core::Status PlanTask(const core::ObjectSpec& object, const core::TaskSpec& task,
                         bool with_trials, bool release);

@@ -78,7 +78,9 @@ struct TrialVerdict {
   double k_star = 0;       // measured margin: extra multiples of the weakest wrench held
   double safety_factor = 0;
   double drift_m = 0, drift_deg = 0;  // worst object-to-hand drift through the task
-  double normal_force = 0;            // [N] squeeze after closing
+  // the drift within the task's tolerance (ControlSubsystem: nothing corrects it in the run)
+  bool within_tolerance = true;
+  double normal_force = 0;  // [N] squeeze after closing
   int contacts = 0;
   // the tactile cells after closing, when the runner reads them: a grasp that leaves every pad
   // untouched cannot be verified by the pads (B_grver)

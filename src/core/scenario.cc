@@ -215,7 +215,7 @@ ObjectSpec ParseObject(const Fields& f) {
 }
 
 TaskSpec ParseTask(const Fields& f) {
-  f.Known({"object", "poses", "wrenches"});
+  f.Known({"object", "poses", "wrenches", "tolerance"});
   TaskSpec t;
   t.object = f.Get<std::string>("object");
   const YAML::Node poses = f.Node("poses");
@@ -261,6 +261,12 @@ TaskSpec ParseTask(const Fields& f) {
     }
   } else {
     t.wrenches.push_back({true, Wrench::Zero(), "world"});
+  }
+  if (f.Has("tolerance")) {
+    const Fields tol = f.Sub("tolerance");
+    tol.Known({"m", "deg"});
+    t.tolerance.m = tol.Positive("m", t.tolerance.m);
+    t.tolerance.deg = tol.Positive("deg", t.tolerance.deg);
   }
   return t;
 }

@@ -52,10 +52,21 @@ struct TaskWrenchSpec {
   std::string frame = "world";  // "world" or "object"
 };
 
+// How closely the object must reach the task's poses (YAML task.tolerance: {m, deg}). The agent
+// prefers a grasp whose hand-only trial keeps the object's motion in the hand within it: that
+// motion comes after the in-hand correction, so nothing takes it out (agent/control_subsystem.h).
+// The default is the accuracy a task pose asks of the agent: 2 mm and 0.5 deg.
+struct PoseTolerance {
+  double m = 0.002;
+  double deg = 0.5;
+  bool operator==(const PoseTolerance& o) const { return m == o.m && deg == o.deg; }
+};
+
 struct TaskSpec {
   std::string object;
   std::vector<TaskPoseSpec> poses;
   std::vector<TaskWrenchSpec> wrenches;
+  PoseTolerance tolerance;
 };
 
 struct PlannerSpec {

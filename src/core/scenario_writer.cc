@@ -79,6 +79,13 @@ void WriteTask(const TaskSpec& t, std::ostream& out) {
   for (const TaskWrenchSpec& w : t.wrenches) out << "    - " << TaskWrenchYaml(w) << "\n";
 }
 
+// Only a tolerance other than the default is written, so that files keep their bytes.
+void WriteTolerance(const PoseTolerance& tolerance, std::ostream& out) {
+  if (tolerance == PoseTolerance{}) return;
+  out << "  tolerance: {m: " << ShortestNumber(tolerance.m)
+      << ", deg: " << ShortestNumber(tolerance.deg) << "}\n";
+}
+
 void WriteExpect(const ExpectSpec& e, std::ostream& out) {
   out << "expect: {outcome: " << Quoted(e.outcome);
   if (!e.failed_behaviour.empty()) out << ", failed_behaviour: " << Quoted(e.failed_behaviour);
@@ -127,7 +134,10 @@ std::string ScenarioToYaml(const Scenario& s, const ScenarioYamlOptions& options
       << ", height: " << s.camera.height << "}\n"
       << "objects:\n";
   for (const ObjectSpec& o : s.objects) WriteObject(o, out);
-  if (s.task) WriteTask(*s.task, out);
+  if (s.task) {
+    WriteTask(*s.task, out);
+    WriteTolerance(s.task->tolerance, out);
+  }
   out << "planner: {gamma: " << ShortestNumber(s.planner.gamma)
       << ", free_joint: " << s.planner.free_joint
       << ", free_joint_increment: " << ShortestNumber(s.planner.free_joint_increment)

@@ -113,6 +113,7 @@ json TrialJson(const agent::TrialVerdict& v) {
           {"k_star", v.k_star},
           {"safety_factor", v.safety_factor},
           {"drift", {{"m", v.drift_m}, {"deg", v.drift_deg}}},
+          {"within_tolerance", v.within_tolerance},
           {"normal_force_N", v.normal_force},
           {"contacts", v.contacts},
           {"closed_vs_stored", {{"m", v.closed_offset_m}, {"deg", v.closed_offset_deg}}},

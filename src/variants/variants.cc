@@ -266,6 +266,7 @@ Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i, con
   }
   nlohmann::json task;
   s.task = MakeTask(v.family, d, rng, obj, task);
+  s.task->tolerance = base.task->tolerance;  // the accuracy the base asks of its task
   const bool fail = ExpectedToFail(v.family);
   core::ExpectSpec expect;
   expect.outcome = fail ? "failure" : "success";

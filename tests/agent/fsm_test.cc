@@ -100,12 +100,18 @@ class FakeGrasps : public GraspSource {
                                    {{-0.03, 0.01, 0}, {1, 0, 0}},
                                    {{-0.03, -0.01, 0}, {1, 0, 0}}},
                                   0.5 - 0.1 * k));
+    // the same pinch: the same M, in G_best with grasp 2
+    for (int k = 0; k < twins; ++k)
+      set.grasps.push_back(Record(10 + k, {{{0.03, 0, 0}, {-1, 0, 0}},
+                                           {{-0.03, 0.01, 0}, {1, 0, 0}},
+                                           {{-0.03, -0.01, 0}, {1, 0, 0}}}));
     return set;
   }
   int calls = 0;
   bool fail = false;
   bool only_useless = false;
   int weaker = 0;  // further force-closure grasps, ids 3, 4, ... in decreasing M
+  int twins = 0;   // copies of grasp 2, ids 10, 11, ...
 };
 
 class FakePlanner : public TaskPlanner {
@@ -292,6 +298,7 @@ class FakeTrials : public GraspTrialRunner {
     v.k_star = v.passed ? 3.0 : 1.1;
     v.safety_factor = 1.5;
     if (!v.passed) v.reason = "held the task but slipped at k = 1.10 < safety factor 1.50";
+    if (std::count(drifting.begin(), drifting.end(), int(g.id))) v.drift_deg = 2.0;
     v.psi_closed = TactileVector::Zero();
     if (!std::count(blind.begin(), blind.end(), int(g.id)))
       v.psi_closed->segment<robot::tactile::kCellsPerPad>(robot::tactile::kCellsPerPad)
@@ -300,6 +307,7 @@ class FakeTrials : public GraspTrialRunner {
   }
   std::vector<int> failing, tried, blind;
   std::vector<int> slipping;  // lose the object in the task itself
+  std::vector<int> drifting;  // pass, the object turned 2 deg in the hand through the task
   std::vector<core::Wrench> weakest;
 };
 
@@ -392,6 +400,48 @@ TEST(Fsm, WhenTheTrialBudgetIsSpentThereIsNoRegrasp) {
       << t.rig.c->failure()->reason();
   EXPECT_EQ(t.trials.tried.size(), 3u);
   EXPECT_FALSE(t.memory().regrasp.has_value());
+}
+
+// A grasp that holds but lets the object turn 2 deg in the hand would end the task 2 deg off its
+// goal (the default tolerance is 0.5 deg): the planner chooses again, and the next grasp, which
+// keeps the object still, is taken.
+TEST(Fsm, AGraspWhoseObjectTurnsInTheHandBeyondTheToleranceIsSetAside) {
+  TrialRig t;
+  t.rig.grasps.twins = 1;
+  t.trials.drifting = {2};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(0));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 10}));
+  EXPECT_EQ(t.chosen_id(), 10);
+  ASSERT_EQ(t.memory().trials.size(), 2u);
+  EXPECT_TRUE(t.memory().trials[0].second.passed);
+  EXPECT_FALSE(t.memory().trials[0].second.within_tolerance);
+  EXPECT_TRUE(t.memory().trials[1].second.within_tolerance);
+}
+
+// When every grasp of the batch that passes moves the object beyond the tolerance, the first of
+// them is taken (the paper's lowest IK cost among those that hold), not one that failed its
+// trial, and the fallback's grasps are not planned in search of a better one.
+TEST(Fsm, WhenNoGraspStaysWithinTheToleranceTheFirstThatHoldsIsTaken) {
+  TrialRig t;
+  t.rig.grasps.twins = 2;
+  t.trials.drifting = {2, 11};
+  t.trials.failing = {10};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(2));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2, 10, 11}));
+  EXPECT_EQ(t.chosen_id(), 2);
+  EXPECT_TRUE(t.memory().fallback_tried.empty());
+  EXPECT_FALSE(t.memory().regrasp.has_value());
+}
+
+// The scenario's tolerance decides: at 3 deg, the 2 deg turn is within it.
+TEST(Fsm, TheScenarioToleranceDecidesWhatIsPrecise) {
+  TrialRig t;
+  t.rig.scenario.task->tolerance.deg = 3;
+  t.rig.grasps.twins = 1;
+  t.trials.drifting = {2};
+  ASSERT_NO_FATAL_FAILURE(t.RunToSuccess(0));
+  EXPECT_EQ(t.trials.tried, (std::vector<int>{2}));
+  EXPECT_EQ(t.chosen_id(), 2);
 }
 
 TEST(Fsm, WhenEveryTrialFailsTheGraspWithTheLargestMarginIsTaken) {

@@ -45,6 +45,8 @@ inline void ExpectSameTask(const core::TaskSpec& a, const core::TaskSpec& b, dou
     EXPECT_EQ(a.wrenches[i].wrench, b.wrenches[i].wrench);
     EXPECT_EQ(a.wrenches[i].frame, b.wrenches[i].frame);
   }
+  EXPECT_EQ(a.tolerance.m, b.tolerance.m);
+  EXPECT_EQ(a.tolerance.deg, b.tolerance.deg);
 }
 
 inline void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b,

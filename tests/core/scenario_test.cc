@@ -134,6 +134,28 @@ TEST(Scenario, PhysicallyAbsurdOrAmbiguousScenesAreRejected) {
       << ErrorOf(two);
 }
 
+TEST(Scenario, TheTaskToleranceDefaultsToTwoMillimetresAndHalfADegree) {
+  const std::string dir = std::string(WG_SOURCE_DIR) + "/scenes/test.yaml";
+  const Scenario plain = ParseScenario(With("0.5", "+x"), dir);
+  EXPECT_EQ(plain.task->tolerance.m, 0.002);
+  EXPECT_EQ(plain.task->tolerance.deg, 0.5);
+  std::string text = With("0.5", "+x");
+  text.replace(text.find("task: {object: box,"), 19, "task: {object: box, tolerance: {deg: 2},");
+  const Scenario loose = ParseScenario(text, dir);
+  EXPECT_EQ(loose.task->tolerance.m, 0.002) << "a field left out keeps its default";
+  EXPECT_EQ(loose.task->tolerance.deg, 2);
+  auto edit = [&](const std::string& tolerance) {
+    std::string t = With("0.5", "+x");
+    t.replace(t.find("task: {object: box,"), 19,
+              "task: {object: box, tolerance: " + tolerance + ",");
+    return ErrorOf(t);
+  };
+  EXPECT_NE(edit("{m: 0}").find("task.tolerance.m: must be a positive number"), std::string::npos)
+      << edit("{m: 0}");
+  EXPECT_NE(edit("{deg: -1}").find("task.tolerance.deg"), std::string::npos);
+  EXPECT_NE(edit("{mm: 2}").find("task.tolerance"), std::string::npos) << edit("{mm: 2}");
+}
+
 TEST(Scenario, MissingTaskPosesAreBadInput) {
   // found by fuzzing: yaml-cpp's InvalidNode escaped as an internal error
   EXPECT_NE(ErrorOf("name: t\nobjects: [{name: b, size: [0.06, 0.06, 0.2], mass: 0.5, pose: {xyz: "

@@ -64,10 +64,19 @@ TEST(ScenarioWriter, UnusualFieldsRoundTrip) {
   s.verify_d_max = 12.5;
   s.verify_method = "distance";
   s.expect = ExpectSpec{"failure", "B_plan", false, "+z", "-x", 0.025, true, 0.0021, 0.45};
+  s.task->tolerance = {0.0015, 0.25};
   wg::testing::ExpectSameScenario(s, WriteAndLoad(s, dir.path / "odd.yaml"));
   s.task->wrenches.clear();
   s.expect.reset();
   wg::testing::ExpectSameScenario(s, WriteAndLoad(s, dir.path / "odd.yaml"));
+}
+
+TEST(ScenarioWriter, TheDefaultToleranceIsNotWritten) {
+  Scenario s = LoadScenario(std::string(WG_SOURCE_DIR) + "/scenes/lift_up.yaml");
+  EXPECT_EQ(ScenarioToYaml(s).find("tolerance"), std::string::npos);
+  s.task->tolerance.deg = 1;
+  EXPECT_NE(ScenarioToYaml(s).find("  tolerance: {m: 0.002, deg: 1}\n"), std::string::npos)
+      << ScenarioToYaml(s);
 }
 
 TEST(ScenarioWriter, WorkcellInsideTheFolderIsWrittenRelativeSoTheFolderCanMove) {
