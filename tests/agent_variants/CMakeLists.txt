@@ -21,7 +21,7 @@ foreach(i RANGE 0 11)
   list(APPEND variant_files succeed/${name})
 endforeach()
 list(APPEND variant_files more/rotate_z_0000 more/carry_0001 fail/slippery_0000 fail/heavy_0001 fail/pull_0002 regress/push_0187
-     regress/rotate_x_0009_small regress/rotate_y_0008_regrasp)
+     regress/rotate_x_0009_small regress/rotate_y_0008_regrasp regress/rotate_x_0020_precise)
 foreach(file ${variant_files})
   string(REPLACE "/" "_" test ${file})
   add_test(NAME variant_${test}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The fixture of the `variants` tests: fixed-seed variants of scenes/lift_up.yaml (12 across the
 # four default task families and one of each of the other two, which must succeed and hold, 3
-# deliberate losses that must fail with held: false, and three regression cases), and their grasp
+# deliberate losses that must fail with held: false, and four regression cases), and their grasp
 # sets, made once so the variant tests only read them.
 # Usage: variants_setup.sh WRENCHGRASP SOURCE_DIR OUT_DIR GRASP_DB_DIR
 set -euo pipefail
@@ -47,6 +47,21 @@ if ! grep -q 'regrasp: true}$' "$out/regress/rotate_y_0008_regrasp.yaml" ||
   ! grep -q 'angle: -73}' "$out/regress/rotate_y_0008_regrasp.yaml" ||
   ! grep -q '^name: "rotate_y_0008_regrasp"$' "$out/regress/rotate_y_0008_regrasp.yaml"; then
   echo "variants_setup: seed 6060's rotate_y_0008 is no longer the variant this case was made from" >&2
+  exit 1
+fi
+# The fourth, variant 20 of seed 7717: a top grasp that held its trial while the box turned 4.5 deg
+# in the hand, as it then did in the run, after the in-hand correction: the box ended 2.45 deg off
+# its goal. B_plan now takes another grasp of the batch whose trial keeps the box within the
+# task's tolerance, and the box must end within 2 mm / 0.5 deg.
+"$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 21 --objects 4 --object-mode new --seed 7717 \
+  --families rotate_z,carry,rotate_x,rotate_y,push,lift --out "$out/seed7717"
+sed -e 's/^expect: {outcome: "success", held: true}$/expect: {outcome: "success", held: true, max_final_pose_error_m: 0.002, max_final_pose_error_deg: 0.5}/' \
+  -e 's/^name: "rotate_x_0020"$/name: "rotate_x_0020_precise"/' \
+  "$out/seed7717/rotate_x_0020.yaml" >"$out/regress/rotate_x_0020_precise.yaml"
+if ! grep -q 'max_final_pose_error_deg: 0.5}$' "$out/regress/rotate_x_0020_precise.yaml" ||
+  ! grep -q 'angle: 45.6}' "$out/regress/rotate_x_0020_precise.yaml" ||
+  ! grep -q '^name: "rotate_x_0020_precise"$' "$out/regress/rotate_x_0020_precise.yaml"; then
+  echo "variants_setup: seed 7717's rotate_x_0020 is no longer the variant this case was made from" >&2
   exit 1
 fi
 "$bin" bench agent "$out/succeed" "$out/more" "$out/fail" "$out/regress" --out "$out/bench" --grasp-db-dir "$db" \
