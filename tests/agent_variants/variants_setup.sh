@@ -8,6 +8,21 @@ set -euo pipefail
 bin=$1 src=$2 out=$3 db=$4
 rm -rf "$out"
 mkdir -p "$out" "$db"
+# Copies variant OLD of the folder DIR to regress/NEW.yaml, its expect: block replaced by
+# {EXPECT}; fails when the copy lacks PATTERN (the seed no longer gives the variant the case was
+# made from).
+regression_case() {
+  local dir=$1 old=$2 new=$3 expect=$4 pattern=$5
+  local file="$out/regress/$new.yaml"
+  mkdir -p "$out/regress"
+  sed -e "s/^expect: {outcome: \"success\", held: true}\$/expect: {$expect}/" \
+    -e "s/^name: \"$old\"\$/name: \"$new\"/" "$out/$dir/$old.yaml" >"$file"
+  if ! grep -qF "expect: {$expect}" "$file" || ! grep -qF "$pattern" "$file" ||
+    ! grep -q "^name: \"$new\"\$" "$file"; then
+    echo "variants_setup: $dir's $old is no longer the variant this case was made from" >&2
+    exit 1
+  fi
+}
 "$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 12 --objects 2 --seed 7 --out "$out/succeed"
 # The two families that are not a default, on the same seed and objects as the set above (object
 # k depends on the seed and k only), so that they need no grasp set of their own.
@@ -40,29 +55,16 @@ fi
 # and grasp it again (agent/regrasp.h), and the physics must find it held at the goal.
 "$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 9 --objects 5 --seed 6060 --families rotate_y \
   --out "$out/seed6060"
-sed -e 's/^expect: {outcome: "success", held: true}$/expect: {outcome: "success", held: true, regrasp: true}/' \
-  -e 's/^name: "rotate_y_0008"$/name: "rotate_y_0008_regrasp"/' \
-  "$out/seed6060/rotate_y_0008.yaml" >"$out/regress/rotate_y_0008_regrasp.yaml"
-if ! grep -q 'regrasp: true}$' "$out/regress/rotate_y_0008_regrasp.yaml" ||
-  ! grep -q 'angle: -73}' "$out/regress/rotate_y_0008_regrasp.yaml" ||
-  ! grep -q '^name: "rotate_y_0008_regrasp"$' "$out/regress/rotate_y_0008_regrasp.yaml"; then
-  echo "variants_setup: seed 6060's rotate_y_0008 is no longer the variant this case was made from" >&2
-  exit 1
-fi
+regression_case seed6060 rotate_y_0008 rotate_y_0008_regrasp \
+  'outcome: "success", held: true, regrasp: true' 'angle: -73}'
 # The fourth, variant 20 of seed 7717: a top grasp that held its trial while the box turned 4.5 deg
 # in the hand, as it then did in the run, after the in-hand correction: the box ended 2.45 deg off
 # its goal. B_plan now takes another grasp of the batch whose trial keeps the box within the
 # task's tolerance, and the box must end within 2 mm / 0.5 deg.
 "$bin" scenarios vary "$src/scenes/lift_up.yaml" --n 21 --objects 4 --object-mode new --seed 7717 \
   --families rotate_z,carry,rotate_x,rotate_y,push,lift --out "$out/seed7717"
-sed -e 's/^expect: {outcome: "success", held: true}$/expect: {outcome: "success", held: true, max_final_pose_error_m: 0.002, max_final_pose_error_deg: 0.5}/' \
-  -e 's/^name: "rotate_x_0020"$/name: "rotate_x_0020_precise"/' \
-  "$out/seed7717/rotate_x_0020.yaml" >"$out/regress/rotate_x_0020_precise.yaml"
-if ! grep -q 'max_final_pose_error_deg: 0.5}$' "$out/regress/rotate_x_0020_precise.yaml" ||
-  ! grep -q 'angle: 45.6}' "$out/regress/rotate_x_0020_precise.yaml" ||
-  ! grep -q '^name: "rotate_x_0020_precise"$' "$out/regress/rotate_x_0020_precise.yaml"; then
-  echo "variants_setup: seed 7717's rotate_x_0020 is no longer the variant this case was made from" >&2
-  exit 1
-fi
+regression_case seed7717 rotate_x_0020 rotate_x_0020_precise \
+  'outcome: "success", held: true, max_final_pose_error_m: 0.002, max_final_pose_error_deg: 0.5' \
+  'angle: 45.6}'
 "$bin" bench agent "$out/succeed" "$out/more" "$out/fail" "$out/regress" --out "$out/bench" --grasp-db-dir "$db" \
   --jobs 2 --generate-only
