@@ -48,6 +48,7 @@ void DrawSummary(const json& summary, const std::string& png_path) {
   for (const auto& [behaviour, n] : summary["all"]["failures"]["by_behaviour"].items())
     failures.bars.push_back(
         {behaviour, n.get<double>(), std::nullopt, std::nullopt, std::to_string(n.get<int>())});
+  if (failures.bars.empty()) failures.title = "no run failed";  // not an empty frame to puzzle over
   fig.Draw({0.62, 0.97, 0.12, 0.45}, failures);
   fig.Commit();
 }

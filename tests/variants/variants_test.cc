@@ -221,6 +221,15 @@ TEST(Variants, RestsWhereATiltedBaseRests) {
   }
 }
 
+TEST(Variants, KeepTheBaseTaskTolerance) {
+  core::Scenario base = core::LoadScenario(kBase);
+  base.task->tolerance = {0.001, 0.2};
+  for (const Variant& v : GenerateVariants(base, AllFamilies(9, 3, ObjectMode::kNew))) {
+    EXPECT_EQ(v.scenario.task->tolerance.m, 0.001) << v.name;
+    EXPECT_EQ(v.scenario.task->tolerance.deg, 0.2) << v.name;
+  }
+}
+
 TEST(Variants, BadOptionsAndForeignFilesAreRefused) {
   const core::Scenario base = core::LoadScenario(kBase);
   VaryOptions o;
