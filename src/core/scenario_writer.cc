@@ -71,19 +71,12 @@ std::string TaskWrenchYaml(const TaskWrenchSpec& w) {
 void WriteTask(const TaskSpec& t, std::ostream& out) {
   out << "task:\n  object: " << Quoted(t.object) << "\n  poses:\n";
   for (const TaskPoseSpec& p : t.poses) out << "    - " << TaskPoseYaml(p) << "\n";
-  if (t.wrenches.empty()) {
-    out << "  wrenches: []\n";
-    return;
-  }
-  out << "  wrenches:\n";
+  out << (t.wrenches.empty() ? "  wrenches: []\n" : "  wrenches:\n");
   for (const TaskWrenchSpec& w : t.wrenches) out << "    - " << TaskWrenchYaml(w) << "\n";
-}
-
-// Only a tolerance other than the default is written, so that files keep their bytes.
-void WriteTolerance(const PoseTolerance& tolerance, std::ostream& out) {
-  if (tolerance == PoseTolerance{}) return;
-  out << "  tolerance: {m: " << ShortestNumber(tolerance.m)
-      << ", deg: " << ShortestNumber(tolerance.deg) << "}\n";
+  // only a tolerance other than the default is written, so that files keep their bytes
+  if (!(t.tolerance == PoseTolerance{}))
+    out << "  tolerance: {m: " << ShortestNumber(t.tolerance.m)
+        << ", deg: " << ShortestNumber(t.tolerance.deg) << "}\n";
 }
 
 void WriteExpect(const ExpectSpec& e, std::ostream& out) {
@@ -134,10 +127,7 @@ std::string ScenarioToYaml(const Scenario& s, const ScenarioYamlOptions& options
       << ", height: " << s.camera.height << "}\n"
       << "objects:\n";
   for (const ObjectSpec& o : s.objects) WriteObject(o, out);
-  if (s.task) {
-    WriteTask(*s.task, out);
-    WriteTolerance(s.task->tolerance, out);
-  }
+  if (s.task) WriteTask(*s.task, out);
   out << "planner: {gamma: " << ShortestNumber(s.planner.gamma)
       << ", free_joint: " << s.planner.free_joint
       << ", free_joint_increment: " << ShortestNumber(s.planner.free_joint_increment)
