@@ -50,6 +50,15 @@
           size="1.25 2.0 0.5" material="wall_mat"/>
     <geom name="wall_side" class="static" type="plane" pos="0.3 1.28 1.25" quat="0.7071068 0.7071068 0 0"
           size="1.5 1.25 0.5" material="wall_mat"/>
+    <!-- The table top's upper face as the arm and the hand touch it: a plane (contype 0 / conaffinity 3),
+         with the table top's friction and softness. MuJoCo 2.2 tested every hand and arm geom within
+         the box's 0.61 m bounding sphere against the box every step, for no contact (box-box, ~3.5k
+         instructions each): 7 % of `run scenes/lift_up.yaml`. A plane rejects a geom by its height.
+         Geoms of group 3 are such contact stand-ins: not drawn, not obstacles to the planner (the box
+         is), and a robot contact beyond the plane's size (the box's footprint) stops the simulation
+         with an error, as the box would not have been there. -->
+    <geom name="table_top_surface" type="plane" pos="0.62 0 0.75" size="0.35 0.5 0.5" group="3" rgba="0 0 0 0"
+          friction="0.1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="0" conaffinity="3"/>
     <!-- The solids stand in bodies of their own, without joints (static, welded to the world), not
          in the worldbody: MuJoCo 2.2 tests every geom of the worldbody against every geom of every
          body, each step, while bodies go through its sweep-and-prune first. Here that was ~380 geom
@@ -61,10 +70,11 @@
     </body>
     <body name="table_top_body">
       <geom name="table_top" class="static" type="box" pos="0.62 0 0.725" size="0.35 0.5 0.025" material="table_mat"
-            solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="8" conaffinity="3"/>
-      <!-- table_top: contype 8 / conaffinity 3 touches the arm and the hand, and of a scenario object only the
-           small spheres at its corners, not its box (src/sim/scene_composer.cc, ObjectContacts: MuJoCo 2.2's
-           box-box collider launched a resting cuboid at some poses; sphere-box contacts are exact). -->
+            solref="0.005 1" solimp="0.95 0.99 0.001" condim="4" contype="8" conaffinity="0"/>
+      <!-- table_top: contype 8 / conaffinity 0 touches of a scenario object only the small spheres at its
+           corners, not its box (src/sim/scene_composer.cc, ObjectContacts: MuJoCo 2.2's box-box collider
+           launched a resting cuboid at some poses; sphere-box contacts are exact). The planner and the
+           renderer take it as the table. The robot touches table_top_surface instead. -->
     </body>
     <body name="table_legs_body">
       <geom name="table_leg_1" class="static" type="cylinder" pos="0.32 -0.45 0.35" size="0.025 0.35" material="table_mat"/>

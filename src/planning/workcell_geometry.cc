@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/number_list.h"
+#include "core/workcell_conventions.h"
 
 namespace wg::planning {
 
@@ -142,6 +143,8 @@ class Reader {
     const int contype = std::stoi(Attr(g, cls, "contype", "1"));
     const int conaffinity = std::stoi(Attr(g, cls, "conaffinity", "1"));
     if (contype == 0 && conaffinity == 0) return;  // visual only
+    // a contact stand-in gives MuJoCo a cheaper shape for a solid read here as itself
+    if (std::stoi(Attr(g, cls, "group", "0")) == core::kContactStandInGroup) return;
     const std::string type = Attr(g, cls, "type", "sphere");
     const std::vector<double> size =
         core::ParseNumberList(Attr(g, cls, "size", ""), source_, field + ".size");

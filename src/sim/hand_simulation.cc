@@ -129,7 +129,8 @@ void HandSimulation::Step() {
   mj_step1(model_.get(), data_.get());
   hand_->Update(data_.get(), model_->opt.timestep);
   mj_step2(model_.get(), data_.get());
-  const std::string w = TakeWarning(data_.get());
+  std::string w = TakeWarning(data_.get());
+  if (w.empty()) w = StandInContactOutside(model_.get(), data_.get());
   if (!w.empty()) {
     std::ostringstream msg;
     msg << "hand simulation stopped at t = " << t << " s: " << w;

@@ -90,11 +90,11 @@ class HandSimulation {
   DataPtr data_;
   std::unique_ptr<BarrettHandController> hand_;
   std::unique_ptr<TactileSensor> tactile_;
+  // free_qpos_ and free_dof_: the object's free joint, -1 when it is fixed
   int mocap_ = -1, free_qpos_ = -1, free_dof_ = -1, object_body_ = -1, palm_site_ = -1;
   std::function<void(HandSimulation&)> observer_;
   int fixture_ = -1;     // "object_fixture", -1 when the model has none
-  int table_geom_ = -1;  // "trial_table", -1 when the model has none  // the object's free joint,
-                         // -1 when it is fixed
+  int table_geom_ = -1;  // "trial_table", the table's face the hand touches; -1 when none
   core::Pose X_mount_E_ = core::Pose::Identity();
 };
 

@@ -2,12 +2,17 @@
 
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Core>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/error.h"
+#include "core/workcell_conventions.h"
 
 namespace wg::sim {
 namespace {
@@ -82,6 +87,36 @@ std::string TakeWarning(mjData* d) {
     d->warning[i].number = 0;
   }
   return out;
+}
+
+std::string StandInContactOutside(const mjModel* m, const mjData* d) {
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    for (const auto& [plane, other] : {std::pair{c.geom1, c.geom2}, std::pair{c.geom2, c.geom1}}) {
+      if (m->geom_type[plane] != mjGEOM_PLANE || m->geom_group[plane] != core::kContactStandInGroup)
+        continue;
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WP(d->geom_xmat +
+                                                                                9 * plane);
+      const Eigen::Vector3d p_P =
+          R_WP.transpose() * (Eigen::Map<const Eigen::Vector3d>(c.pos) -
+                              Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * plane));
+      const double half_x = m->geom_size[3 * plane], half_y = m->geom_size[3 * plane + 1];
+      if (std::abs(p_P.x()) <= half_x && std::abs(p_P.y()) <= half_y) continue;
+      auto name = [&](mjtObj type, int id) {
+        const char* n = mj_id2name(m, type, id);
+        return std::string(n ? n : "#" + std::to_string(id));
+      };
+      std::ostringstream msg;
+      msg << "geom '" << name(mjOBJ_GEOM, other) << "' (body '"
+          << name(mjOBJ_BODY, m->geom_bodyid[other]) << "') touched '" << name(mjOBJ_GEOM, plane)
+          << "' at (" << p_P.x() << ", " << p_P.y()
+          << ") m in the plane's frame, beyond its half-size of " << half_x << " x " << half_y
+          << " m: the plane is a contact stand-in (geom group " << core::kContactStandInGroup
+          << ") for a solid that ends there";
+      return msg.str();
+    }
+  }
+  return "";
 }
 
 int RequireId(const mjModel* m, mjtObj type, const std::string& name) {

@@ -39,6 +39,11 @@ void InstallMujocoHandlers();
 // none; clears the counters it reports.
 std::string TakeWarning(mjData* d);
 
+// Returns "" or a description of the first contact on a contact stand-in plane (a plane of group
+// core::kContactStandInGroup) beyond the plane's size: the solid the plane stands in for ends
+// there, so the contact is one the solid would not have made.
+std::string StandInContactOutside(const mjModel* m, const mjData* d);
+
 // Id of a named element or throws std::runtime_error naming the element (a broken model invariant).
 int RequireId(const mjModel* m, mjtObj type, const std::string& name);
 

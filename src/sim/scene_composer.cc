@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "core/workcell_conventions.h"
 #include "image_io/png.h"
 #include "sim/tag_image.h"
 
@@ -252,19 +253,33 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   // the hand-only model with gravity and a table under the object, whose contact settings are the
   // workcell's table_top (a low friction, so that the object's friction decides)
   ComposeHandRig(doc, "hand_task_trial", "0 0 -9.81");
-  // the table, as the workcell's table_top touches objects (see ObjectContacts)
-  XMLElement* table = Add(Section(doc, "worldbody"), "geom");
-  table->SetAttribute("name", "trial_table");
-  table->SetAttribute("type", "box");
+  // no trial reads the wrist's force/torque sensor, for which MuJoCo runs a second pass of the
+  // dynamics (mj_rnePostConstraint) every step: ~3 % of a trial. Sensors do not act on the physics.
+  XMLElement* sensors = Section(doc, "sensor");
+  for (const char* type : {"force", "torque"})
+    while (XMLElement* e = sensors->FirstChildElement(type)) sensors->DeleteChild(e);
+  // the table as the workcell's: a box that touches an object's corner spheres (see
+  // ObjectContacts), and its upper face as a plane the hand touches (a contact stand-in, see
+  // core::kContactStandInGroup)
   const Eigen::Vector3d p = object.X_WO.translation();
-  table->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), table_top_z - 0.025)).c_str());
-  table->SetAttribute("size", "0.5 0.5 0.025");
-  table->SetAttribute("contype", "8");
-  table->SetAttribute("conaffinity", "3");
-  table->SetAttribute("friction", "0.1 0.005 0.0001");
-  table->SetAttribute("solref", "0.005 1");
-  table->SetAttribute("solimp", "0.95 0.99 0.001");
-  table->SetAttribute("condim", "4");
+  auto add_table_geom = [&](const char* name, const char* type, double z, const char* size,
+                            const char* contype, const char* conaffinity) {
+    XMLElement* g = Add(Section(doc, "worldbody"), "geom");
+    g->SetAttribute("name", name);
+    g->SetAttribute("type", type);
+    g->SetAttribute("pos", FmtVec(Eigen::Vector3d(p.x(), p.y(), z)).c_str());
+    g->SetAttribute("size", size);
+    g->SetAttribute("contype", contype);
+    g->SetAttribute("conaffinity", conaffinity);
+    g->SetAttribute("friction", "0.1 0.005 0.0001");
+    g->SetAttribute("solref", "0.005 1");
+    g->SetAttribute("solimp", "0.95 0.99 0.001");
+    g->SetAttribute("condim", "4");
+    return g;
+  };
+  add_table_geom("trial_table_top", "box", table_top_z - 0.025, "0.5 0.5 0.025", "8", "0");
+  add_table_geom("trial_table", "plane", table_top_z, "0.5 0.5 0.5", "0", "3")
+      ->SetAttribute("group", core::kContactStandInGroup);
   AddObject(doc, object, scene, true, ObjectContacts::kOnSupport);
   // a camera for videos of trials, turned towards the object wherever it goes
   XMLElement* cam = Add(Section(doc, "worldbody"), "camera");

@@ -167,7 +167,8 @@ void Simulation::Step() {
 }
 
 void Simulation::ThrowOnWarning(double t) {
-  const std::string warning = TakeWarning(data_.get());
+  std::string warning = TakeWarning(data_.get());
+  if (warning.empty()) warning = StandInContactOutside(model_.get(), data_.get());
   if (!warning.empty()) {
     std::ostringstream msg;
     msg << "simulation stopped at t = " << t << " s: " << warning;

@@ -81,7 +81,8 @@ class Simulation {
   const core::Scenario& scenario() const { return scenario_; }
 
  private:
-  // Throws SimulationError naming time t and MuJoCo's warning when a warning was raised.
+  // Throws SimulationError naming time t and MuJoCo's warning when a warning was raised, or a
+  // contact beyond a contact stand-in (StandInContactOutside).
   void ThrowOnWarning(double t);
 
   core::Scenario scenario_;

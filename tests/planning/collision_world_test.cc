@@ -30,7 +30,7 @@ const HandConfig kOpen = HandConfig::Zero();
 
 TEST(Workcell, ReadsTheStaticGeomsAndTheArmMount) {
   const Workcell w = ReadWorkcell(std::string(WG_SOURCE_DIR) + "/scenes/workcell.xml");
-  // floor, two walls, pedestal, table top, four legs
+  // floor, two walls, pedestal, table top, four legs (not the table's face, a contact stand-in)
   ASSERT_EQ(w.geoms.size(), 9u);
   EXPECT_EQ(w.geoms[0].name, "floor");
   EXPECT_EQ(w.geoms[0].shape.type, Primitive::Type::kHalfspace);
@@ -45,11 +45,12 @@ TEST(Workcell, ReadsTheStaticGeomsAndTheArmMount) {
   EXPECT_TRUE(table);
 }
 
-TEST(Workcell, AppliesDefaultsSkipsVisualAndMovingBodiesComposesPoses) {
+TEST(Workcell, AppliesDefaultsSkipsVisualStandInAndMovingBodiesComposesPoses) {
   const std::string xml = R"(<mujoco>
     <default><default class="visual"><geom contype="0" conaffinity="0"/></default></default>
     <worldbody>
       <geom name="deco" class="visual" type="box" size="1 1 1"/>
+      <geom name="face" type="plane" size="1 1 1" group="3"/>
       <body name="shelf" pos="1 0 0" quat="0.7071068 0 0 0.7071068">
         <geom name="board" type="box" pos="0.5 0 0" size="0.1 0.2 0.01"/>
         <body name="mount" pos="0 0 1"/>
