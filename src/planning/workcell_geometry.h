@@ -44,7 +44,9 @@ struct Workcell {
 // bodies without joints (nested bodies compose their pos/quat), of type plane, box, sphere,
 // cylinder or capsule, placed by pos and quat (MuJoCo's w x y z order) and sized by MJCF's size
 // (half extents; radius and half-length). Geoms with contype = conaffinity = 0 after <default>
-// classes are applied (childclass/class, nested defaults) are visual only and skipped. A body
+// classes are applied (childclass/class, nested defaults) are visual only and skipped, and so are
+// contact stand-ins (group core::kContactStandInGroup: a cheaper shape for MuJoCo's contacts with
+// a solid read here as itself). A body
 // with a joint or freejoint, and everything below it, is movable and skipped. The arm base X_WB
 // is the world pose of the body named `arm_mount_body`.
 // Throws core::InputError naming the file and the geom for: an unreadable file or bad XML, a
