@@ -51,6 +51,14 @@ const Osmesa& LoadOsmesa() {
 
 }  // namespace
 
+void PreloadGl() noexcept {
+  try {
+    LoadOsmesa();
+  } catch (...) {
+    // a throwing initialiser leaves LoadOsmesa's static unset: the first context tries again
+  }
+}
+
 void* GlFunction(const char* name) {
   void* f = nullptr;
   Bind(LoadOsmesa().library, name, &f);

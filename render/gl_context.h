@@ -11,6 +11,11 @@ namespace wg::render {
 // of linking. Throws std::runtime_error when OSMesa has no such function.
 void* GlFunction(const char* name);
 
+// Opens OSMesa (and libLLVM under it, ~35 ms of loading and relocations) now, so that a caller
+// can do it on another thread while it prepares what it will render; the first GlContext then
+// finds it open. Never throws: a library that cannot be opened is reported by the first GlContext.
+void PreloadGl() noexcept;
+
 class GlContext {
  public:
   // Creates an RGBA context with a depth buffer and a backing buffer of width x height.

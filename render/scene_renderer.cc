@@ -24,6 +24,10 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, Mipmaps mi
     // the textures are uploaded apart, their mipmaps made on the CPU (render/textures.h says why)
     mjModel without_textures = *m;
     without_textures.ntex = 0;
+    // and with MuJoCo's offscreen framebuffer of the image's size: this renderer draws into
+    // OSMesa's window buffer (below), and the model's 1280 x 960 cost mjr_makeContext ~8 ms
+    without_textures.vis.global.offwidth = width;
+    without_textures.vis.global.offheight = height;
     mjr_makeContext(&without_textures, &context_, mjFONTSCALE_150);
     UploadTextures(m, &context_);
   }

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <memory>
 
 #include "core/error.h"
 #include "episode/run_services.h"
 #include "episode/task_wrench_applier.h"
+#include "render/gl_context.h"
 #include "render/video_recorder.h"
 #include "sim/agent_hardware.h"
 
@@ -93,6 +95,8 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
     throw core::InputError(scenario.file, "task", "a scenario for run needs a task");
   if (!(o.hold >= 0)) throw core::InputError("--hold", "", "must not be negative");
   const auto wall_start = Clock::now();
+  // OSMesa and libLLVM load on another thread while the grasp set opens and the scene compiles
+  std::future<void> gl_loaded = std::async(std::launch::async, render::PreloadGl);
   DatabaseGraspSource grasps(o.grasp_db_dir, sim::GeneratorParams{}, o.jobs, o.progress);
   if (const core::ObjectSpec* object = scenario.FindObject(scenario.task->object))
     grasps.Prefetch(*object);
@@ -104,6 +108,7 @@ EpisodeResult RunEpisode(const core::Scenario& scenario, const EpisodeOptions& o
   render::CameraReceptorConfig cam_config;
   cam_config.noise_sigma = o.noise;
   cam_config.seed = std::uint64_t(scenario.seed);
+  gl_loaded.wait();
   SimMarkerReceptor r_cam(sim, cam_config);
   if (o.only_grasp) grasps.KeepOnly(*o.only_grasp);
   EnvironmentTaskPlanner planner(scenario, unsigned(scenario.seed));
