@@ -189,6 +189,15 @@ std::string Print(XMLDocument& doc) {
   return printer.CStr();
 }
 
+// Removes the wrist's force and torque sensors: for them MuJoCo runs its post-constraint pass
+// (mj_rnePostConstraint) every step, ~3 % of a step, though sensors do not act on the physics.
+// Simulation computes the same reading when it is read (WristForceTorqueS).
+void RemoveWristForceTorque(XMLDocument& doc) {
+  XMLElement* sensors = Section(doc, "sensor");
+  for (const char* type : {"force", "torque"})
+    while (XMLElement* e = sensors->FirstChildElement(type)) sensors->DeleteChild(e);
+}
+
 }  // namespace
 
 std::string MarkerGeomName(const std::string& object, int id) {
@@ -210,6 +219,7 @@ ComposedScene ComposeWorkcellScene(const core::Scenario& scenario) {
     ex->SetAttribute("body2", "hand_mount_link");
   }
   for (const auto& o : scenario.objects) AddObject(doc, o, scene, true, ObjectContacts::kOnSupport);
+  RemoveWristForceTorque(doc);
   scene.xml = Print(doc);
   return scene;
 }
@@ -253,11 +263,7 @@ ComposedScene ComposeHandTaskScene(const core::ObjectSpec& object, double table_
   // the hand-only model with gravity and a table under the object, whose contact settings are the
   // workcell's table_top (a low friction, so that the object's friction decides)
   ComposeHandRig(doc, "hand_task_trial", "0 0 -9.81");
-  // no trial reads the wrist's force/torque sensor, for which MuJoCo runs a second pass of the
-  // dynamics (mj_rnePostConstraint) every step: ~3 % of a trial. Sensors do not act on the physics.
-  XMLElement* sensors = Section(doc, "sensor");
-  for (const char* type : {"force", "torque"})
-    while (XMLElement* e = sensors->FirstChildElement(type)) sensors->DeleteChild(e);
+  RemoveWristForceTorque(doc);  // no trial reads it
   // the table as the workcell's: a box that touches an object's corner spheres (see
   // ObjectContacts), and its upper face as a plane the hand touches (a contact stand-in, see
   // core::kContactStandInGroup)

@@ -28,12 +28,11 @@ Simulation::Simulation(const core::Scenario& scenario)
   arm_->Update(model_.get(), data_.get());
   hand_->Update(data_.get(), 0.0);
   mj_forward(model_.get(), data_.get());
+  qvel_of_last_dynamics_.assign(data_->qvel, data_->qvel + model_->nv);
   RejectInitialPenetration();
 
   ft_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_ft_site");
   palm_site_ = RequireId(model_.get(), mjOBJ_SITE, "hand_palm_site");
-  ft_force_adr_ = model_->sensor_adr[RequireId(model_.get(), mjOBJ_SENSOR, "hand_ft_force")];
-  ft_torque_adr_ = model_->sensor_adr[RequireId(model_.get(), mjOBJ_SENSOR, "hand_ft_torque")];
   // the hand's mass and centre of mass (the subtree below the F/T sensor), for removing its weight
   hand_mount_ = RequireId(model_.get(), mjOBJ_BODY, "hand_mount_link");
   hand_mass_ = model_->body_subtreemass[hand_mount_];
@@ -160,6 +159,7 @@ void Simulation::Step() {
   mj_step1(m, d);
   arm_->Update(m, d);
   hand_->Update(d, m->opt.timestep);
+  std::copy(d->qvel, d->qvel + m->nv, qvel_of_last_dynamics_.begin());
   mj_step2(m, d);
   peak_contacts_ = std::max(peak_contacts_, d->ncon);
   peak_constraint_rows_ = std::max(peak_constraint_rows_, d->nefc);
@@ -226,6 +226,7 @@ void Simulation::SetObjectPose(const std::string& name, const core::Pose& X_WO) 
   q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
   for (int i = 0; i < 6; ++i) v[i] = 0;
   mj_forward(model_.get(), data_.get());
+  qvel_of_last_dynamics_.assign(data_->qvel, data_->qvel + model_->nv);
 }
 
 void Simulation::SetObjectExternalWrench(const std::string& name, const core::Wrench& w_W) {
@@ -251,11 +252,8 @@ core::Wrench Simulation::WristWrenchE() const {
   // subtree (the hand), in the sensor site's frame. The environment's wrench on the hand is that
   // force minus what holds the hand's own weight.
   const core::Pose X_WS = SitePose(data_.get(), ft_site_);
-  const Eigen::Vector3d f_S(data_->sensordata[ft_force_adr_], data_->sensordata[ft_force_adr_ + 1],
-                            data_->sensordata[ft_force_adr_ + 2]);
-  const Eigen::Vector3d t_S(data_->sensordata[ft_torque_adr_],
-                            data_->sensordata[ft_torque_adr_ + 1],
-                            data_->sensordata[ft_torque_adr_ + 2]);
+  const core::Wrench ft_S = WristForceTorqueS();
+  const Eigen::Vector3d f_S = ft_S.head<3>(), t_S = ft_S.tail<3>();
   const Eigen::Vector3d g_S =
       X_WS.linear().transpose() * Eigen::Vector3d(0, 0, model_->opt.gravity[2]);
   // the arm holds the hand's weight: f_hold = -m g, applied through the hand's centre of mass
@@ -270,6 +268,25 @@ core::Wrench Simulation::WristWrenchE() const {
   // re-express in E (about E's origin)
   const core::Pose X_SE = X_WS.inverse() * SitePose(data_.get(), palm_site_);
   return core::ReexpressWrench(X_SE, w_S);
+}
+
+core::Wrench Simulation::WristForceTorqueS() const {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // MuJoCo's post-constraint pass on the state of the last step's dynamics: every field it reads
+  // is that state's but the velocity, which the step's integration has advanced since
+  std::vector<mjtNum> qvel_now(d->qvel, d->qvel + m->nv);
+  std::copy(qvel_of_last_dynamics_.begin(), qvel_of_last_dynamics_.end(), d->qvel);
+  mj_rnePostConstraint(m, d);
+  std::copy(qvel_now.begin(), qvel_now.end(), d->qvel);
+  // then the force and torque sensors' own transformation (engine_sensor.c, mjSENS_FORCE/TORQUE)
+  const int body = m->site_bodyid[ft_site_];
+  mjtNum spatial[6];
+  mju_transformSpatial(spatial, d->cfrc_int + 6 * body, 1, d->site_xpos + 3 * ft_site_,
+                       d->subtree_com + 3 * m->body_rootid[body], d->site_xmat + 9 * ft_site_);
+  core::Wrench w;
+  w << spatial[3], spatial[4], spatial[5], spatial[0], spatial[1], spatial[2];
+  return w;
 }
 
 }  // namespace wg::sim

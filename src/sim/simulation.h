@@ -72,6 +72,12 @@ class Simulation {
   // about E's origin, with the hand's own weight removed (ground truth for the tool wrench
   // estimate).
   core::Wrench WristWrenchE() const;
+  // The wrist F/T sensor's reading at the last step: the force and the torque the arm exerts on
+  // the hand at hand_ft_site, in the site's frame (force first), as MuJoCo's force and torque
+  // sensors compute them. Computed when read: the model has no such sensors, because MuJoCo would
+  // run its post-constraint pass (mj_rnePostConstraint) for them every step, ~3 % of a run that
+  // reads them never.
+  core::Wrench WristForceTorqueS() const;
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutable_model() { return model_.get(); }
@@ -92,7 +98,10 @@ class Simulation {
   std::unique_ptr<ArmController> arm_;
   std::unique_ptr<BarrettHandController> hand_;
   std::unique_ptr<TactileSensor> tactile_;
-  int ft_force_adr_ = -1, ft_torque_adr_ = -1, ft_site_ = -1, palm_site_ = -1;
+  int ft_site_ = -1, palm_site_ = -1;
+  // the joint velocities the last step's dynamics were computed with (before its integration),
+  // for WristForceTorqueS
+  std::vector<mjtNum> qvel_of_last_dynamics_;
   double hand_mass_ = 0;
   int hand_mount_ = -1;
   int peak_contacts_ = 0, peak_constraint_rows_ = 0;
