@@ -29,6 +29,12 @@ inline Eigen::Vector4d MotorUpperLimits() {
   return Eigen::Vector4d(kSpreadMax, kProximalMax, kProximalMax, kProximalMax);
 }
 
+// The hardest a fingertip presses [N]: Barrett's datasheet's active fingertip force, about 15 N
+// (Barrett's wiki bounds the fingertip torque sensor at +-1 N m, about 20 N at 5 cm). The
+// simulated squeeze reaches 34-40 N over the three fingers in the task trials.
+constexpr double kMaxFingertipForce = 15.0;
+constexpr int kFingers = 3;
+
 // Distance [m] from the hand frame E (on the palm, z_E along the approach) to the palm pad's
 // surface along z_E.
 constexpr double kPalmSurface = 0.0775;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::variants {
 namespace {
@@ -210,7 +211,7 @@ core::TaskSpec MakeTask(const std::string& family, const ObjectDraw& d, Rng& rng
     j["direction"] = down ? "down" : "horizontal";
     if (!down) j["direction_deg"] = direction_deg;
   } else if (family == "slippery") {
-    o.friction = d.slippery_friction;
+    o.friction = std::min(d.slippery_friction, SlipperyFrictionBound(o.mass));
     j["friction"] = o.friction;
   } else if (family == "heavy") {
     o.mass = d.heavy_mass;
@@ -288,6 +289,12 @@ Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i, con
 
 }  // namespace
 
+double SlipperyFrictionBound(double mass) {
+  constexpr double kGravity = 9.81;  // [m/s^2], the workcell's
+  const double squeeze = robot::barrett::kFingers * robot::barrett::kMaxFingertipForce;
+  return std::floor(mass * kGravity / squeeze * kFrictionSteps) / kFrictionSteps;
+}
+
 const std::vector<std::string>& KnownFamilies() {
   static const std::vector<std::string> f = {"lift",  "rotate_x", "rotate_y", "push", "rotate_z",
                                              "carry", "slippery", "heavy",    "pull"};
@@ -318,7 +325,8 @@ std::string RangesText() {
       "x (y, z) through the object centre\n"
       "push: up %g-%g m with gravity and one %g-%g N horizontal world force (direction 0-359 deg)\n"
       "carry: up %g-%g m, then moved %g-%g m horizontally at that height (direction 0-359 deg)\n"
-      "slippery (expected failure): as lift, friction %g-%g\n"
+      "slippery (expected failure): as lift, friction %g-%g, and at most what lets %d fingertips "
+      "at %g N carry less than the weight\n"
       "heavy (expected failure): as lift, mass %g-%g kg\n"
       "pull (expected failure): as lift plus a %g-%g N world force, downward or horizontal\n",
       1 - kSideScale, 1 + kSideScale, kPerturbMass.lo, kPerturbMass.hi, kFriction.lo, kFriction.hi,
@@ -327,7 +335,8 @@ std::string RangesText() {
       kMarkerMargin * 1e3, kLift.lo, kLift.hi, kRotateLift, -kRotateAngleDeg.hi,
       -kRotateAngleDeg.lo, kRotateAngleDeg.lo, kRotateAngleDeg.hi, kLift.lo, kLift.hi,
       kPushForce.lo, kPushForce.hi, kLift.lo, kLift.hi, kCarryDistance.lo, kCarryDistance.hi,
-      kSlipperyFriction.lo, kSlipperyFriction.hi, kHeavyMass.lo, kHeavyMass.hi, kPullForce.lo,
+      kSlipperyFriction.lo, kSlipperyFriction.hi, robot::barrett::kFingers,
+      robot::barrett::kMaxFingertipForce, kHeavyMass.lo, kHeavyMass.hi, kPullForce.lo,
       kPullForce.hi);
   return buf;
 }

@@ -38,6 +38,12 @@ inline constexpr Range kHeavyMass{4, 8};               // heavy
 inline constexpr Range kPullForce{60, 120};            // pull: downward or horizontal
 inline constexpr double kMarkerMargin = 0.001;  // the printed tag clears each face edge by this
 
+// slippery: the friction is also at most the coefficient at which the hand's hardest squeeze,
+// every fingertip at robot::barrett::kMaxFingertipForce, carries less than the object's weight,
+// rounded down to 0.01. Without it a light box at the top of kSlipperyFriction was held (0.30 kg at
+// 0.15, lifted with 34 N of squeeze): a loss that was not one.
+double SlipperyFrictionBound(double mass);
+
 // lift, rotate_x, rotate_y, push, rotate_z, carry (expected to succeed), slippery, heavy, pull
 // (expected to fail).
 const std::vector<std::string>& KnownFamilies();

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
+#include "robot/barrett_hand.h"
 
 namespace wg::variants {
 namespace {
@@ -105,6 +106,12 @@ void CheckVariant(const core::Scenario& base, const core::Scenario& v, const nlo
   else
     ExpectIn(o.mass, mode == ObjectMode::kPerturb ? kPerturbMass : kNewMass, "mass");
   ExpectIn(o.friction, family == "slippery" ? kSlipperyFriction : kFriction, "friction");
+  if (family == "slippery") {
+    // a loss by construction: the hand's hardest squeeze carries less than the box's weight
+    const double carried =
+        o.friction * robot::barrett::kFingers * robot::barrett::kMaxFingertipForce;
+    EXPECT_LE(carried, o.mass * 9.81) << "friction " << o.friction << ", mass " << o.mass;
+  }
   // pose: within the shift and yaw of the base, upright as the base, resting on its table
   const Eigen::Vector3d d = o.X_WO.translation() - b.X_WO.translation();
   EXPECT_LE(d.head<2>().norm(), kMaxShift + 1e-12);
@@ -219,6 +226,16 @@ TEST(Variants, RestsWhereATiltedBaseRests) {
     const core::ObjectSpec& obj = v.scenario.objects[0];
     EXPECT_NEAR(LowestPointZ(obj.size, obj.X_WO), 0.75, 1e-6);
   }
+}
+
+// The bound takes the friction of a light box below the range's top (0.30 kg: 2.94 N of weight
+// over 45 N of squeeze, 0.065, rounded down) and leaves a heavier one's draws alone (0.8 kg:
+// 0.174).
+TEST(Variants, ASlipperyBoxSlipsFromTheHardestSqueeze) {
+  EXPECT_DOUBLE_EQ(SlipperyFrictionBound(0.3), 0.06);
+  EXPECT_DOUBLE_EQ(SlipperyFrictionBound(0.8), 0.17);
+  EXPECT_GT(SlipperyFrictionBound(kPerturbMass.hi), kSlipperyFriction.hi);
+  EXPECT_GT(SlipperyFrictionBound(kPerturbMass.lo), kSlipperyFriction.lo);
 }
 
 TEST(Variants, KeepTheBaseTaskTolerance) {
