@@ -1,5 +1,5 @@
 // Facts of the BarrettHand BH8-280: joint ranges, the finger coupling and the palm geometry, as
-// the URDF and MJCF hand models (models/) give them. Every module that needs one of these numbers
+// the URDF and MJCF hand models (models/) give them, and the fingertip force. Every module that needs one of these numbers
 // takes it from here.
 //
 // Layering: this header holds constants and one-line inline functions only, and includes nothing
@@ -29,9 +29,10 @@ inline Eigen::Vector4d MotorUpperLimits() {
   return Eigen::Vector4d(kSpreadMax, kProximalMax, kProximalMax, kProximalMax);
 }
 
-// The hardest a fingertip presses [N]: Barrett's datasheet's active fingertip force, about 15 N
-// (Barrett's wiki bounds the fingertip torque sensor at +-1 N m, about 20 N at 5 cm). The
-// simulated squeeze reaches 34-40 N over the three fingers in the task trials.
+// The hardest a fingertip presses [N]: the active fingertip force of Barrett's datasheet, about
+// 15 N, a figure not verified against the hardware (Barrett's wiki gives the fingertip torque
+// sensor a range of +-1 N m, about 20 N at 5 cm). The simulated squeeze reaches 34-40 N over the
+// three fingers in the task trials.
 constexpr double kMaxFingertipForce = 15.0;
 constexpr int kFingers = 3;
 
