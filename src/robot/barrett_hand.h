@@ -1,6 +1,6 @@
 // Facts of the BarrettHand BH8-280: joint ranges, the finger coupling and the palm geometry, as
-// the URDF and MJCF hand models (models/) give them, and the fingertip force. Every module that needs one of these numbers
-// takes it from here.
+// the URDF and MJCF hand models (models/) give them, and the fingertip force. Every module that
+// needs one of these numbers takes it from here.
 //
 // Layering: this header holds constants and one-line inline functions only, and includes nothing
 // beyond <cmath> and Eigen, so core (the scenario and plan files check hand configurations against
