@@ -10,7 +10,7 @@ namespace wg::agent {
 using core::Skew;
 
 core::Wrench LoadWrench(double mass, const Eigen::Vector3d& com_E, const Eigen::Matrix3d& R_WE) {
-  const Eigen::Vector3d f_E = R_WE.transpose() * Eigen::Vector3d(0, 0, -mass * kGravity);
+  const Eigen::Vector3d f_E = R_WE.transpose() * Eigen::Vector3d(0, 0, -mass * core::kGravity);
   core::Wrench w;
   w << f_E, com_E.cross(f_E);
   return w;
@@ -30,7 +30,7 @@ double SeenComShift(const Eigen::Vector3d& c0, const Eigen::Matrix3d& R_WE0,
 }
 
 bool HangsFree(const LoadEstimate& e, double max_residual_per_newton) {
-  const double bound = max_residual_per_newton * e.mass * kGravity;
+  const double bound = max_residual_per_newton * e.mass * core::kGravity;
   return e.ok && e.force_residual <= bound && e.moment_residual <= bound;
 }
 
@@ -45,7 +45,7 @@ LoadEstimate EstimateLoad(const std::vector<LoadSample>& samples, double min_mas
   // the mass: the mean force along gravity, in the world
   double down = 0;
   for (const LoadSample& s : samples) down -= (s.R_WE * s.wrench_E.head<3>()).z();
-  e.mass = down / (kGravity * samples.size());
+  e.mass = down / (core::kGravity * samples.size());
   if (!(e.mass >= min_mass)) {
     char msg[120];
     std::snprintf(msg, sizeof(msg), "the hand carries %.4f kg, below %.4f kg: no load", e.mass,

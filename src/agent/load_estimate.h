@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "core/workcell_conventions.h"
 #include "core/wrench.h"
 
 namespace wg::agent {
 
-constexpr double kGravity = 9.81;      // [m/s^2], along -z of the world
 constexpr double kMinLoadMass = 0.02;  // [kg] below this the hand is taken to carry nothing
 
 struct LoadSample {

@@ -9,4 +9,7 @@ namespace wg::core {
 // plane's size, where the solid ends (sim::StandInContactOutside).
 constexpr int kContactStandInGroup = 3;
 
+// Gravity [m/s^2], along -z of the world, as the workcell's MJCF option states it.
+constexpr double kGravity = 9.81;
+
 }  // namespace wg::core

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/workcell_conventions.h"
 #include "robot/barrett_hand.h"
 
 namespace wg::variants {
@@ -290,9 +291,8 @@ Variant MakeVariant(const core::Scenario& base, const VaryOptions& o, int i, con
 }  // namespace
 
 double SlipperyFrictionBound(double mass) {
-  constexpr double kGravity = 9.81;  // [m/s^2], the workcell's
   const double squeeze = robot::barrett::kFingers * robot::barrett::kMaxFingertipForce;
-  return std::floor(mass * kGravity / squeeze * kFrictionSteps) / kFrictionSteps;
+  return std::floor(mass * core::kGravity / squeeze * kFrictionSteps) / kFrictionSteps;
 }
 
 const std::vector<std::string>& KnownFamilies() {
