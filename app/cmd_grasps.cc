@@ -65,10 +65,12 @@ struct GenerateArgs {
   int limit = -1;
   int batch = 32;
   sim::GeneratorParams params;
+  bool no_symmetry = false;
   bool json = false;
 };
 
-int RunGenerate(const GenerateArgs& a) {
+int RunGenerate(GenerateArgs a) {
+  a.params.cuboid_rotations = !a.no_symmetry;
   const core::Scenario scenario = core::LoadScenario(a.scenario);
   const core::ObjectSpec& object = PickObject(scenario, a.object);
   a.params.Validate("grasps generate");
@@ -92,7 +94,8 @@ int RunGenerate(const GenerateArgs& a) {
     out["object"] = object.name;
     out["candidates"] = r.total;
     out["resumed"] = r.resumed;
-    out["simulated"] = r.simulated;
+    out["simulated"] = r.simulated - r.stats.rotated;
+    out["rotated"] = r.stats.rotated;
     out["grasps_this_run"] = r.grasps;
     out["grasps"] = s ? s->grasps : 0;
     out["force_closure"] = s ? s->force_closure : 0;
@@ -110,8 +113,9 @@ int RunGenerate(const GenerateArgs& a) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << object.name << ": " << r.total << " candidates, " << r.resumed << " done before, "
-              << r.simulated << " simulated in " << r.seconds << " s (" << rate << " /s with "
-              << a.jobs << " jobs)\n";
+              << r.simulated << " done in " << r.seconds << " s (" << r.simulated - r.stats.rotated
+              << " simulated, " << r.stats.rotated << " rotated from another's closing; " << rate
+              << " /s with " << a.jobs << " jobs)\n";
     if (s) {
       std::cout << "stored grasps: " << s->grasps << ", force closure: " << s->force_closure;
       for (int k = 1; k < grasp::kNumCandidateOutcomes; ++k)
@@ -457,6 +461,10 @@ void RegisterGrasps(CLI::App& root, Registry& registry) {
       ->check(IntegerIn(0, kMaxCount));
   gen->add_option("--batch", g->batch, "Candidates per transaction (32)")
       ->check(IntegerIn(1, 100000));
+  gen->add_flag("--no-symmetry", g->no_symmetry,
+                "Simulate every candidate, instead of one per orbit of the box's rotations onto "
+                "itself\n(the others' grasps rotated from its closing; see src/grasp/README.md). A "
+                "set made\nwith it is another set: its key differs");
   gen->add_flag("--json", g->json, "Print a JSON summary on stdout");
   registry.emplace_back(gen, [g] { return RunGenerate(*g); });
 

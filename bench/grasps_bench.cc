@@ -6,9 +6,10 @@
 //     distinct candidates taken evenly over the whole grid -> candidates per second per core
 //     (items_per_second, CPU time), physics steps and simulated ms per candidate by phase, probe
 //     checks per candidate, share rejected by the probe, probe violations (must be 0).
-//   BM_Generate/jobs/mode: GenerateGrasps into a fresh database for the first 336 candidates
-//     (faces +x and half of -x) -> candidates/s and grasps/s (wall), database bytes per grasp,
-//     share of candidates in force closure.
+//   BM_Generate/jobs/mode/rotations/object: GenerateGrasps into a fresh database for the whole
+//     grid, with or without GeneratorParams::cuboid_rotations, on the paper's box (0) or a box of
+//     three different edges (1) -> candidates/s and grasps/s (wall; rotated results count as done
+//     candidates), the share actually simulated, database bytes per grasp, share in force closure.
 //
 // Measured in one sitting (2 cores, Release, while other builds kept the load average at 5-6, so
 // every figure is below an idle machine's; mode 1 -> mode 0, i.e. before -> after):
@@ -102,9 +103,19 @@ void BM_ClosingProbe(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosingProbe)->Unit(benchmark::kMicrosecond);
 
+// A box with three different edges: only the four rotations of D2 carry it onto itself.
+core::ObjectSpec GenericBox() {
+  core::ObjectSpec o = Box();
+  o.name = "generic_box";
+  o.size << 0.07, 0.09, 0.16;
+  return o;
+}
+
 void BM_Generate(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
-  const GeneratorParams params;
+  GeneratorParams params;
+  params.cuboid_rotations = state.range(2) != 0;
+  const core::ObjectSpec object = state.range(3) ? GenericBox() : Box();
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("wg_grasps_bench_" + std::to_string(getpid()) + ".sqlite"))
                                .string();
@@ -115,26 +126,31 @@ void BM_Generate(benchmark::State& state) {
     grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
     GenerateOptions options;
     options.jobs = jobs;
-    options.limit = 336;  // a quarter of the grid: faces +x and half of -x
     options.mode = ModeArg(state.range(1));
-    report = GenerateGrasps(db, Box(), params, options);
+    report = GenerateGrasps(db, object, params, options);
     state.PauseTiming();
     bytes = db.FileBytes();
     state.ResumeTiming();
   }
   for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(path + s);
+  state.counters["candidates"] = report.simulated;
   state.counters["candidates_per_s"] = report.simulated / report.seconds;
+  state.counters["simulated_share"] =
+      double(report.simulated - report.stats.rotated) / report.simulated;
   state.counters["grasps_per_s"] = report.grasps / report.seconds;
   state.counters["bytes_per_grasp"] = report.grasps ? double(bytes) / report.grasps : 0;
   state.counters["force_closure_share"] = double(report.force_closure) / report.simulated;
   state.counters["grasp_share"] = double(report.grasps) / report.simulated;
   state.counters["probe_rejects"] = double(report.stats.probe_rejects);
 }
+// jobs, mode, cuboid_rotations, object (0 the paper's box, 1 the generic one): the whole grid
 BENCHMARK(BM_Generate)
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({2, 0})
-    ->Args({2, 1})
+    ->Args({1, 0, 0, 0})
+    ->Args({1, 0, 1, 0})
+    ->Args({2, 0, 1, 0})
+    ->Args({1, 0, 0, 1})
+    ->Args({1, 0, 1, 1})
+    ->Args({2, 0, 1, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -675,6 +675,22 @@ std::vector<int> GraspDatabase::DoneCandidates(int64_t object_id) const {
   return out;
 }
 
+std::optional<CandidateResult> GraspDatabase::LoadCandidateResult(int64_t object_id,
+                                                                  int candidate) const {
+  Statement done(db_, "SELECT outcome FROM candidates WHERE object_id = ? AND idx = ?");
+  done.Bind(1, object_id);
+  done.Bind(2, int64_t(candidate));
+  if (!done.Step()) return std::nullopt;
+  CandidateResult r;
+  r.index = candidate;
+  r.outcome = static_cast<CandidateOutcome>(done.Int(0));
+  Statement grasp(db_, "SELECT id FROM grasps WHERE object_id = ? AND candidate = ?");
+  grasp.Bind(1, object_id);
+  grasp.Bind(2, int64_t(candidate));
+  if (grasp.Step()) r.grasp = LoadGrasp(grasp.Int(0));
+  return r;
+}
+
 void GraspDatabase::CommitBatch(int64_t object_id, const std::vector<CandidateResult>& batch) {
   RequireWritable("writing grasps");
   Exec("BEGIN IMMEDIATE");

@@ -160,6 +160,9 @@ class GraspDatabase {
 
   // Candidate indices already simulated for an object, ascending.
   std::vector<int> DoneCandidates(int64_t object_id) const;
+  // The stored result of one candidate (its outcome and, for a grasp, the grasp with its planes),
+  // or nullopt when it is not done.
+  std::optional<CandidateResult> LoadCandidateResult(int64_t object_id, int candidate) const;
   // Writes the results of a batch (grasps and done marks) in one transaction; a candidate already
   // marked done is skipped, so a batch written twice changes nothing. Throws std::runtime_error
   // on an SQLite failure (the transaction is rolled back). Every write (EnsureObject inserting,

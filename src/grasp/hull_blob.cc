@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
+#include <stdexcept>
 #include <vector>
 
 namespace wg::grasp {
@@ -189,6 +190,15 @@ std::string DecodeHullBlob(const std::string& blob, int64_t n_planes, const Cont
     if (!ReadPlane(raw, 1 + i * kPlaneBytes, gws, static_cast<int>(i)))
       return "plane " + std::to_string(i) + ": not a finite number";
   return "";
+}
+
+WrenchSpace AsStored(const ContactSet& contacts, const WrenchSpace& gws) {
+  WrenchSpace out = gws;
+  // through the bytes, so that this is the reader's path and not a copy of it
+  const std::string why =
+      DecodeHullBlob(EncodeHullBlob(contacts, gws), gws.n_planes(), contacts, out);
+  if (!why.empty()) throw std::logic_error("a hull does not decode as it was encoded: " + why);
+  return out;
 }
 
 }  // namespace wg::grasp

@@ -33,6 +33,12 @@ constexpr double kFacetPlaneTolerance = 1e-12;
 // `contacts` are those the GWS was built from (BuildWrenchSpace with default options).
 std::string EncodeHullBlob(const ContactSet& contacts, const WrenchSpace& gws);
 
+// The GWS as the database gives it back after storing it with these contacts: each plane stored
+// as a facet rebuilt from it (within kFacetPlaneTolerance), the others as they are. What is
+// computed from a grasp that was just generated must start from this to come out bit for bit
+// as when it starts from the grasp loaded in a resumed run.
+WrenchSpace AsStored(const ContactSet& contacts, const WrenchSpace& gws);
+
 // Fills gws.normals and gws.offsets from `blob`, which must hold exactly n_planes planes, with the
 // grasp's `contacts` for the facets. Returns an empty string, or why the blob is corrupt.
 std::string DecodeHullBlob(const std::string& blob, int64_t n_planes, const ContactSet& contacts,

@@ -27,6 +27,9 @@ constexpr double kRankTol = 1e-9;
 constexpr double kZeroOffsetTol = 1e-12;
 // force closure needs every offset above this fraction of the largest point norm
 constexpr double kForceClosureTol = 1e-9;
+// a hull's planes must hold every input point to this fraction of the largest point norm: checks
+// an unmerged hull for non-convexity and a joggled one for how far the joggle moved its planes
+constexpr double kContainTol = 1e-9;
 
 struct Hull {
   std::vector<Vector6> normals;
@@ -216,19 +219,30 @@ Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vert
   if (merge_tolerance <= 0) {
     if (RunQhull(coords, rank, U, "Q0", want_vertices, want_volume, want_facets && rank == 6, hull,
                  error) &&
-        PlanesContain(hull, pts, 1e-9 * scale)) {
+        PlanesContain(hull, pts, kContainTol * scale)) {
       DeduplicatePlanes(hull);
       AddComplementPlanes(U, rank, hull);
       return hull;
     }
   }
-  if (!RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume,
-                want_facets && rank == 6, hull, error)) {
-    hull = Hull{};
-    hull.status = core::Status::Fail("qhull failed: " + error);
+  if (RunQhull(coords, rank, U, QhullCommand(merge_tolerance), want_vertices, want_volume,
+               want_facets && rank == 6, hull, error)) {
+    AddComplementPlanes(U, rank, hull);
     return hull;
   }
-  AddComplementPlanes(U, rank, hull);
+  // Merging can fail too (QH6347 and kin) on the most regular inputs: contacts in pairs on one
+  // face with equal normals and axis-aligned cone edges, as a rotated box grasp has. Joggling the
+  // input by qhull's default (~1e-11 of the largest coordinate) always succeeds; its planes are
+  // those of the joggled points, so no facet list is kept (the database stores the planes).
+  std::string joggle_error;
+  if (RunQhull(coords, rank, U, "QJ", want_vertices, want_volume, false, hull, joggle_error) &&
+      PlanesContain(hull, pts, kContainTol * scale)) {
+    AddComplementPlanes(U, rank, hull);
+    return hull;
+  }
+  hull = Hull{};
+  hull.status = core::Status::Fail("qhull failed: " + error +
+                                   (joggle_error.empty() ? "" : "; joggled: " + joggle_error));
   return hull;
 }
 

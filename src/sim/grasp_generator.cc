@@ -13,10 +13,13 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "grasp/candidate_symmetry.h"
+#include "grasp/hull_blob.h"
 #include "grasp/wrench_space.h"
 #include "robot/barrett_hand.h"
 #include "sim/scene_composer.h"
@@ -158,6 +161,7 @@ nlohmann::json GeneratorParams::ToJson() const {
   j["merge_distance"] = merge_distance;
   j["cone_edges"] = cone_edges;
   j["contact_model"] = "pcwf";
+  if (cuboid_rotations) j["cuboid_rotations"] = true;
   return j;
 }
 
@@ -577,6 +581,65 @@ grasp::CandidateResult GraspGenerator::Simulate(const grasp::GraspCandidate& c) 
   return result;
 }
 
+namespace {
+
+// Which candidates of a run are simulated and which are rotated from another's result
+// (GeneratorParams::cuboid_rotations), by position in the run's list of candidates to do.
+struct WorkPlan {
+  std::vector<size_t> simulate;             // ascending
+  std::vector<std::vector<size_t>> images;  // per position: the positions rotated from it
+  std::vector<size_t> from_stored;          // rotated from a representative done in an earlier run
+  std::vector<bool> rotated;                // per position
+};
+
+WorkPlan PlanWork(const std::vector<int>& todo, const std::vector<grasp::CandidateSource>& sources,
+                  const std::vector<bool>& done) {
+  WorkPlan plan;
+  plan.images.resize(todo.size());
+  plan.rotated.assign(todo.size(), false);
+  std::vector<int> position(sources.size(), -1);
+  for (size_t i = 0; i < todo.size(); ++i) position[todo[i]] = static_cast<int>(i);
+  for (size_t i = 0; i < todo.size(); ++i) {
+    const int rep = sources[todo[i]].representative;
+    // a representative precedes its images, so it is to do in this run or was done before
+    if (rep != todo[i] && position[rep] >= 0) {
+      plan.images[position[rep]].push_back(i);
+    } else if (rep != todo[i] && done[rep]) {
+      plan.from_stored.push_back(i);
+    } else {
+      plan.simulate.push_back(i);
+      continue;
+    }
+    plan.rotated[i] = true;
+  }
+  return plan;
+}
+
+grasp::CandidateResult RotateResult(const grasp::CandidateResult& representative,
+                                    const grasp::CandidateSource& source,
+                                    const grasp::GraspCandidate& image) {
+  grasp::CandidateResult r;
+  r.index = image.index;
+  r.outcome = representative.outcome;
+  if (representative.grasp)
+    r.grasp = grasp::RotateGrasp(*representative.grasp, source.R_image_rep, image);
+  return r;
+}
+
+std::vector<grasp::CandidateSource> CandidateSources(
+    const core::ObjectSpec& object, const GeneratorParams& params,
+    const std::vector<grasp::GraspCandidate>& candidates) {
+  if (params.cuboid_rotations)
+    return grasp::FindCandidateSources(
+        candidates, object.size,
+        [&](const grasp::GraspCandidate& c) { return CandidatePose(object, c, 0); });
+  std::vector<grasp::CandidateSource> identity(candidates.size());
+  for (size_t i = 0; i < candidates.size(); ++i) identity[i].representative = static_cast<int>(i);
+  return identity;
+}
+
+}  // namespace
+
 GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& object,
                               const GeneratorParams& params, const GenerateOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -596,12 +659,15 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   report.resumed = report.total - static_cast<int>(todo.size());
   if (options.limit >= 0 && static_cast<int>(todo.size()) > options.limit)
     todo.resize(options.limit);
+  const std::vector<grasp::CandidateSource> sources = CandidateSources(object, params, candidates);
+  const WorkPlan plan = PlanWork(todo, sources, done);
 
   // workers take candidates in order from a shared counter; the calling thread commits results
   // strictly in candidate order, so ids and the set of done candidates never depend on timing
-  const int jobs = std::max(1, std::min<int>(options.jobs, std::max<size_t>(1, todo.size())));
+  const int jobs =
+      std::max(1, std::min<int>(options.jobs, std::max<size_t>(1, plan.simulate.size())));
   std::vector<std::unique_ptr<GraspGenerator>> generators;
-  if (!todo.empty()) {
+  if (!plan.simulate.empty()) {
     generators.push_back(std::make_unique<GraspGenerator>(object, params, options.mode));
     for (int w = 1; w < jobs; ++w)
       generators.push_back(std::make_unique<GraspGenerator>(*generators[0]));
@@ -609,6 +675,14 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   std::mutex mu;
   std::condition_variable cv;
   std::vector<std::optional<grasp::CandidateResult>> results(todo.size());
+  for (size_t i : plan.from_stored) {
+    const int rep = sources[todo[i]].representative;
+    const std::optional<grasp::CandidateResult> stored = db.LoadCandidateResult(object_id, rep);
+    if (!stored)
+      throw std::logic_error("grasp generator: candidate " + std::to_string(rep) +
+                             " is done but has no stored result");
+    results[i] = RotateResult(*stored, sources[todo[i]], candidates[todo[i]]);
+  }
   std::atomic<size_t> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
@@ -617,12 +691,24 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
     threads.emplace_back([&, w] {
       for (;;) {
         if (stop.load() || (options.cancel && options.cancel->load())) break;
-        const size_t i = next.fetch_add(1);
-        if (i >= todo.size()) break;
+        const size_t k = next.fetch_add(1);
+        if (k >= plan.simulate.size()) break;
+        const size_t i = plan.simulate[k];
         try {
           grasp::CandidateResult r = generators[w]->Simulate(candidates[todo[i]]);
+          std::vector<grasp::CandidateResult> images;
+          if (!plan.images[i].empty()) {
+            // rotated from the representative as stored, as a resumed run rotates it
+            grasp::CandidateResult stored = r;
+            if (stored.grasp)
+              stored.grasp->gws = grasp::AsStored(stored.grasp->contacts, stored.grasp->gws);
+            for (size_t j : plan.images[i])
+              images.push_back(RotateResult(stored, sources[todo[j]], candidates[todo[j]]));
+          }
           std::lock_guard<std::mutex> lock(mu);
           results[i] = std::move(r);
+          for (size_t j = 0; j < images.size(); ++j)
+            results[plan.images[i][j]] = std::move(images[j]);
         } catch (...) {
           std::lock_guard<std::mutex> lock(mu);
           if (!failure) failure = std::current_exception();
@@ -643,9 +729,11 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   progress.done = report.resumed;
   auto commit = [&] {
     if (batch.empty()) return;
+    const size_t first = committed - batch.size();  // the batch's first position in todo
     db.CommitBatch(object_id, batch);
     for (const grasp::CandidateResult& r : batch) {
       ++report.simulated;
+      report.stats.rotated += plan.rotated[first + (&r - batch.data())];
       ++report.outcome_counts[static_cast<int>(r.outcome)];
       if (r.grasp) {
         ++report.grasps;

@@ -70,6 +70,10 @@ struct GeneratorParams {
   double min_contact_force = 0.01;  // [N] lighter contacts are not counted
   double merge_distance = 0.005;    // [m] contacts of one part closer than this are merged
   int cone_edges = 8;
+  // Simulate one candidate of each orbit of the cuboid's rotations and rotate its result onto the
+  // others (grasp/candidate_symmetry.h): the same physics for a half to a twelfth of the closings.
+  // In ToJson only when true, so that sets made without it keep the key they had before it.
+  bool cuboid_rotations = true;
   // The simulated hand controller's constants. Not in ToJson: they are keyed with the hand model
   // (GraspSetInputs, ObjectKey::hand_hash), as a changed hand is a changed hand whatever the
   // generator's parameters.
@@ -129,7 +133,9 @@ int CountPartBits(unsigned mask);
 
 // Where a generator's work went (GraspGenerator::stats()): the benchmark reports it per candidate.
 struct GeneratorStats {
-  int64_t candidates = 0;
+  int64_t candidates = 0;  // simulated
+  // results rotated from another candidate's (GeneratorParams::cuboid_rotations), not simulated
+  int64_t rotated = 0;
   int64_t approach_steps = 0, backoff_steps = 0, close_steps = 0;  // physics steps by phase
   int64_t sweep_checks = 0, probe_checks = 0;  // kinematic collision checks (no physics step)
   // rejected by the closing probe without closing (kChecked: would be; closed all the same)
@@ -244,6 +250,7 @@ struct GenerateOptions {
 };
 
 struct GenerateReport {
+  // simulated: the candidates done in this run, stats.rotated of them rotated, not simulated
   int total = 0, resumed = 0, simulated = 0, grasps = 0, force_closure = 0;
   std::vector<int> outcome_counts = std::vector<int>(grasp::kNumCandidateOutcomes, 0);  // this run
   double seconds = 0;

@@ -1,6 +1,6 @@
 wg_test(grasp_test
   SOURCES wrench_space_test.cc quality_test.cc quality_bound_test.cc lp_property_test.cc
-          task_selection_test.cc contacts_json_test.cc
+          task_selection_test.cc contacts_json_test.cc candidate_symmetry_test.cc
   LIBS wg_grasp glpk)
 
 wg_test(gws_cli_test SOURCES gws_cli_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "grasp/contact_model.h"
+#include "grasp/contacts_json.h"
 #include "grasp/wrench_space.h"
 
 namespace wg::grasp::testing {
@@ -75,6 +76,26 @@ inline ContactSet Moved(const ContactSet& set, const core::Pose& X) {
     if (c.t) c.t = X.linear() * *c.t;
   }
   return out;
+}
+
+// The contacts of a grasp generated on the paper's box: three pairs of contacts, each pair on one
+// face with equal normals and the cone edges of both along a box axis, as regular as a grasp gets.
+inline ContactSet PairedContactsOnThreeFaces() {
+  return ParseContacts(nlohmann::json::parse(R"({"model": "pcwf", "mu": 0.8, "cone_edges": 8,
+    "com": [0, 0, 0], "r_max": 0.10862780491200216, "contacts": [
+    {"n": [0, 0, -1], "t": [1, 0, 0],
+     "p": [0.004648523764872912, 0.023481339973644322, 0.09996194696618045]},
+    {"n": [0, 0, -1], "t": [1, 0, 0],
+     "p": [0.004648980423174011, 0.0064813401629619585, 0.09996319479059142]},
+    {"n": [-0.32131534102439585, 0, 0.9469722549380083], "t": [0, 1, 0],
+     "p": [0.029982326448348487, 0.025499756883615856, -0.09994791296610105]},
+    {"n": [-0.32131534102439585, 0, 0.9469722549380083], "t": [0, 1, 0],
+     "p": [0.029982978159467256, 0.004499757260899627, -0.09994983367223895]},
+    {"n": [0, 1, 0], "t": [1, 0, 0],
+     "p": [0.002562813756283912, -0.029967472845311503, 0.03648468144485805]},
+    {"n": [0, 1, 0], "t": [1, 0, 0],
+     "p": [0.0025627053888969365, -0.029967500754544546, 0.05348468144442103]}]})"),
+                       "paired contacts");
 }
 
 }  // namespace wg::grasp::testing

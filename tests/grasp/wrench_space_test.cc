@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -240,6 +241,34 @@ TEST(WrenchSpace, DuplicateContactsArePrunedWithoutChangingTheHull) {
   EXPECT_EQ(a.n_planes(), b.n_planes());
   EXPECT_NEAR(a.epsilon, b.epsilon, 1e-12);
   EXPECT_NEAR(a.volume, b.volume, 1e-12);
+}
+
+// Qhull fails twice on this set's regular primitive wrenches (QH6347 without merging and with
+// "C-0"); the joggled retry must give the hull of the set, which is continuous in the contacts:
+// turning every cone a micro-radian about its normal moves epsilon by about as much.
+TEST(WrenchSpace, RegularPairedContactsStillGetTheirHull) {
+  const ContactSet set = testing::PairedContactsOnThreeFaces();
+  const WrenchSpace gws = BuildWrenchSpace(set);
+  ASSERT_TRUE(gws.status.ok) << gws.status.reason;
+  EXPECT_EQ(gws.rank, 6);
+  EXPECT_TRUE(gws.force_closure) << gws.reason;
+  ContactSet turned = set;
+  for (Contact& c : turned.contacts) c.t = Eigen::AngleAxisd(1e-6, c.n) * *c.t;
+  const WrenchSpace reference = BuildWrenchSpace(turned);
+  ASSERT_TRUE(reference.status.ok) << reference.status.reason;
+  EXPECT_GT(reference.epsilon, 0.05);
+  EXPECT_NEAR(gws.epsilon, reference.epsilon, 1e-5);
+  EXPECT_NEAR(gws.volume, reference.volume, 1e-5 * reference.volume);
+  // and it resists what the reference resists, to the same margin
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (int k = 0; k < 50; ++k) {
+    core::Wrench w;
+    for (int i = 0; i < 6; ++i) w(i) = normal(rng);
+    EXPECT_NEAR(WrenchQuality(gws, w), WrenchQuality(reference, w),
+                1e-4 * WrenchQuality(reference, w))
+        << k;
+  }
 }
 
 TEST(WrenchSpace, InvalidInputGivesAFailedStatusAndZeroQuality) {

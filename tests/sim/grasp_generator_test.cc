@@ -14,12 +14,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <thread>
 
 #include "common/paper_cuboid.h"
 #include "core/error.h"
 #include "core/statistics.h"
+#include "grasp/candidate_symmetry.h"
 #include "grasp/quality.h"
 #include "grasp/task_wrenches.h"
 #include "grasp_set_compare.h"
@@ -131,11 +133,26 @@ TEST_F(GraspGeneration, CandidatesAreCountedAndMostGiveGrasps) {
   }
 }
 
+// The candidates whose grasps the generator simulated (not rotated from another's closing).
+std::vector<bool> Simulated(const std::vector<grasp::GraspCandidate>& candidates) {
+  const std::vector<grasp::CandidateSource> sources = grasp::FindCandidateSources(
+      candidates, Box().size,
+      [](const grasp::GraspCandidate& c) { return CandidatePose(Box(), c, 0); });
+  std::vector<bool> simulated;
+  for (const auto& s : sources) simulated.push_back(!s.is_image());
+  return simulated;
+}
+
 TEST_F(GraspGeneration, ResimulatingAStoredGraspReproducesItsContactsAndConfiguration) {
   ASSERT_GE(ref_.size(), 6u);
   GraspGenerator fresh(Box(), Coarse());  // a new model; candidates in another order
-  for (size_t i = ref_.size() - 1; i + 6 > ref_.size(); --i) {
+  // the simulated ones to round-off (a rotated one differs more: grasp_symmetry_test.cc)
+  const std::vector<bool> simulated = Simulated(EnumerateCandidates(Box(), Coarse()));
+  int checked = 0;
+  for (size_t i = ref_.size() - 1; i < ref_.size() && checked < 6; --i) {
     const grasp::GraspRecord& g = ref_[i];
+    if (!simulated[g.candidate.index]) continue;
+    ++checked;
     const grasp::CandidateResult r = fresh.Simulate(g.candidate);
     ASSERT_TRUE(r.grasp.has_value());
     EXPECT_LT((r.grasp->q_gr - g.q_gr).cwiseAbs().maxCoeff(), 1e-9);
@@ -167,15 +184,64 @@ TEST_F(GraspGeneration, ResimulatingAStoredGraspReproducesItsContactsAndConfigur
   }
 }
 
+// A simulated grasp's stored planes are those of its contacts' hull, in order. A rotated grasp's
+// are its representative's, rotated: they come in another order than those of a hull of its own
+// contacts, and where qhull split a flat region of the hull into other simplices, a plane through
+// a sliver of it differs by round-off amplified by the sliver's shape (measured up to 9e-8), and
+// near-duplicate planes may be merged differently (1189 planes against 1168 measured). Its wrench
+// qualities are the recomputed hull's all the same.
 TEST_F(GraspGeneration, StoredPlanesEqualARecomputationFromTheStoredContacts) {
+  const std::vector<bool> simulated = Simulated(EnumerateCandidates(Box(), Coarse()));
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
   for (const auto& g : ref_) {
     const grasp::WrenchSpace again = grasp::BuildWrenchSpace(g.contacts);
     EXPECT_EQ(again.force_closure, g.gws.force_closure) << g.id;
     EXPECT_NEAR(again.epsilon, g.gws.epsilon, 1e-12) << g.id;
-    ASSERT_EQ(again.n_planes(), g.gws.n_planes()) << g.id;
-    EXPECT_LT((again.normals - g.gws.normals).cwiseAbs().maxCoeff(), 1e-12) << g.id;
-    EXPECT_LT((again.offsets - g.gws.offsets).cwiseAbs().maxCoeff(), 1e-12) << g.id;
+    if (simulated[g.candidate.index]) {
+      ASSERT_EQ(again.n_planes(), g.gws.n_planes()) << g.id;
+      EXPECT_LT((again.normals - g.gws.normals).cwiseAbs().maxCoeff(), 1e-12) << g.id;
+      EXPECT_LT((again.offsets - g.gws.offsets).cwiseAbs().maxCoeff(), 1e-12) << g.id;
+      continue;
+    }
+    for (int k = 0; k < 20; ++k) {
+      core::Wrench w;
+      for (int i = 0; i < 6; ++i) w(i) = normal(rng);
+      const double q = grasp::WrenchQuality(again, w);
+      EXPECT_NEAR(grasp::WrenchQuality(g.gws, w), q, 1e-9 * q) << g.id;
+    }
   }
+}
+
+// Rotating a representative's closing onto its images gives the set simulating every candidate
+// gives: the same outcome for each candidate and the same grasps to the rounding bounded in
+// grasp_symmetry_test.cc.
+TEST_F(GraspGeneration, TheRotatedSetIsTheFullySimulatedOne) {
+  GeneratorParams every = Coarse();
+  every.cuboid_rotations = false;
+  const std::string path = TempPath("every.sqlite");
+  grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
+  const GenerateReport r = GenerateGrasps(db, Box(), every, {});
+  EXPECT_EQ(r.stats.rotated, 0);
+  EXPECT_EQ(r.outcome_counts, summary_.outcome_counts);
+  const std::vector<bool> simulated = Simulated(EnumerateCandidates(Box(), Coarse()));
+  const int images = static_cast<int>(std::count(simulated.begin(), simulated.end(), false));
+  EXPECT_GT(images, 84 / 3);
+  if (report_) {
+    EXPECT_EQ(report_->stats.rotated, images);
+  }
+  const std::vector<grasp::GraspRecord> all = db.LoadGrasps("box");
+  ASSERT_EQ(all.size(), ref_.size());
+  for (size_t i = 0; i < all.size(); ++i) {
+    ASSERT_EQ(all[i].candidate.index, ref_[i].candidate.index);
+    EXPECT_LT((all[i].X_OE.matrix() - ref_[i].X_OE.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((all[i].q_gr - ref_[i].q_gr).cwiseAbs().maxCoeff(), 1e-3);
+    ASSERT_EQ(all[i].contacts.contacts.size(), ref_[i].contacts.contacts.size());
+    EXPECT_EQ(all[i].gws.force_closure, ref_[i].gws.force_closure);
+    EXPECT_NEAR(all[i].gws.epsilon, ref_[i].gws.epsilon, 1e-5);
+  }
+  // another key: a set made one way is not taken for the other
+  EXPECT_NE(MakeObjectKey(Box(), every).params_hash, MakeObjectKey(Box(), Coarse()).params_hash);
 }
 
 TEST_F(GraspGeneration, TheDatabaseIsTheSameForOneAndTwoJobs) {
