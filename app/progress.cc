@@ -13,7 +13,10 @@ ProgressPrinter::ProgressPrinter(std::string label)
 void ProgressPrinter::operator()(const sim::GenerateProgress& p) {
   const int run_done = p.done - p.resumed;
   const double rate = p.elapsed > 0 ? run_done / p.elapsed : 0;
-  const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+  // from the closings left, which take the time, when some have been timed
+  const double eta = p.closings > 0 ? (p.closings_to_do - p.closings) * p.elapsed / p.closings
+                     : rate > 0     ? (p.total - p.done) / rate
+                                    : 0;
   const double frac = p.total > 0 ? double(p.done) / p.total : 1;
   if (tty_) {
     const int width = 30, fill = static_cast<int>(frac * width);

@@ -18,9 +18,12 @@
 //     probe of 26.2 % rejected, 57 probe checks per candidate
 //   BM_SimulateCandidate/40: 47.4 -> 63.4 candidates/s per core, 579 -> 455 steps
 //   BM_ClosingProbe: 1.4 ms for the whole path (99 checks)
-//   BM_Generate/1 (336 candidates): 28.5 -> 30.8 candidates/s (wall)
-//   BM_Generate/2 (336 candidates): 32.4 -> 37.6 candidates/s (wall; no second core was free),
+//   BM_Generate/1, then over the first 336 candidates: 28.5 -> 30.8 candidates/s (wall)
+//   BM_Generate/2, the same: 32.4 -> 37.6 candidates/s (wall; no second core was free),
 //     38.1 kB per grasp (schema 1), 53 % of candidates force closure, 76 % give a grasp
+// BM_Generate on the whole grid, one sitting on an idle machine, one job, without -> with the
+// cuboid's rotations: the paper's box 44.6 -> 169 candidates/s (the CLI), a 0.07 x 0.09 x 0.16 m
+// box 47.4 -> 93.3 candidates/s (simulated_share 1 -> 0.5), the same grasps and outcomes.
 // The CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate --json`), main's binary
 // -> this one: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the same 1064 grasps.
 // Database size: 38.1 kB per grasp with schema 1 (the GWS planes as ~650 x 7 doubles), 3.8 kB

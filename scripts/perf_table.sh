@@ -17,7 +17,9 @@
 #   grasp set     bytes per grasp and the open + load of the scenario's set, with every plane
 #                 and with the planes deferred, alone and with the selection (gws_bench)
 #   perception    render + detection + localisation per frame (perception_bench)
-#   generation    candidates per second on one core (grasps_bench, the default grid's sample)
+#   generation    closings simulated per second on one core (grasps_bench, the default grid's
+#                 sample) and the whole grid made by `grasps generate --jobs 1`, candidates per
+#                 second
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 runs=5
@@ -105,7 +107,7 @@ for k in "${!builds[@]}"; do
   for f in run bplan btkex help sim; do fig[$k, $f]=$(median_of "$tmp/$f.$k"); done
 done
 for k in "${!builds[@]}"; do
-  b="${builds[$k]}"
+  b="${builds[$k]}" src="${sources[$k]}"
   echo "perf_table: benchmarks of $b" >&2
   WG_GRASP_DB="$db" "$b/bench/gws_bench" --benchmark_filter='GraspSet(Load|Select)' \
     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true >"$tmp/gws" 2>&1
@@ -124,6 +126,11 @@ for k in "${!builds[@]}"; do
     "$(counter "$tmp/perc" BM_SenseAndLocalise render_ms)" "$(counter "$tmp/perc" BM_SenseAndLocalise detect_ms)")
   "$b/bench/grasps_bench" --benchmark_filter='BM_SimulateCandidate/20/0' >"$tmp/gen" 2>&1
   fig[$k, gen]=$(printf '%.1f' "$(counter "$tmp/gen" 'BM_SimulateCandidate/20/0/.*' items_per_second | sed 's|/s$||')")
+  # the whole grid into a fresh database on one thread, as a user makes a set (rotated results,
+  # where the build has them, count as done candidates)
+  (cd "$src" && "$b/wrenchgrasp" grasps generate --scenario scenes/lift_up.yaml --db "$tmp/grid$k.sqlite" \
+    --jobs 1 --json >"$tmp/grid.json" 2>/dev/null)
+  fig[$k, gen_grid]=$(jq -r '"\(.candidates_per_second * 10 | round / 10) (\(.candidates) candidates, \(.grasps) grasps, \(.force_closure) force closure)"' "$tmp/grid.json")
 done
 
 row() {  # label, goal, key
@@ -150,4 +157,5 @@ row "the same, planes deferred (as \`run\` and \`plan\` load)" "<= 50 ms" load_d
 row "load + selection against gravity, every plane" "" select
 row "load + selection, planes deferred" "" select_deferred
 row "render + detect + localise per frame" "<= 10 ms" perc
-row "grasp generation, candidates/s on one core" ">= 100" gen
+row "grasp generation, closings simulated/s on one core (a sample of the grid)" "" gen
+row "grasp generation of the whole grid, \`--jobs 1\`, candidates/s (wall)" ">= 100" gen_grid

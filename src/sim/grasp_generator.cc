@@ -727,6 +727,7 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
   progress.total = report.total;
   progress.resumed = report.resumed;
   progress.done = report.resumed;
+  progress.closings_to_do = static_cast<int>(plan.simulate.size());
   auto commit = [&] {
     if (batch.empty()) return;
     const size_t first = committed - batch.size();  // the batch's first position in todo
@@ -743,6 +744,7 @@ GenerateReport GenerateGrasps(grasp::GraspDatabase& db, const core::ObjectSpec& 
     batch.clear();
     last_commit = Clock::now();
     progress.done = report.resumed + report.simulated;
+    progress.closings = report.simulated - static_cast<int>(report.stats.rotated);
     progress.grasps = report.grasps;
     progress.elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (options.progress) options.progress(progress);

@@ -236,6 +236,9 @@ struct GenerateProgress {
   int resumed = 0;     // done by earlier runs
   int grasps = 0;      // stored so far in this run
   double elapsed = 0;  // [s] in this run
+  // this run's closings simulated so far and in all: the time goes there, as a rotated result
+  // (GeneratorParams::cuboid_rotations) costs next to nothing
+  int closings = 0, closings_to_do = 0;
 };
 using ProgressFn = std::function<void(const GenerateProgress&)>;
 
