@@ -23,7 +23,7 @@
 //     38.1 kB per grasp (schema 1), 53 % of candidates force closure, 76 % give a grasp
 // BM_Generate on the whole grid, one sitting on an idle machine, one job, without -> with the
 // cuboid's rotations: the paper's box 44.6 -> 169 candidates/s (the CLI), a 0.07 x 0.09 x 0.16 m
-// box 47.4 -> 93.3 candidates/s (simulated_share 1 -> 0.5), the same grasps and outcomes.
+// box 45.8 -> 90.1 candidates/s (simulated_share 1 -> 0.5), the same grasps and outcomes.
 // The CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate --json`), main's binary
 // -> this one: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the same 1064 grasps.
 // Database size: 38.1 kB per grasp with schema 1 (the GWS planes as ~650 x 7 doubles), 3.8 kB
@@ -34,18 +34,12 @@
 #include <filesystem>
 
 #include "sim/grasp_generator.h"
+#include "tests/common/paper_cuboid.h"
 
 namespace wg::sim {
 namespace {
 
-core::ObjectSpec Box() {
-  core::ObjectSpec o;
-  o.name = "box";
-  o.size << 0.06, 0.06, 0.20;
-  o.mass = 0.5;
-  o.friction = 0.8;
-  return o;
-}
+core::ObjectSpec Box() { return testing::PaperCuboid(); }
 
 // Arg 1 of both benchmarks: 0 = the generator as shipped (GraspGenerator::Mode::kFast), 1 = the
 // reference mode without the closing probe (the algorithm before it; the same grasps).
@@ -106,19 +100,11 @@ void BM_ClosingProbe(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosingProbe)->Unit(benchmark::kMicrosecond);
 
-// A box with three different edges: only the four rotations of D2 carry it onto itself.
-core::ObjectSpec GenericBox() {
-  core::ObjectSpec o = Box();
-  o.name = "generic_box";
-  o.size << 0.07, 0.09, 0.16;
-  return o;
-}
-
 void BM_Generate(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   GeneratorParams params;
   params.cuboid_rotations = state.range(2) != 0;
-  const core::ObjectSpec object = state.range(3) ? GenericBox() : Box();
+  const core::ObjectSpec object = state.range(3) ? testing::ThreeEdgeCuboid() : Box();
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("wg_grasps_bench_" + std::to_string(getpid()) + ".sqlite"))
                                .string();

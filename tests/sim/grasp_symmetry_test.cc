@@ -17,15 +17,6 @@
 namespace wg::sim {
 namespace {
 
-core::ObjectSpec GenericBox() {
-  core::ObjectSpec o;
-  o.name = "generic";
-  o.size << 0.07, 0.09, 0.16;
-  o.mass = 0.4;
-  o.friction = 0.7;
-  return o;
-}
-
 struct Deviation {
   double position = 0, angle = 0, joints = 0, contact = 0, normal = 0, force = 0, epsilon = 0;
   int outcome_mismatches = 0, contact_count_mismatches = 0, compared = 0;
@@ -101,7 +92,7 @@ Deviation RotatedAgainstSimulated(const core::ObjectSpec& object, int stride) {
 // outcome or contact set differed. The bounds are those with a margin of ten to fifty; the test
 // takes every eighth image to stay short.
 TEST(GraspSymmetry, RotatedGraspsAreTheSimulatedOnesToRounding) {
-  for (const core::ObjectSpec& object : {testing::PaperCuboid(), GenericBox()}) {
+  for (const core::ObjectSpec& object : {testing::PaperCuboid(), testing::ThreeEdgeCuboid()}) {
     SCOPED_TRACE(object.name);
     const Deviation d = RotatedAgainstSimulated(object, 8);
     EXPECT_GT(d.compared, 80);
