@@ -7,10 +7,15 @@
 #include <map>
 #include <tuple>
 
+#include "grasp/wrench_space.h"
+
 namespace wg::grasp {
 namespace {
 
 constexpr double kPoseTolerance = 1e-9;
+// how far a rotated plane may move to the plane its facet rebuilds (see RotateGrasp); qhull's own
+// planes through such facets are no more exact (grasp_generator_test.cc measured 9e-8)
+constexpr double kRotatedPlaneTolerance = 1e-9;
 
 // The candidates that can be images of one another share these; the translation is rounded to
 // 1e-6 m so that poses equal to within kPoseTolerance fall into one bucket (or, at a rounding
@@ -134,6 +139,12 @@ GraspRecord RotateGrasp(const GraspRecord& representative, const Eigen::Matrix3d
     g.gws.normals.row(p).head<3>() = (R * a.head<3>().transpose()).transpose();
     g.gws.normals.row(p).tail<3>() = (R * a.tail<3>().transpose()).transpose();
   }
+  // The facet elimination that rebuilds a stored plane is not rotation-exact: it pivots on the
+  // largest entry, and a signed permutation reorders them. Planes of nearly dependent facets
+  // rebuilt from the rotated points then miss the rotated plane by more than the database's
+  // kFacetPlaneTolerance and would be stored as doubles (16 kB more of the paper's box's 4.0 MB
+  // set, measured). Taking the rebuilt plane where it is this close keeps them facets.
+  SnapPlanesToFacets(FacetPlanes(g.contacts), kRotatedPlaneTolerance, g.gws);
   return g;
 }
 

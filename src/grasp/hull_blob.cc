@@ -41,23 +41,10 @@ bool ReadPlane(const std::string& raw, size_t pos, WrenchSpace& gws, int i) {
 // Per plane of gws, whether the reader will rebuild it from its facet within
 // kFacetPlaneTolerance (all of them solved in one batch, as the reader solves them).
 std::vector<bool> FacetsRebuild(const FacetPlanes& planes, const WrenchSpace& gws) {
-  const int P = gws.n_planes();
-  std::vector<bool> rebuilds(P, false);
-  if (!planes.error().empty()) return rebuilds;
-  std::vector<Vector6> n(P);
-  std::vector<double> d(P);
-  std::unique_ptr<bool[]> ok(new bool[P]);
-  planes.Planes(gws.facets.data(), P, n.data(), d.data(), ok.get());
-  for (int i = 0; i < P; ++i) {
-    const FacetVertices& f = gws.facets[i];
-    const bool indexable =
-        std::all_of(f.begin(), f.end(), [](int id) { return id < kPlaneFollows; });
-    rebuilds[i] =
-        indexable && ok[i] &&
-        (n[i] - gws.normals.row(i).transpose()).cwiseAbs().maxCoeff() <= kFacetPlaneTolerance &&
-        std::abs(d[i] - gws.offsets(i)) <= kFacetPlaneTolerance &&
-        (d[i] == 0) == (gws.offsets(i) == 0);
-  }
+  std::vector<bool> rebuilds = RebuildFromFacets(planes, gws, kFacetPlaneTolerance).within;
+  for (size_t i = 0; i < rebuilds.size(); ++i)
+    rebuilds[i] = rebuilds[i] && std::all_of(gws.facets[i].begin(), gws.facets[i].end(),
+                                             [](int id) { return id < kPlaneFollows; });
   return rebuilds;
 }
 

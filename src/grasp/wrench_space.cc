@@ -28,7 +28,7 @@ constexpr double kZeroOffsetTol = 1e-12;
 // force closure needs every offset above this fraction of the largest point norm
 constexpr double kForceClosureTol = 1e-9;
 // a hull's planes must hold every input point to this fraction of the largest point norm: checks
-// an unmerged hull for non-convexity and a joggled one for how far the joggle moved its planes
+// an unmerged hull for non-convexity, a widely merged or a joggled one for how far planes moved
 constexpr double kContainTol = 1e-9;
 
 struct Hull {
@@ -230,19 +230,32 @@ Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vert
     AddComplementPlanes(U, rank, hull);
     return hull;
   }
-  // Merging can fail too (QH6347 and kin) on the most regular inputs: contacts in pairs on one
-  // face with equal normals and axis-aligned cone edges, as a rotated box grasp has. Joggling the
-  // input by qhull's default (~1e-11 of the largest coordinate) always succeeds; its planes are
-  // those of the joggled points, so no facet list is kept (the database stores the planes).
+  // Exact merging can fail on the most regular inputs: one grasp of the paper's box (contacts in
+  // pairs on three faces, equal normals in each pair, cone edges along box axes) stops with
+  // QH6347, a "wide" merge of 5.6e-12 that qhull's own precision estimate calls 95 times too wide.
+  // qhull's advice is "Q12" (allow wide merges); the planes must still hold every point.
+  std::string wide_error;
+  if (RunQhull(coords, rank, U, QhullCommand(merge_tolerance) + " Q12", want_vertices, want_volume,
+               want_facets && rank == 6, hull, wide_error) &&
+      PlanesContain(hull, pts, kContainTol * scale)) {
+    AddComplementPlanes(U, rank, hull);
+    return hull;
+  }
+  if (wide_error.empty()) wide_error = "its planes leave input points outside";
+  // The last resort, which always succeeds: the input joggled by qhull's default (~1e-11 of the
+  // largest coordinate). Its planes are those of the joggled points, so no facets are kept for
+  // the database to rebuild them from (it stores the planes).
   std::string joggle_error;
   if (RunQhull(coords, rank, U, "QJ", want_vertices, want_volume, false, hull, joggle_error) &&
       PlanesContain(hull, pts, kContainTol * scale)) {
     AddComplementPlanes(U, rank, hull);
     return hull;
   }
+  if (joggle_error.empty()) joggle_error = "its planes leave input points outside";
   hull = Hull{};
-  hull.status = core::Status::Fail("qhull failed: " + error +
-                                   (joggle_error.empty() ? "" : "; joggled: " + joggle_error));
+  hull.status =
+      core::Status::Fail("qhull failed: " + error + "; allowing wide merges: " + wide_error +
+                         "; joggled: " + joggle_error);
   return hull;
 }
 
@@ -505,6 +518,30 @@ WrenchSpace BuildWrenchSpace(const ContactSet& set, const GwsOptions& options) {
     per_contact.push_back(PrimitiveWrenches(set.contacts[i], set.params, set.com));
   }
   return BuildWrenchSpaceFromPrimitives(per_contact, lambda, options);
+}
+
+FacetRebuild RebuildFromFacets(const FacetPlanes& planes, const WrenchSpace& gws,
+                               double tolerance) {
+  const int P = gws.n_planes();
+  FacetRebuild r{std::vector<bool>(P, false), std::vector<Vector6>(P), std::vector<double>(P)};
+  if (!planes.error().empty() || static_cast<int>(gws.facets.size()) != P) return r;
+  std::unique_ptr<bool[]> ok(new bool[P]);
+  planes.Planes(gws.facets.data(), P, r.n.data(), r.d.data(), ok.get());
+  for (int i = 0; i < P; ++i)
+    r.within[i] =
+        ok[i] && (r.n[i] - gws.normals.row(i).transpose()).cwiseAbs().maxCoeff() <= tolerance &&
+        std::abs(r.d[i] - gws.offsets(i)) <= tolerance && (r.d[i] == 0) == (gws.offsets(i) == 0);
+  return r;
+}
+
+void SnapPlanesToFacets(const FacetPlanes& planes, double tolerance, WrenchSpace& gws) {
+  if (gws.facets.empty()) return;
+  const FacetRebuild r = RebuildFromFacets(planes, gws, tolerance);
+  for (int i = 0; i < gws.n_planes(); ++i) {
+    if (!r.within[i]) continue;
+    gws.normals.row(i) = r.n[i].transpose();
+    gws.offsets(i) = r.d[i];
+  }
 }
 
 }  // namespace wg::grasp

@@ -123,6 +123,21 @@ class FacetPlanes {
   double scale_ = 0;
 };
 
+// Per plane of gws: whether the plane through its facet (FacetPlanes::Planes, in one batch) is
+// within `tolerance` of it (each normal component and the offset, and both offsets 0 or neither),
+// and that plane.
+struct FacetRebuild {
+  std::vector<bool> within;
+  std::vector<Eigen::Matrix<double, 6, 1>> n;
+  std::vector<double> d;
+};
+FacetRebuild RebuildFromFacets(const FacetPlanes& planes, const WrenchSpace& gws, double tolerance);
+
+// Replaces each plane of gws that is within `tolerance` of the plane through its facet by that
+// plane, which the database then stores as the facet (grasp/hull_blob.h). For planes that did not
+// come from qhull on these points as they are: a rotated grasp's (grasp/candidate_symmetry.h).
+void SnapPlanesToFacets(const FacetPlanes& planes, double tolerance, WrenchSpace& gws);
+
 // Lower level: the GWS of primitive wrenches given per contact (physical units, columns
 // [f; tau]) with an explicit torque scale > 0.
 WrenchSpace BuildWrenchSpaceFromPrimitives(const std::vector<WrenchMatrix>& per_contact,

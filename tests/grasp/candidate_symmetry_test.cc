@@ -172,7 +172,7 @@ TEST(RotateGrasp, GivesTheWrenchSpaceOfTheRotatedContacts) {
   for (Contact& c : ring.contacts) c.p += Eigen::Vector3d(0.01, -0.02, 0.05);
   ring.r_max = 0.1;
   ExpectRotatedGraspsHaveTheirContactsWrenchSpace(ring);
-  // whichever of qhull's paths each rotated set takes (the unrotated one needs the joggle)
+  // whichever of qhull's paths each rotated set takes (the unrotated one needs wide merges)
   ExpectRotatedGraspsHaveTheirContactsWrenchSpace(testing::PairedContactsOnThreeFaces());
 }
 

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "grasp/hull_blob.h"
 #include "grasp/quality.h"
 #include "tests/grasp/grasp_fixtures.h"
 
@@ -243,15 +244,19 @@ TEST(WrenchSpace, DuplicateContactsArePrunedWithoutChangingTheHull) {
   EXPECT_NEAR(a.volume, b.volume, 1e-12);
 }
 
-// Qhull fails twice on this set's regular primitive wrenches (QH6347 without merging and with
-// "C-0"); the joggled retry must give the hull of the set, which is continuous in the contacts:
-// turning every cone a micro-radian about its normal moves epsilon by about as much.
+// qhull fails twice on this set's regular primitive wrenches (a concave facet without merging,
+// QH6347 with exact merging); the retry that allows wide merges must give the hull of the set,
+// which is continuous in the contacts (turning every cone a micro-radian about its normal moves
+// epsilon by about as much), with facets the database stores in a few kB (joggled, its 2630
+// planes took 147 kB as doubles).
 TEST(WrenchSpace, RegularPairedContactsStillGetTheirHull) {
   const ContactSet set = testing::PairedContactsOnThreeFaces();
   const WrenchSpace gws = BuildWrenchSpace(set);
   ASSERT_TRUE(gws.status.ok) << gws.status.reason;
   EXPECT_EQ(gws.rank, 6);
   EXPECT_TRUE(gws.force_closure) << gws.reason;
+  EXPECT_EQ(static_cast<int>(gws.facets.size()), gws.n_planes());
+  EXPECT_LT(EncodeHullBlob(set, gws).size(), 16000u);
   ContactSet turned = set;
   for (Contact& c : turned.contacts) c.t = Eigen::AngleAxisd(1e-6, c.n) * *c.t;
   const WrenchSpace reference = BuildWrenchSpace(turned);
