@@ -161,7 +161,7 @@ nlohmann::json GeneratorParams::ToJson() const {
   j["merge_distance"] = merge_distance;
   j["cone_edges"] = cone_edges;
   j["contact_model"] = "pcwf";
-  if (cuboid_rotations) j["cuboid_rotations"] = true;
+  j["cuboid_rotations"] = cuboid_rotations;
   return j;
 }
 

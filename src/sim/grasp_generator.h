@@ -72,7 +72,6 @@ struct GeneratorParams {
   int cone_edges = 8;
   // Simulate one candidate of each orbit of the cuboid's rotations and rotate its result onto the
   // others (grasp/candidate_symmetry.h): the same physics for a half to a twelfth of the closings.
-  // In ToJson only when true, so that sets made without it keep the key they had before it.
   bool cuboid_rotations = true;
   // The simulated hand controller's constants. Not in ToJson: they are keyed with the hand model
   // (GraspSetInputs, ObjectKey::hand_hash), as a changed hand is a changed hand whatever the
@@ -95,7 +94,9 @@ core::Pose CandidatePose(const core::ObjectSpec& object, const grasp::GraspCandi
 // The version of the generator's code. Bump it with any change of the code that changes the grasps
 // it makes for the same parameters (the phases of Simulate, the merging, the record, the GWS):
 // it is part of every grasp set's key, so sets made by the old code are regenerated, never reused.
-constexpr int kGeneratorVersion = 1;
+// 2: the GWS's third qhull try (grasp/README.md, "When qhull fails on a hull"), which gives a
+// grasp that version 1 stored with a failed hull its planes.
+constexpr int kGeneratorVersion = 2;
 
 // Everything that shapes a grasp set besides the object's size and friction (which ObjectKey holds
 // itself): the key of a set covers each of these, so changing any of them makes a new set.
