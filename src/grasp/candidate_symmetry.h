@@ -9,8 +9,8 @@
 // themselves: the four of the dihedral group D2 for any cuboid, eight when two edges are equal,
 // 24 for a cube. A signed permutation moves numbers without arithmetic, so a rotated pose is
 // exact; only the order of MuJoCo's sums changes, which is why a simulated image agrees with the
-// rotated grasp to rounding amplified by the contact dynamics rather than bit for bit (measured in
-// tests/sim/grasp_symmetry_test.cc and the grasp README).
+// rotated grasp to rounding amplified by the contact dynamics rather than bit for bit (bounded in
+// tests/sim/grasp_symmetry_test.cc, measured in src/sim/README.md).
 //
 // Mirror images are not used: the BarrettHand model's inertias (from the URDF) are not mirror
 // symmetric (its palm's and knuckles' centres of mass sit off the F1/F2 mirror plane), so a
@@ -56,7 +56,9 @@ std::vector<CandidateSource> FindCandidateSources(const std::vector<GraspCandida
 // The grasp of `image` as the rotation R_image_rep carries the representative's grasp: hand pose,
 // contact points, normals and cone tangents rotated; joint values, forces and parts unchanged;
 // the wrench space's planes rotated (a rotation about the com maps [f; tau] to [R f; R tau]), its
-// offsets, facets and measures unchanged. The representative's planes must be loaded.
+// offsets, facets and measures unchanged, then each plane moved (by at most 1e-9) to the plane its
+// facet rebuilds from the rotated contacts, as the database stores it. The representative's
+// planes must be loaded.
 GraspRecord RotateGrasp(const GraspRecord& representative, const Eigen::Matrix3d& R_image_rep,
                         const GraspCandidate& image);
 

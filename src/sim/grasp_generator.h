@@ -71,7 +71,8 @@ struct GeneratorParams {
   double merge_distance = 0.005;    // [m] contacts of one part closer than this are merged
   int cone_edges = 8;
   // Simulate one candidate of each orbit of the cuboid's rotations and rotate its result onto the
-  // others (grasp/candidate_symmetry.h): the same physics for a half to a twelfth of the closings.
+  // others (grasp/candidate_symmetry.h): the same physics for half the closings of a box with
+  // three different edges and a quarter of the paper's box's (the default grid).
   bool cuboid_rotations = true;
   // The simulated hand controller's constants. Not in ToJson: they are keyed with the hand model
   // (GraspSetInputs, ObjectKey::hand_hash), as a changed hand is a changed hand whatever the
