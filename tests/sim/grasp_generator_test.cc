@@ -78,11 +78,20 @@ class GraspGeneration : public ::testing::Test {
           name.rfind(fs::path(ref_path_).filename().string(), 0) != 0)
         fs::remove(e.path(), ec);
     }
-    grasp::GraspDatabase db(ref_path_, grasp::OpenMode::kCreate);
-    GenerateOptions options;
-    options.jobs = 1;
-    const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
-    if (r.simulated > 0) report_ = r;
+    // ctest runs these tests in parallel processes: each that finds no reference makes its own
+    // under a name of its own and renames it into place (the same set whichever lands last), so
+    // none opens a file another is still writing
+    if (!fs::exists(ref_path_)) {
+      const std::string mine = ref_path_ + ".part" + std::to_string(getpid());
+      {
+        grasp::GraspDatabase db(mine, grasp::OpenMode::kCreate);
+        GenerateOptions options;
+        options.jobs = 1;
+        report_ = GenerateGrasps(db, Box(), Coarse(), options);
+      }
+      fs::rename(mine, ref_path_);
+    }
+    grasp::GraspDatabase db(ref_path_, grasp::OpenMode::kReadOnly);
     summary_ = *db.FindObject("box");
     ref_ = db.LoadGrasps("box");
   }
@@ -227,9 +236,6 @@ TEST_F(GraspGeneration, TheRotatedSetIsTheFullySimulatedOne) {
   const std::vector<bool> simulated = Simulated(EnumerateCandidates(Box(), Coarse()));
   const int images = static_cast<int>(std::count(simulated.begin(), simulated.end(), false));
   EXPECT_GT(images, 84 / 3);
-  if (report_) {
-    EXPECT_EQ(report_->stats.rotated, images);
-  }
   const std::vector<grasp::GraspRecord> all = db.LoadGrasps("box");
   ASSERT_EQ(all.size(), ref_.size());
   for (size_t i = 0; i < all.size(); ++i) {
@@ -252,6 +258,11 @@ TEST_F(GraspGeneration, TheDatabaseIsTheSameForOneAndTwoJobs) {
   options.batch = 7;
   const GenerateReport r = GenerateGrasps(db, Box(), Coarse(), options);
   EXPECT_EQ(r.outcome_counts, summary_.outcome_counts);
+  // one closing per orbit, the rest rotated
+  const std::vector<bool> simulated = Simulated(EnumerateCandidates(Box(), Coarse()));
+  const int images = static_cast<int>(std::count(simulated.begin(), simulated.end(), false));
+  EXPECT_EQ(r.stats.rotated, images);
+  EXPECT_EQ(r.stats.candidates, 84 - images);
   ExpectSameSet(db.LoadGrasps("box"), ref_);
   EXPECT_EQ(db.DoneCandidates(1),
             grasp::GraspDatabase(ref_path_, grasp::OpenMode::kReadOnly).DoneCandidates(1));
