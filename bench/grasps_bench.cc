@@ -1,12 +1,13 @@
 // Grasp generation throughput on the paper's 0.06 x 0.06 x 0.20 m cuboid with the default
 // generator parameters (0.03 m rays, 4 rolls, 3 preshapes, 2 standoffs: 1344 candidates). The
-// second argument of each: 0 = the generator as shipped (with the closing probe), 1 = its
-// reference mode (every candidate closed to the stall: the code before the probe, same grasps).
+// second argument of BM_SimulateCandidate: 0 = the generator as shipped (with the closing probe),
+// 1 = its reference mode (every candidate closed to the stall: the code before the probe, same
+// grasps).
 //   BM_SimulateCandidate/v/mode: one generator on one thread, closing at v / 10 rad/s, 336
 //     distinct candidates taken evenly over the whole grid -> candidates per second per core
 //     (items_per_second, CPU time), physics steps and simulated ms per candidate by phase, probe
 //     checks per candidate, share rejected by the probe, probe violations (must be 0).
-//   BM_Generate/jobs/mode/rotations/object: GenerateGrasps into a fresh database for the whole
+//   BM_Generate/jobs/rotations/object: GenerateGrasps into a fresh database for the whole
 //     grid, with or without GeneratorParams::cuboid_rotations, on the paper's box (0) or a box of
 //     three different edges (1) -> candidates/s and grasps/s (wall; rotated results count as done
 //     candidates), the share actually simulated, database bytes per grasp, share in force closure.
@@ -23,7 +24,7 @@
 //     38.1 kB per grasp (schema 1), 53 % of candidates force closure, 76 % give a grasp
 // BM_Generate on the whole grid, one sitting on an idle machine, one job, without -> with the
 // cuboid's rotations: the paper's box 44.6 -> 169 candidates/s (the CLI), a 0.07 x 0.09 x 0.16 m
-// box 45.8 -> 90.1 candidates/s (simulated_share 1 -> 0.5), the same grasps and outcomes.
+// box 45.3 -> 90.8 candidates/s (simulated_share 1 -> 0.5; 4.08 -> 4.19 kB per grasp), the same grasps and outcomes.
 // The CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate --json`), main's binary
 // -> this one: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the same 1064 grasps.
 // Database size: 38.1 kB per grasp with schema 1 (the GWS planes as ~650 x 7 doubles), 3.8 kB
@@ -41,8 +42,8 @@ namespace {
 
 core::ObjectSpec Box() { return testing::PaperCuboid(); }
 
-// Arg 1 of both benchmarks: 0 = the generator as shipped (GraspGenerator::Mode::kFast), 1 = the
-// reference mode without the closing probe (the algorithm before it; the same grasps).
+// Arg 1 of BM_SimulateCandidate: 0 = the generator as shipped (GraspGenerator::Mode::kFast), 1 =
+// the reference mode without the closing probe (the algorithm before it; the same grasps).
 GraspGenerator::Mode ModeArg(int64_t arg) {
   return arg ? GraspGenerator::Mode::kReference : GraspGenerator::Mode::kFast;
 }
@@ -103,8 +104,8 @@ BENCHMARK(BM_ClosingProbe)->Unit(benchmark::kMicrosecond);
 void BM_Generate(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
   GeneratorParams params;
-  params.cuboid_rotations = state.range(2) != 0;
-  const core::ObjectSpec object = state.range(3) ? testing::ThreeEdgeCuboid() : Box();
+  params.cuboid_rotations = state.range(1) != 0;
+  const core::ObjectSpec object = state.range(2) ? testing::ThreeEdgeCuboid() : Box();
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("wg_grasps_bench_" + std::to_string(getpid()) + ".sqlite"))
                                .string();
@@ -115,7 +116,6 @@ void BM_Generate(benchmark::State& state) {
     grasp::GraspDatabase db(path, grasp::OpenMode::kCreate);
     GenerateOptions options;
     options.jobs = jobs;
-    options.mode = ModeArg(state.range(1));
     report = GenerateGrasps(db, object, params, options);
     state.PauseTiming();
     bytes = db.FileBytes();
@@ -132,14 +132,15 @@ void BM_Generate(benchmark::State& state) {
   state.counters["grasp_share"] = double(report.grasps) / report.simulated;
   state.counters["probe_rejects"] = double(report.stats.probe_rejects);
 }
-// jobs, mode, cuboid_rotations, object (0 the paper's box, 1 the generic one): the whole grid
+// jobs, cuboid_rotations, object (0 the paper's box, 1 the one of three different edges): the
+// whole grid, the generator as shipped
 BENCHMARK(BM_Generate)
-    ->Args({1, 0, 0, 0})
-    ->Args({1, 0, 1, 0})
-    ->Args({2, 0, 1, 0})
-    ->Args({1, 0, 0, 1})
-    ->Args({1, 0, 1, 1})
-    ->Args({2, 0, 1, 1})
+    ->Args({1, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({2, 1, 0})
+    ->Args({1, 0, 1})
+    ->Args({1, 1, 1})
+    ->Args({2, 1, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

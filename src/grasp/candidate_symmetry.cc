@@ -100,11 +100,9 @@ std::vector<CandidateSource> FindCandidateSources(const std::vector<GraspCandida
     assigned[i] = true;
     sources[i].representative = static_cast<int>(i);
     for (const Eigen::Matrix3d& R : rotations) {
-      core::Pose X = core::Pose::Identity();
-      X.linear() = R * poses[i].linear();
-      X.translation() = R * poses[i].translation();
       // none found when the rotation carries it outside the list; the identity finds it itself
-      for (int j : index.LookUp(candidates[i].preshape, candidates[i].standoff, X)) {
+      for (int j :
+           index.LookUp(candidates[i].preshape, candidates[i].standoff, core::Pose(R) * poses[i])) {
         if (assigned[j]) continue;
         assigned[j] = true;
         sources[j].representative = static_cast<int>(i);
@@ -123,8 +121,7 @@ GraspRecord RotateGrasp(const GraspRecord& representative, const Eigen::Matrix3d
   GraspRecord g = representative;
   g.id = 0;
   g.candidate = image;
-  g.X_OE.linear() = R * representative.X_OE.linear();
-  g.X_OE.translation() = R * representative.X_OE.translation();
+  g.X_OE = core::Pose(R) * representative.X_OE;
   g.contacts.com = R * representative.contacts.com;
   for (Contact& c : g.contacts.contacts) {
     const std::optional<Eigen::Vector3d> t = ContactTangent(c);
@@ -133,12 +130,10 @@ GraspRecord RotateGrasp(const GraspRecord& representative, const Eigen::Matrix3d
     // the tangent the representative's cone was built with, rotated: the cone edges rotate with it
     if (t) c.t = R * *t;
   }
-  // a plane a . w <= d of [f; lambda tau] is R a . w' <= d for w' = [R f; lambda R tau]
-  for (int p = 0; p < g.gws.normals.rows(); ++p) {
-    const Eigen::Matrix<double, 1, 6> a = representative.gws.normals.row(p);
-    g.gws.normals.row(p).head<3>() = (R * a.head<3>().transpose()).transpose();
-    g.gws.normals.row(p).tail<3>() = (R * a.tail<3>().transpose()).transpose();
-  }
+  // a plane a . w <= d of [f; lambda tau] is R a . w' <= d for w' = [R f; lambda R tau]: each
+  // row's halves times R^T
+  g.gws.normals.leftCols<3>() = representative.gws.normals.leftCols<3>() * R.transpose();
+  g.gws.normals.rightCols<3>() = representative.gws.normals.rightCols<3>() * R.transpose();
   // The facet elimination that rebuilds a stored plane is not rotation-exact: it pivots on the
   // largest entry, and a signed permutation reorders them. Planes of nearly dependent facets
   // rebuilt from the rotated points then miss the rotated plane by more than the database's

@@ -37,7 +37,6 @@ struct CandidateSource {
   // for a duplicate of it: same preshape, standoff and pose)
   Eigen::Matrix3d R_image_rep = Eigen::Matrix3d::Identity();
   bool image = false;  // not the representative: its result is rotated from the representative's
-  bool is_image() const { return image; }
 };
 
 // The start pose of a candidate at approach gap 0 (sim::CandidatePose): a rotation maps one

@@ -230,28 +230,28 @@ Hull ComputeHull(const WrenchMatrix& pts, double merge_tolerance, bool want_vert
     AddComplementPlanes(U, rank, hull);
     return hull;
   }
+  // A retry whose planes must hold every input point; false with why it failed.
+  const auto retry = [&](const std::string& cmd, bool facets, std::string& why) {
+    if (RunQhull(coords, rank, U, cmd, want_vertices, want_volume, facets, hull, why) &&
+        PlanesContain(hull, pts, kContainTol * scale)) {
+      AddComplementPlanes(U, rank, hull);
+      return true;
+    }
+    if (why.empty()) why = "its planes leave input points outside";
+    return false;
+  };
   // Exact merging can fail on the most regular inputs: one grasp of the paper's box (contacts in
   // pairs on three faces, equal normals in each pair, cone edges along box axes) stops with
   // QH6347, a "wide" merge of 5.6e-12 that qhull's own precision estimate calls 95 times too wide.
-  // qhull's advice is "Q12" (allow wide merges); the planes must still hold every point.
+  // qhull's advice is "Q12" (allow wide merges).
   std::string wide_error;
-  if (RunQhull(coords, rank, U, QhullCommand(merge_tolerance) + " Q12", want_vertices, want_volume,
-               want_facets && rank == 6, hull, wide_error) &&
-      PlanesContain(hull, pts, kContainTol * scale)) {
-    AddComplementPlanes(U, rank, hull);
+  if (retry(QhullCommand(merge_tolerance) + " Q12", want_facets && rank == 6, wide_error))
     return hull;
-  }
-  if (wide_error.empty()) wide_error = "its planes leave input points outside";
   // The last resort, which always succeeds: the input joggled by qhull's default (~1e-11 of the
   // largest coordinate). Its planes are those of the joggled points, so no facets are kept for
   // the database to rebuild them from (it stores the planes).
   std::string joggle_error;
-  if (RunQhull(coords, rank, U, "QJ", want_vertices, want_volume, false, hull, joggle_error) &&
-      PlanesContain(hull, pts, kContainTol * scale)) {
-    AddComplementPlanes(U, rank, hull);
-    return hull;
-  }
-  if (joggle_error.empty()) joggle_error = "its planes leave input points outside";
+  if (retry("QJ", false, joggle_error)) return hull;
   hull = Hull{};
   hull.status =
       core::Status::Fail("qhull failed: " + error + "; allowing wide merges: " + wide_error +

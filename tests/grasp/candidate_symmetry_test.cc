@@ -79,19 +79,13 @@ TEST(FindCandidateSources, PartitionsCandidatesIntoTheOrbitsOfTheBoxsRotations) 
     const int preshape = base % 2;
     for (const Eigen::Matrix3d& R : rotations) {
       if (!coin(rng)) continue;
-      core::Pose Y = core::Pose::Identity();
-      Y.linear() = R * X.linear();
-      Y.translation() = R * X.translation();
+      const core::Pose Y = core::Pose(R) * X;
       add(Y, preshape);
       // the same pose under the other preshape is no image of it
       if (coin(rng)) add(Y, 1 - preshape);
     }
     // a quarter turn about x is not a rotation of this box
-    core::Pose Z = core::Pose::Identity();
-    const Eigen::Matrix3d Rx = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
-    Z.linear() = Rx * X.linear();
-    Z.translation() = Rx * X.translation();
-    add(Z, preshape);
+    add(core::Pose(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())) * X, preshape);
   }
   // mix the orbits' members through the list, so that representatives are not the first added
   std::shuffle(poses.begin(), poses.end(), rng);
@@ -121,9 +115,9 @@ TEST(FindCandidateSources, PartitionsCandidatesIntoTheOrbitsOfTheBoxsRotations) 
     for (int j = 0; j < n; ++j)
       if (find(j) == find(i)) lowest = std::min(lowest, j);
     EXPECT_EQ(s.representative, lowest) << i;
-    EXPECT_FALSE(sources[s.representative].is_image());
-    EXPECT_EQ(s.is_image(), s.representative != i);
-    images += s.is_image();
+    EXPECT_FALSE(sources[s.representative].image);
+    EXPECT_EQ(s.image, s.representative != i);
+    images += s.image;
     const core::Pose& P = poses[s.representative];
     EXPECT_LT((s.R_image_rep * P.linear() - poses[i].linear()).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT((s.R_image_rep * P.translation() - poses[i].translation()).cwiseAbs().maxCoeff(),

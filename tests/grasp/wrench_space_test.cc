@@ -248,7 +248,7 @@ TEST(WrenchSpace, DuplicateContactsArePrunedWithoutChangingTheHull) {
 // QH6347 with exact merging); the retry that allows wide merges must give the hull of the set,
 // which is continuous in the contacts (turning every cone a micro-radian about its normal moves
 // epsilon by about as much), with facets the database stores in a few kB (joggled, its 2630
-// planes took 147 kB as doubles).
+// planes were stored as doubles).
 TEST(WrenchSpace, RegularPairedContactsStillGetTheirHull) {
   const ContactSet set = testing::PairedContactsOnThreeFaces();
   const WrenchSpace gws = BuildWrenchSpace(set);

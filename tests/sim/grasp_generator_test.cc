@@ -148,7 +148,7 @@ std::vector<bool> Simulated(const std::vector<grasp::GraspCandidate>& candidates
       candidates, Box().size,
       [](const grasp::GraspCandidate& c) { return CandidatePose(Box(), c, 0); });
   std::vector<bool> simulated;
-  for (const auto& s : sources) simulated.push_back(!s.is_image());
+  for (const auto& s : sources) simulated.push_back(!s.image);
   return simulated;
 }
 

@@ -63,7 +63,7 @@ Deviation RotatedAgainstSimulated(const core::ObjectSpec& object, int stride) {
   Deviation worst;
   int seen = 0;
   for (size_t i = 0; i < candidates.size(); ++i) {
-    if (!sources[i].is_image() || seen++ % stride != 0) continue;
+    if (!sources[i].image || seen++ % stride != 0) continue;
     const grasp::CandidateResult rep = generator.Simulate(candidates[sources[i].representative]);
     const grasp::CandidateResult own = generator.Simulate(candidates[i]);
     ++worst.compared;
