@@ -25,9 +25,10 @@
 // BM_Generate on the whole grid, one sitting on an idle machine, one job, without -> with the
 // cuboid's rotations: the paper's box 44.6 -> 169 candidates/s (the CLI), a 0.07 x 0.09 x 0.16 m
 // box 45.3 -> 90.8 candidates/s (simulated_share 1 -> 0.5; 4.08 -> 4.19 kB per grasp), the same
-// grasps and outcomes. The CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate
-// --json`), main's binary
-// -> this one: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the same 1064 grasps.
+// grasps and outcomes.
+// The release before, the CLI on the whole grid (1344 candidates, `wrenchgrasp grasps generate
+// --json`), its previous binary -> it: --jobs 1 27.1 -> 29.5 /s, --jobs 2 26.8 -> 30.8 /s, the
+// same 1064 grasps.
 // Database size: 38.1 kB per grasp with schema 1 (the GWS planes as ~650 x 7 doubles), 3.8 kB
 // with schema 2 (the planes as hull facets, see bench/gws_bench.cc).
 #include <benchmark/benchmark.h>
